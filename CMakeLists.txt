@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.16)
+project(rbpf_studio VERSION 0.1.0 LANGUAGES CXX)
+
+option(RBPF_WERROR "Treat compiler warnings as errors" OFF)
+option(RBPF_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  message(STATUS "No build type given; using RelWithDebInfo for this build tree")
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type")
+endif()
+
+# Build-tree layout mirrors the install layout, so the plugin search
+# (<exe dir>/../lib/rbpf-studio/plugins) works in both.
+include(GNUInstallDirs)
+set(RBPF_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/rbpf-studio/plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(RBPF_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${RBPF_PLUGIN_SUBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+include(cmake/RbpfTargetDefaults.cmake)
+
+find_package(mrpt-maps REQUIRED)
+find_package(mrpt-obs REQUIRED)
+find_package(mrpt-slam REQUIRED)
+find_package(mrpt-io REQUIRED)
+find_package(mrpt-containers REQUIRED)
+find_package(mrpt-system REQUIRED)
+find_package(mrpt-poses REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(octomap REQUIRED)
+find_package(ZLIB REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(plugins)
+add_subdirectory(app)
+
+if(RBPF_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+add_subdirectory(packaging)

@@ -1,0 +1,11 @@
+add_executable(rbpf
+  main.cpp
+  Args.cpp
+  MapCommand.cpp
+  EvalCommand.cpp
+  ConvertCommand.cpp
+  InfoCommand.cpp
+  FiltersCommand.cpp)
+rbpf_target_defaults(rbpf)
+target_link_libraries(rbpf PRIVATE rbpf::core)
+install(TARGETS rbpf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

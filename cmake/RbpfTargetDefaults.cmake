@@ -1,0 +1,40 @@
+# One place for the compiler settings every project target shares.
+function(rbpf_target_defaults target)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
+                                             -Wnon-virtual-dtor -Wno-psabi)
+    if(RBPF_WERROR)
+      target_compile_options(${target} PRIVATE -Werror)
+    endif()
+  endif()
+endfunction()
+
+# A runtime-loaded filter plugin: a MODULE holding only the entry point.
+# The file name follows the pattern the loader accepts: rbpf-plugin-<name>.so
+function(rbpf_add_plugin target plugin_name)
+  add_library(${target} MODULE ${ARGN})
+  rbpf_target_defaults(${target})
+  set_target_properties(${target} PROPERTIES
+    PREFIX ""
+    OUTPUT_NAME "rbpf-plugin-${plugin_name}"
+    LIBRARY_OUTPUT_DIRECTORY "${RBPF_PLUGIN_OUTPUT_DIR}"
+    CXX_VISIBILITY_PRESET hidden
+    INSTALL_RPATH "$ORIGIN/../..")
+  target_link_libraries(${target} PRIVATE rbpf::core)
+  install(TARGETS ${target} LIBRARY DESTINATION "${RBPF_PLUGIN_SUBDIR}")
+endfunction()
+
+# A GoogleTest executable discovered by CTest.
+function(rbpf_add_test target)
+  add_executable(${target} ${ARGN})
+  rbpf_target_defaults(${target})
+  target_link_libraries(${target} PRIVATE rbpf::core GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    RBPF_DATASETS_DIR="${RBPF_DATASETS_DIR}"
+    RBPF_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
+    RBPF_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    RBPF_PLUGIN_DIR="${RBPF_PLUGIN_OUTPUT_DIR}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "RBPF_PLUGIN_PATH=")
+endfunction()

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace rbpf {
+
+/// One parameter value: bool, integer, real or text (enums are text).
+using ParamValue = std::variant<bool, std::int64_t, double, std::string>;
+
+/// A declared parameter of a filter: what `rbpf filters` lists and the GUI builds forms from.
+struct ParamSpec {
+    enum class Type { Bool, Int, Double, String, Enum };
+    std::string name;
+    Type type = Type::Double;
+    ParamValue default_value;
+    double min = -1e300;  ///< inclusive bounds for Int/Double
+    double max = 1e300;
+    std::vector<std::string> choices;  ///< allowed values for Enum
+    std::string description;
+};
+
+/// Parameter values by name, always complete and validated against a spec list.
+class ParamSet {
+   public:
+    ParamSet() = default;
+    /// All defaults of `specs`.
+    explicit ParamSet(const std::vector<ParamSpec>& specs);
+
+    /// Sets `name` from text ("0.5", "true", "mode_p"), checked against its spec.
+    /// Throws ConfigError naming `key_path` (e.g. "filter.params.alpha") when the name is
+    /// unknown, the text does not parse as the type, or the value is out of range.
+    void setFromText(const std::string& name, const std::string& text,
+                     const std::string& key_path);
+
+    bool getBool(const std::string& name) const;
+    std::int64_t getInt(const std::string& name) const;
+    double getDouble(const std::string& name) const;  ///< also accepts Int values
+    const std::string& getString(const std::string& name) const;
+
+    const std::vector<ParamSpec>& specs() const { return specs_; }
+    const std::map<std::string, ParamValue>& values() const { return values_; }
+
+   private:
+    const ParamSpec& spec(const std::string& name, const std::string& key_path) const;
+    std::vector<ParamSpec> specs_;
+    std::map<std::string, ParamValue> values_;
+};
+
+/// Text form of a value, as written in YAML and listed by `rbpf filters`.
+std::string toText(const ParamValue& v);
+
+}  // namespace rbpf

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <rbpf/core/Params.h>
+#include <rbpf/filter/Snapshot.h>
+#include <rbpf/filter/StepStats.h>
+#include <rbpf/io/Step.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+namespace rbpf::filter {
+
+/// What every engine is created from: the particle count, the seed and the filter's
+/// parameters (complete and validated against the filter's ParamSpec list).
+struct EngineConfig {
+    std::size_t particles = 30;
+    std::uint64_t seed = 1;
+    ParamSet params;
+};
+
+/// Memory figures an engine reports (report.json "memory").
+struct MemoryStats {
+    double map_bytes_per_particle = 0.0;  ///< bytes of map storage / particles (shared counted once)
+    double map_bytes_total = 0.0;
+};
+
+/// A SLAM filter: consumes Steps, hands out Snapshots. Not thread-safe: one owner (the Runner).
+class Engine {
+   public:
+    virtual ~Engine() = default;
+    /// Processes one Step. Throws RuntimeError on internal failure; per-scan conditions are flags.
+    virtual StepStats process(const io::Step& step) = 0;
+    /// The current state, built on demand (cost ~ one grid conversion).
+    virtual std::shared_ptr<const Snapshot> snapshot() const = 0;
+    virtual MemoryStats memory() const { return {}; }
+};
+
+/// Engines from plugins must be destroyed by their plugin: the deleter carries that.
+using EnginePtr = std::unique_ptr<Engine, std::function<void(Engine*)>>;
+
+}  // namespace rbpf::filter

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <rbpf/core/Pose2.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace mrpt::maps {
+class COccupancyGridMap2D;
+}
+
+namespace rbpf::filter {
+
+/// How a particle came to be in the current step (shown by the GUI's particle inspector).
+enum class ParticleOrigin : std::uint8_t { Proposal, Copy, Crossover, Mutation, Move };
+
+/// Weight class of E18, when the resampler classified the particles this step.
+enum class WeightClass : std::uint8_t { None, High, Medium, Low };
+
+struct ParticleView {
+    Pose2 pose;
+    double weight = 0.0;  ///< normalised
+    std::size_t ancestor = 0;  ///< index of its parent at the previous step
+    ParticleOrigin origin = ParticleOrigin::Proposal;
+    WeightClass weight_class = WeightClass::None;
+};
+
+/// An immutable picture of an engine after a step; safe to hand to another thread.
+struct Snapshot {
+    std::size_t step = 0;  ///< number of Steps processed
+    double timestamp = 0.0;
+    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> map;  ///< best particle's map
+    std::vector<TimedPose> best_path;  ///< best particle's whole path, one pose per Step
+    std::vector<ParticleView> particles;
+    std::size_t best_index = 0;
+    std::vector<TimedPose> odometry;  ///< odometry pose per Step
+};
+
+}  // namespace rbpf::filter

@@ -1,0 +1,3 @@
+target_sources(rbpf_core PRIVATE
+  Params.cpp
+)

@@ -1,0 +1,2 @@
+target_sources(rbpf_core PRIVATE
+)
