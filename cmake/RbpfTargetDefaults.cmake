@@ -12,8 +12,10 @@ endfunction()
 
 # A runtime-loaded filter plugin: a MODULE holding only the entry point.
 # The file name follows the pattern the loader accepts: rbpf-plugin-<name>.so
+# NO_INSTALL: a test-only plugin, never installed.
 function(rbpf_add_plugin target plugin_name)
-  add_library(${target} MODULE ${ARGN})
+  cmake_parse_arguments(PLUGIN "NO_INSTALL" "" "" ${ARGN})
+  add_library(${target} MODULE ${PLUGIN_UNPARSED_ARGUMENTS})
   rbpf_target_defaults(${target})
   set_target_properties(${target} PROPERTIES
     PREFIX ""
@@ -22,7 +24,9 @@ function(rbpf_add_plugin target plugin_name)
     CXX_VISIBILITY_PRESET hidden
     INSTALL_RPATH "$ORIGIN/../..")
   target_link_libraries(${target} PRIVATE rbpf::core)
-  install(TARGETS ${target} LIBRARY DESTINATION "${RBPF_PLUGIN_SUBDIR}")
+  if(NOT PLUGIN_NO_INSTALL)
+    install(TARGETS ${target} LIBRARY DESTINATION "${RBPF_PLUGIN_SUBDIR}")
+  endif()
 endfunction()
 
 # A GoogleTest executable discovered by CTest.
@@ -30,6 +34,7 @@ function(rbpf_add_test target)
   add_executable(${target} ${ARGN})
   rbpf_target_defaults(${target})
   target_link_libraries(${target} PRIVATE rbpf::core GTest::gtest_main)
+  target_include_directories(${target} PRIVATE "${CMAKE_SOURCE_DIR}/tests/support")
   target_compile_definitions(${target} PRIVATE
     RBPF_DATASETS_DIR="${RBPF_DATASETS_DIR}"
     RBPF_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"

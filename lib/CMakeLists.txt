@@ -27,6 +27,8 @@ add_subdirectory(src/plugin)
 add_subdirectory(src/eval)
 add_subdirectory(src/export)
 add_subdirectory(src/run)
+add_subdirectory(src/sim)
+add_subdirectory(src/live)
 
 install(TARGETS rbpf_core EXPORT rbpfTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

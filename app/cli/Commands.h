@@ -12,5 +12,6 @@ int runEval(const std::vector<std::string>& args);
 int runConvert(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runFilters(const std::vector<std::string>& args);
+int runSim(const std::vector<std::string>& args);
 
 }  // namespace rbpf::cli

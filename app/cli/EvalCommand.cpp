@@ -1,11 +1,37 @@
+#include "Args.h"
 #include "Commands.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/eval/EvalReport.h>
+
+#include <cstdio>
 
 namespace rbpf::cli {
 
-int runEval(const std::vector<std::string>&) {
-    throw RuntimeError("'rbpf eval' is being written");
+// rbpf eval --estimate T.txt --reference R.txt [--relations REL]... [--tolerance S] [--json]
+int runEval(const std::vector<std::string>& argv) {
+    const Args args(argv, {"estimate", "reference", "relations", "tolerance"}, {"json"});
+    if (!args.positional().empty())
+        throw ConfigError("unexpected argument '" + args.positional().front() +
+                          "' (usage: rbpf eval --estimate T.txt --reference R.txt "
+                          "[--relations REL]... [--tolerance S] [--json])");
+    const auto estimate = args.value("estimate");
+    if (!estimate) throw ConfigError("missing option --estimate T.txt");
+    const auto reference = args.value("reference");
+    if (!reference) throw ConfigError("missing option --reference R.txt");
+    const double tolerance = args.real("tolerance").value_or(1e-3);
+    if (!(tolerance >= 0.0)) throw ConfigError("option --tolerance: must be >= 0 seconds");
+
+    const eval::EvalReport report =
+        eval::evaluateFiles(*estimate, *reference, args.values("relations"), tolerance);
+    // Nothing in common usually means the wrong pair of files (or a time offset): say so.
+    if (report.ate.matched == 0)
+        throw IoError::at(*estimate, 0,
+                          "no pose has a reference pose in " + *reference + " within " +
+                              std::to_string(tolerance) + " s (see --tolerance)");
+    const std::string text = args.flag("json") ? eval::toJson(report) : eval::toText(report);
+    std::fputs(text.c_str(), stdout);
+    return 0;
 }
 
 }  // namespace rbpf::cli

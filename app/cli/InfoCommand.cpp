@@ -1,11 +1,20 @@
+#include "Args.h"
 #include "Commands.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/io/LogSummary.h>
+
+#include <cstdio>
 
 namespace rbpf::cli {
 
-int runInfo(const std::vector<std::string>&) {
-    throw RuntimeError("'rbpf info' is being written");
+int runInfo(const std::vector<std::string>& argv) {
+    const Args args(argv, {}, {"json"});
+    if (args.positional().size() != 1) throw ConfigError("usage: rbpf info INPUT [--json]");
+    const io::LogSummary summary = io::summarizeLog(args.positional()[0]);
+    const std::string text = args.flag("json") ? io::formatJson(summary) : io::formatText(summary);
+    std::fputs(text.c_str(), stdout);
+    return 0;
 }
 
 }  // namespace rbpf::cli

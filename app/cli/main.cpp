@@ -16,15 +16,19 @@ constexpr const char* kUsage =
     "commands:\n"
     "  map INPUT --out DIR [--filter F] [--particles N] [--seed S] [--config C.yaml]\n"
     "                      [--set key=value]... [--plugin-path DIR]... [--quiet] [--print-config]\n"
-    "                                    batch mapping; writes map.png, map.pgm/.yaml, trajectories,\n"
+    "                                    batch mapping; writes map.png, map.pgm/.yaml, "
+    "trajectories,\n"
     "                                    report.json into DIR\n"
-    "  eval --estimate T.txt --reference R.txt [--relations REL]... [--json]\n"
+    "  eval --estimate T.txt --reference R.txt [--relations REL]... [--tolerance S] [--json]\n"
     "                                    ATE after SE(2) alignment; Kummerle relative error\n"
     "  convert IN OUT [--format obs|sf]  CARMEN -> rawlog; observations-only <-> sensory-frames\n"
     "  info INPUT                        counts, duration, sensors, rates, beam layout\n"
     "  filters [--plugin-path DIR]...    list filters and their parameters\n"
+    "  sim [CONFIG.yaml] --out DIR [--world lab|building|IMAGE] [--seed S] ...\n"
+    "                                    simulated world and robot with exact ground truth\n"
     "\n"
-    "exit codes: 0 success, 1 bad usage or config, 2 unreadable or invalid input, 3 runtime failure\n";
+    "exit codes: 0 success, 1 bad usage or config, 2 unreadable or invalid input, 3 runtime "
+    "failure\n";
 
 }  // namespace
 
@@ -42,6 +46,7 @@ int main(int argc, char** argv) {
         if (command == "convert") return rbpf::cli::runConvert(args);
         if (command == "info") return rbpf::cli::runInfo(args);
         if (command == "filters") return rbpf::cli::runFilters(args);
+        if (command == "sim") return rbpf::cli::runSim(args);
         std::fprintf(stderr, "rbpf: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return 1;
     } catch (const rbpf::ConfigError& e) {

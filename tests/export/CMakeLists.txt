@@ -1,1 +1,8 @@
 # tests for export
+rbpf_add_test(export_test
+  JsonWriter_test.cpp
+  TrajectoryWriter_test.cpp
+  MapImage_test.cpp
+  OctomapExport_test.cpp)
+target_link_libraries(export_test PRIVATE ${OpenCV_LIBS} octomap)
+target_include_directories(export_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})

@@ -1,1 +1,7 @@
 # tests for filter
+rbpf_add_test(filter_random_test Random_test.cpp)
+rbpf_add_test(filter_motion_model_test MotionModel_test.cpp)
+rbpf_add_test(filter_likelihood_field_test LikelihoodField_test.cpp)
+rbpf_add_test(filter_weights_test Weights_test.cpp)
+rbpf_add_test(filter_particle_test Particle_test.cpp)
+rbpf_add_test(filter_rbpf_engine_test RbpfEngine_test.cpp)

@@ -1,2 +1,7 @@
 target_sources(rbpf_core PRIVATE
+  TrajectoryIO.cpp
+  TimeIndex.cpp
+  Ate.cpp
+  RelativeError.cpp
+  EvalReport.cpp
 )

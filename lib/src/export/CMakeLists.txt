@@ -1,2 +1,6 @@
 target_sources(rbpf_core PRIVATE
+  JsonWriter.cpp
+  TrajectoryWriter.cpp
+  MapImage.cpp
+  OctomapExport.cpp
 )

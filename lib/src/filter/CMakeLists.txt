@@ -1,2 +1,11 @@
 target_sources(rbpf_core PRIVATE
+  BasicFilter.cpp
+  BuiltinSeams.cpp
+  LikelihoodField.cpp
+  MotionModel.cpp
+  Particle.cpp
+  Random.cpp
+  RbpfEngine.cpp
+  RbpfParams.cpp
+  Weights.cpp
 )

@@ -1,2 +1,12 @@
 target_sources(rbpf_core PRIVATE
+  CarmenLayout.cpp
+  CarmenSource.cpp
+  GzStream.cpp
+  LogFormat.cpp
+  LogSummary.cpp
+  OdometryInterpolator.cpp
+  OpenSource.cpp
+  RawlogSource.cpp
+  RawlogWriter.cpp
+  ScanNormalization.cpp
 )

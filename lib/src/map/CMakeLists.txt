@@ -1,2 +1,3 @@
 target_sources(rbpf_core PRIVATE
+  TiledGrid.cpp
 )

@@ -1,2 +1,7 @@
 target_sources(rbpf_core PRIVATE
+  MapConfig.cpp
+  MapOutputs.cpp
+  Report.cpp
+  ResourceUsage.cpp
+  Runner.cpp
 )

@@ -33,8 +33,7 @@ class ParamSet {
     /// Sets `name` from text ("0.5", "true", "mode_p"), checked against its spec.
     /// Throws ConfigError naming `key_path` (e.g. "filter.params.alpha") when the name is
     /// unknown, the text does not parse as the type, or the value is out of range.
-    void setFromText(const std::string& name, const std::string& text,
-                     const std::string& key_path);
+    void setFromText(const std::string& name, const std::string& text, const std::string& key_path);
 
     bool getBool(const std::string& name) const;
     std::int64_t getInt(const std::string& name) const;

@@ -21,7 +21,8 @@ struct EngineConfig {
 
 /// Memory figures an engine reports (report.json "memory").
 struct MemoryStats {
-    double map_bytes_per_particle = 0.0;  ///< bytes of map storage / particles (shared counted once)
+    double map_bytes_per_particle =
+        0.0;  ///< bytes of map storage / particles (shared counted once)
     double map_bytes_total = 0.0;
 };
 

@@ -21,7 +21,7 @@ enum class WeightClass : std::uint8_t { None, High, Medium, Low };
 
 struct ParticleView {
     Pose2 pose;
-    double weight = 0.0;  ///< normalised
+    double weight = 0.0;       ///< normalised
     std::size_t ancestor = 0;  ///< index of its parent at the previous step
     ParticleOrigin origin = ParticleOrigin::Proposal;
     WeightClass weight_class = WeightClass::None;

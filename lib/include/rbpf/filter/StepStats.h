@@ -25,18 +25,18 @@ struct StepStats {
     std::size_t index = 0;
     double timestamp = 0.0;
     std::size_t particles = 0;
-    double n_eff = kNaN;             ///< E15, after the weight update, before resampling
-    bool resampled = false;          ///< a systematic resampling happened
-    bool ga_round = false;           ///< a genetic resampling round happened (annealed-ga)
-    double alpha_mean = kNaN;        ///< mean motion-model share in the proposal (E9)
-    double match_quality_mean = kNaN;///< mean scan-match quality in [0, 1]
-    std::size_t match_failures = 0;  ///< particles whose scan match failed
+    double n_eff = kNaN;               ///< E15, after the weight update, before resampling
+    bool resampled = false;            ///< a systematic resampling happened
+    bool ga_round = false;             ///< a genetic resampling round happened (annealed-ga)
+    double alpha_mean = kNaN;          ///< mean motion-model share in the proposal (E9)
+    double match_quality_mean = kNaN;  ///< mean scan-match quality in [0, 1]
+    std::size_t match_failures = 0;    ///< particles whose scan match failed
     std::size_t class_high = 0, class_medium = 0, class_low = 0;  ///< E18 class sizes
     std::size_t crossovers = 0, mutations = 0;
     std::size_t mh_proposals = 0, mh_accepts = 0;
     std::size_t distinct_ancestors = 0;  ///< distinct previous-step parents after this step
-    double ms = 0.0;                 ///< wall milliseconds spent in process()
-    Pose2 best_pose;                 ///< the best particle's pose after this step
+    double ms = 0.0;                     ///< wall milliseconds spent in process()
+    Pose2 best_pose;                     ///< the best particle's pose after this step
     std::uint32_t flags = kNone;
 };
 

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <rbpf/core/Pose2.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace rbpf::eval {
+
+/// Absolute trajectory error of position after the best SE(2) alignment (metres).
+/// Statistics are NaN when nothing matched.
+struct AteResult {
+    double rmse = 0.0;
+    double mean = 0.0;
+    double median = 0.0;
+    double max = 0.0;
+    std::size_t matched = 0;    ///< estimate poses paired with a reference pose
+    std::size_t unmatched = 0;  ///< estimate poses with no reference pose within the tolerance
+    Pose2 alignment;            ///< applied to the estimate: reference ~ alignment (+) estimate
+};
+
+/// The rigid SE(2) transform T minimising sum |T(a_i) - b_i|^2 over paired positions
+/// (closed-form least squares; rotation 0 when the points are degenerate). Sizes must match;
+/// empty input gives the identity.
+Pose2 alignSE2(const std::vector<Pose2>& a, const std::vector<Pose2>& b);
+
+/// ATE of `estimate` against `reference`, pairing poses by nearest timestamp within
+/// `tolerance` seconds (the radish .ref.txt timestamps equal the scan timestamps).
+AteResult computeAte(const std::vector<TimedPose>& estimate,
+                     const std::vector<TimedPose>& reference, double tolerance = 1e-3);
+
+}  // namespace rbpf::eval

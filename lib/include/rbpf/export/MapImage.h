@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mrpt::maps {
+class COccupancyGridMap2D;
+}
+
+namespace rbpf::exporter {
+
+/// Trinary classification of a cell by its occupancy probability p_occ = 1 - getCell()
+/// (MRPT stores the probability of being free): occupied when p_occ > occupied_thresh,
+/// free when p_occ < free_thresh, unknown otherwise. Defaults are map_server's.
+struct MapImageParams {
+    double occupied_thresh = 0.65;
+    double free_thresh = 0.196;
+};
+
+/// Grey levels of map_server's trinary convention (map_saver writes the same).
+constexpr std::uint8_t kGreyOccupied = 0;
+constexpr std::uint8_t kGreyFree = 254;
+constexpr std::uint8_t kGreyUnknown = 205;
+
+/// An 8-bit image of the grid, row-major, north up: row 0 is the cells of largest y, column 0
+/// the cells of smallest x; one pixel per cell.
+struct GreyImage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> pixels;
+    std::uint8_t at(int row, int col) const {
+        return pixels[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(col)];
+    }
+};
+
+/// The grid as trinary grey levels. Throws ConfigError when the thresholds are not
+/// 0 <= free_thresh <= occupied_thresh <= 1.
+GreyImage rasterizeMap(const mrpt::maps::COccupancyGridMap2D& grid,
+                       const MapImageParams& params = {});
+
+/// Writes the grid as a PNG (OpenCV). Throws IoError naming `path` when it cannot be written.
+void writeMapPng(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path,
+                 const MapImageParams& params = {});
+
+/// Writes a ROS map_server pair: a binary PGM and its YAML (image, resolution, origin [x, y, 0.0]
+/// of the lower-left corner, negate 0, the thresholds, mode trinary). The YAML's image entry is
+/// the PGM's file name when both are in the same folder, otherwise the PGM path as given.
+/// Throws IoError naming the file that cannot be written.
+void writeMapPgmYaml(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& pgm_path,
+                     const std::string& yaml_path, const MapImageParams& params = {});
+
+}  // namespace rbpf::exporter

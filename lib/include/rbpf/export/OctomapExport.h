@@ -1,0 +1,26 @@
+#pragma once
+
+#include <rbpf/export/MapImage.h>
+
+#include <string>
+
+namespace mrpt::maps {
+class COccupancyGridMap2D;
+}
+
+namespace rbpf::exporter {
+
+/// The 2D grid extruded to 3D for OctoMap viewers: each occupied cell becomes a column of
+/// occupied voxels from z = 0 up to column_height (metres), each free cell one free voxel at
+/// z = 0 (the floor); unknown cells stay unknown. Voxel size = the grid resolution.
+struct OctomapParams {
+    double column_height = 1.0;  ///< metres; at least one voxel is written
+    MapImageParams thresholds;   ///< the same occupied/free classification as the images
+};
+
+/// Writes `path` as a binary OctoMap (.bt, octomap::OcTree::writeBinary). Throws ConfigError for a
+/// non-positive or non-finite column_height, IoError naming `path` when it cannot be written.
+void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path,
+                  const OctomapParams& params = {});
+
+}  // namespace rbpf::exporter

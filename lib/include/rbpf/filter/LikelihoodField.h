@@ -1,0 +1,61 @@
+#pragma once
+
+#include <rbpf/core/Pose2.h>
+#include <rbpf/io/Scan.h>
+#include <rbpf/map/TiledGrid.h>
+
+#include <vector>
+
+namespace rbpf::filter {
+
+/// Likelihood-field (MRPT "Thrun") observation model options (ALGORITHM.md E2, section 11).
+struct LikelihoodParams {
+    double std_hit = 0.075;  ///< sigma_hit, m
+    double z_hit = 0.95;
+    double z_random = 0.05;
+    double z_max = 81.0;         ///< range of the uniform "random" term, m (MRPT LF_maxRange)
+    double max_corr_dist = 0.3;  ///< nearest-obstacle search radius, m
+    int decimation = 3;          ///< use every n-th valid beam
+    double lambda = 1.0;         ///< tempering exponent, one value everywhere (E2)
+};
+
+/// Scan endpoints in the robot frame (sensor pose applied), decimated: built once per scan.
+struct ScanPoints {
+    std::vector<double> x, y;
+    std::size_t size() const { return x.size(); }
+};
+
+/// E2 evaluated on a TiledGrid: for each point placed with the pose, the distance d to the
+/// nearest occupied cell (p > 0.5) within max_corr_dist, measured between cell centres as MRPT
+/// does (so L is piecewise constant at the grid resolution), then
+/// lambda * sum log(z_hit exp(-d^2 / (2 sigma^2)) + z_random / z_max).
+/// Immutable after construction; thread-safe; no allocation per evaluation.
+class LikelihoodField {
+   public:
+    LikelihoodField(const LikelihoodParams& params, double resolution);
+
+    /// Valid beams up to `max_range` metres (<= 0: no limit), every `decimation`-th.
+    ScanPoints prepare(const io::Scan& scan, double max_range) const;
+
+    /// lambda * log p(z | m, x), the log of L(x) in E2.
+    double logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
+                         const Pose2& pose) const;
+    /// The untempered term of one world point.
+    double pointTerm(const map::TiledGrid& grid, double wx, double wy) const;
+    /// The term of a point whose nearest obstacle is `d` metres away (d >= max: the miss value).
+    double termAtDistance(double d) const;
+
+    const LikelihoodParams& params() const { return p_; }
+
+   private:
+    struct Offset {
+        int dx, dy;
+        double term;
+    };
+    LikelihoodParams p_;
+    double resolution_;
+    std::vector<Offset> offsets_;  ///< within max_corr_dist, nearest first
+    double miss_term_;
+};
+
+}  // namespace rbpf::filter

@@ -1,0 +1,75 @@
+#pragma once
+
+#include <rbpf/filter/Engine.h>
+#include <rbpf/filter/LikelihoodField.h>
+#include <rbpf/filter/MotionModel.h>
+#include <rbpf/filter/Particle.h>
+#include <rbpf/filter/Proposal.h>
+#include <rbpf/filter/RbpfParams.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace rbpf::filter {
+
+/// The grid RBPF framework (DESIGN.md "Engines"): particles with copy-on-write maps and shared
+/// paths, the E1 motion model, the E2 likelihood field, N_eff (E15), and two seams, a Proposal
+/// and a Resampler. One process() call: u_t = o_t (-) o_{t-1}; below the update thresholds the
+/// scan is skipped (kSkipped: particles follow odometry, no weight update, no map insert);
+/// otherwise proposal -> normalise (E15) -> resampler -> insert the scan into every map.
+/// The first Step only inserts its scan. Results depend only on the seed and the Steps (per-
+/// particle random streams), not on thread scheduling. Not thread-safe.
+class RbpfEngine : public Engine {
+   public:
+    RbpfEngine(const RbpfParams& params, std::size_t particles, std::uint64_t seed,
+               std::unique_ptr<Proposal> proposal, std::unique_ptr<Resampler> resampler);
+    ~RbpfEngine() override;
+
+    StepStats process(const io::Step& step) override;
+    std::shared_ptr<const Snapshot> snapshot() const override;
+    MemoryStats memory() const override;
+
+    const std::vector<Particle>& particles() const { return particles_; }
+    /// The particle with the highest weight (ties: the one descending from the last best).
+    std::size_t bestIndex() const { return best_; }
+    /// Pose shown for particle i now: its filter pose moved by odometry since the last update.
+    Pose2 displayPose(std::size_t i) const;
+    std::size_t updates() const { return updates_; }
+    const RbpfParams& params() const { return params_; }
+    const MotionModel& motionModel() const { return motion_; }
+    const LikelihoodField& observationModel() const { return observation_; }
+
+   private:
+    void initialise(const io::Step& step, StepStats& stats);
+    void update(const io::Step& step, const Pose2& u, StepStats& stats);
+    void insertScan(const io::Step& step);
+    double usableRange(const io::Scan& scan) const;
+    void forEachParticle(const std::function<void(std::size_t)>& fn);
+    void appendPaths(double t);
+    std::size_t pickBest(std::size_t reference) const;
+
+    RbpfParams params_;
+    std::size_t n_;
+    std::uint64_t seed_;
+    std::unique_ptr<Proposal> proposal_;
+    std::unique_ptr<Resampler> resampler_;
+    MotionModel motion_;
+    LikelihoodField observation_;
+    std::vector<Particle> particles_;
+
+    bool started_ = false;
+    std::size_t steps_ = 0;
+    std::size_t updates_ = 0;
+    std::size_t best_ = 0;
+    double last_timestamp_ = 0.0;
+    Pose2 last_odometry_;     ///< last odometry seen
+    Pose2 update_odometry_;   ///< odometry at the last update
+    Pose2 partial_;           ///< update_odometry_ -> last_odometry_
+    double travelled_ = 0.0;  ///< m since the last update
+    double turned_ = 0.0;     ///< rad since the last update
+    std::vector<TimedPose> odometry_path_;
+};
+
+}  // namespace rbpf::filter

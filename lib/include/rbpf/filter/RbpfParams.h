@@ -1,0 +1,32 @@
+#pragma once
+
+#include <rbpf/core/Params.h>
+#include <rbpf/filter/LikelihoodField.h>
+#include <rbpf/filter/MotionModel.h>
+#include <rbpf/map/TiledGrid.h>
+
+#include <vector>
+
+namespace rbpf::filter {
+
+/// The options every RbpfEngine-based filter shares (defaults: ALGORITHM.md section 12).
+struct RbpfParams {
+    double resolution = 0.05;  ///< m per cell
+    MotionParams motion;
+    LikelihoodParams likelihood;
+    map::OccupancyUpdate occupancy;
+    double beta = 0.5;               ///< resample when N_eff < beta N (E16)
+    double linear_update = 1.0;      ///< m of odometry travel that triggers an update
+    double angular_update = 0.5;     ///< rad of odometry rotation that triggers an update
+    double max_usable_range = 30.0;  ///< m; longer beams carry free space only (<= 0: sensor max)
+    int threads = 2;                 ///< worker threads for per-particle work (1 or 2)
+};
+
+/// ParamSpecs of RbpfParams, for plugins to extend with their own.
+std::vector<ParamSpec> rbpfCommonParams();
+
+/// RbpfParams from a ParamSet declared with (at least) rbpfCommonParams(). Throws ConfigError
+/// naming the parameter when a value is inconsistent (e.g. z_hit + z_random == 0).
+RbpfParams fromParamSet(const ParamSet& params);
+
+}  // namespace rbpf::filter

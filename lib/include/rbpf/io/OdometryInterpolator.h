@@ -1,0 +1,44 @@
+#pragma once
+
+#include <rbpf/core/Pose2.h>
+#include <rbpf/io/Step.h>
+
+#include <cstddef>
+#include <deque>
+#include <optional>
+
+namespace rbpf::io {
+
+/// Pairs scans with odometry interpolated to each scan's time (linear in x,y, shortest arc in
+/// theta). Scans before the first odometry get the first record, scans after the last get the
+/// last. Feed records and scans in file order; Steps come out in scan order with consecutive
+/// indices. A scan waits until odometry at or after its time arrives, finish() is called, or
+/// more than `max_pending` scans wait (then it takes the last record; has_odometry=false if none).
+class OdometryInterpolator {
+   public:
+    explicit OdometryInterpolator(std::size_t max_pending = 5000) : max_pending_(max_pending) {}
+
+    /// An odometry record; records older than the newest one are ignored.
+    void addOdometry(const TimedPose& record);
+    /// A step whose timestamp and scan are set; its odometry is filled on release.
+    void addScan(Step step);
+    /// End of input: every waiting scan becomes ready.
+    void finish() { finished_ = true; }
+
+    bool hasReady() const;
+    /// The next ready Step, or nullopt.
+    std::optional<Step> pop();
+
+    std::size_t odometryCount() const { return odometry_count_; }
+
+   private:
+    Pose2 poseAt(double t) const;
+    std::deque<TimedPose> odometry_;
+    std::deque<Step> pending_;
+    std::size_t max_pending_;
+    std::size_t next_index_ = 0;
+    std::size_t odometry_count_ = 0;
+    bool finished_ = false;
+};
+
+}  // namespace rbpf::io

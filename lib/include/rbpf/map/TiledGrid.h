@@ -1,0 +1,111 @@
+#pragma once
+
+#include <rbpf/core/Pose2.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace mrpt::maps {
+class COccupancyGridMap2D;
+}
+
+namespace rbpf::map {
+
+/// Log-odds increments of the inverse sensor model, in natural-log units.
+struct OccupancyUpdate {
+    double hit = 0.85;   ///< added at a beam endpoint (p = 0.7)
+    double miss = -0.4;  ///< added to every cell a beam crosses (p = 0.4)
+    double clamp = 3.5;  ///< cells saturate at +-clamp
+};
+
+/// A copy-on-write occupancy grid of log-odds cells in 32x32 tiles. Copying a grid copies tile
+/// pointers only; writing a shared tile clones just that tile. Cell (cx, cy) covers
+/// [cx*res, (cx+1)*res) x [cy*res, (cy+1)*res) in the world frame (metres). The grid grows as
+/// cells are written; unwritten cells read as log-odds 0 (p = 0.5). Not thread-safe for one
+/// object; distinct grids sharing tiles may be written from different threads.
+class TiledGrid {
+   public:
+    static constexpr int kTileBits = 5;
+    static constexpr int kTileSize = 1 << kTileBits;  ///< cells per tile side
+    /// Log-odds are stored as int16 in units of 1/kScale.
+    static constexpr double kScale = 1000.0;
+
+    struct Tile {
+        std::array<std::int16_t, kTileSize * kTileSize> cells{};
+    };
+
+    explicit TiledGrid(double resolution = 0.05);
+
+    double resolution() const { return resolution_; }
+    int cellX(double x) const { return static_cast<int>(std::floor(x * inv_resolution_)); }
+    int cellY(double y) const { return static_cast<int>(std::floor(y * inv_resolution_)); }
+
+    /// Raw stored log-odds of a cell (units of 1/kScale); 0 when unknown.
+    std::int16_t raw(int cx, int cy) const {
+        const Tile* t = tileOf(cx, cy);
+        return t ? t->cells[index(cx, cy)] : std::int16_t{0};
+    }
+    double logOdds(int cx, int cy) const { return raw(cx, cy) / kScale; }
+    /// p(occ) > 0.5, the test of E2.
+    bool occupied(int cx, int cy) const { return raw(cx, cy) > 0; }
+
+    /// Adds `delta` log-odds to a cell, clamped to +-clamp; grows the grid as needed.
+    void addLogOdds(int cx, int cy, double delta, double clamp);
+
+    /// Inserts a scan taken at robot pose `robot`: ray casting from the sensor, free cells along
+    /// each beam, occupied at the endpoint. Beams with no return, or longer than
+    /// `max_usable_range`, mark free space only, up to min(range, max_usable_range).
+    /// `ranges`/`valid` as in io::Scan; `angles` are sensor-frame beam angles.
+    void insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
+                    const std::vector<float>& ranges, const std::vector<unsigned char>& valid,
+                    double angle_min, double angle_increment, double max_usable_range,
+                    double sensor_max_range, const OccupancyUpdate& update);
+
+    /// Cell bounds of the explored (allocated) tiles: [min, max) in cells. False when empty.
+    bool bounds(int& cx_min, int& cy_min, int& cx_max, int& cy_max) const;
+
+    /// Tiles allocated in this grid.
+    std::size_t tileCount() const;
+    /// Bytes of this grid alone (tiles plus the tile index).
+    std::size_t bytes() const;
+    /// Bytes of a set of grids, each tile shared between them counted once.
+    static std::size_t sharedBytes(const std::vector<const TiledGrid*>& grids);
+    /// Whether this grid and `other` hold the very same tile object for cell (cx, cy).
+    bool sharesTileWith(const TiledGrid& other, int cx, int cy) const;
+
+    /// The explored area as an MRPT grid of the same resolution (cells unknown stay p = 0.5).
+    std::shared_ptr<mrpt::maps::COccupancyGridMap2D> toMrpt() const;
+
+    /// Tile lookup by cell, nullptr when unallocated (for fast read loops).
+    const Tile* tileOf(int cx, int cy) const {
+        const int tx = (cx >> kTileBits) - tx0_, ty = (cy >> kTileBits) - ty0_;
+        if (static_cast<unsigned>(tx) >= static_cast<unsigned>(ntx_) ||
+            static_cast<unsigned>(ty) >= static_cast<unsigned>(nty_))
+            return nullptr;
+        return tiles_[static_cast<std::size_t>(ty) * ntx_ + tx].get();
+    }
+    static int index(int cx, int cy) {
+        return ((cy & (kTileSize - 1)) << kTileBits) | (cx & (kTileSize - 1));
+    }
+
+   private:
+    /// Makes the tile index cover tiles [tx_min, tx_max] x [ty_min, ty_max].
+    void reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max);
+    /// The writable tile holding (cx, cy), which must lie inside the index: allocates an
+    /// unknown tile or clones a shared one.
+    Tile& writableTile(int cx, int cy);
+    void castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss, std::int16_t hit,
+                 std::int16_t clamp);
+
+    double resolution_;
+    double inv_resolution_;
+    int tx0_ = 0, ty0_ = 0;  ///< tile coordinates of tiles_[0]
+    int ntx_ = 0, nty_ = 0;
+    std::vector<std::shared_ptr<const Tile>> tiles_;  ///< row-major, nullptr = unknown
+};
+
+}  // namespace rbpf::map

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <rbpf/core/Params.h>
+#include <rbpf/io/Source.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rbpf::run {
+
+/// Everything `rbpf map` runs from: defaults <- YAML file <- command-line flags <- --set.
+/// Filter parameters are kept as text until the filter's specs are known (resolveParams).
+struct MapConfig {
+    std::string filter = "basic";
+    std::size_t particles = 30;
+    std::uint64_t seed = 1;
+    io::SourceOptions source;
+    bool write_octomap = true;    ///< also write map.bt
+    double octomap_height = 1.0;  ///< metres of wall extrusion in map.bt
+    /// Filter parameters as given: (name, text, key path it came from).
+    struct ParamText {
+        std::string name, text, key_path;
+    };
+    std::vector<ParamText> params;
+
+    /// Applies a YAML file (keys: filter.{name,particles,seed,params.*}, source.*, output.*).
+    /// Throws ConfigError naming the file and key path for unknown keys or bad values,
+    /// IoError when the file cannot be read.
+    void applyYamlFile(const std::string& path);
+    /// Applies one `key=value` (key paths as in YAML; a bare name means filter.params.<name>).
+    void applySet(const std::string& assignment);
+
+    /// The filter parameters: the specs' defaults overridden by `params`, validated.
+    ParamSet resolveParams(const std::vector<ParamSpec>& specs) const;
+
+    /// The effective configuration as YAML (with the resolved parameters), for --print-config
+    /// and report.json.
+    std::string toYaml(const ParamSet& resolved) const;
+};
+
+}  // namespace rbpf::run

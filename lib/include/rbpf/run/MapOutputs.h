@@ -1,0 +1,21 @@
+#pragma once
+
+#include <rbpf/filter/Snapshot.h>
+#include <rbpf/run/MapConfig.h>
+#include <rbpf/run/Runner.h>
+
+#include <string>
+
+namespace rbpf::run {
+
+/// Writes the `rbpf map` output folder (created if missing): map.png, map.pgm + map.yaml,
+/// map.bt (when config.write_octomap), trajectory.txt, trajectory.tum, trajectory-online.txt,
+/// odometry.txt. report.json is written separately (buildReportJson). Throws IoError naming the
+/// file that cannot be written.
+void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state,
+                     const RunRecord& record, const MapConfig& config);
+
+/// Writes `text` to `path`, throwing IoError naming it on failure.
+void writeTextFile(const std::string& path, const std::string& text);
+
+}  // namespace rbpf::run

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <rbpf/core/Params.h>
+#include <rbpf/filter/Engine.h>
+#include <rbpf/run/MapConfig.h>
+#include <rbpf/run/ResourceUsage.h>
+#include <rbpf/run/Runner.h>
+
+#include <string>
+
+namespace rbpf::run {
+
+/// What report.json is made of.
+struct ReportInputs {
+    std::string input;  ///< the log's path
+    const MapConfig* config = nullptr;
+    const ParamSet* params = nullptr;  ///< resolved filter parameters
+    const RunRecord* record = nullptr;
+    filter::MemoryStats memory;
+    ResourceUsage usage;
+    double wall_seconds = 0.0;
+};
+
+/// report.json: inputs, parameters, seed, per-step stats and totals (wall and CPU seconds,
+/// peak memory, map bytes per particle, resampling count).
+std::string buildReportJson(const ReportInputs& in);
+
+}  // namespace rbpf::run

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <rbpf/core/Pose2.h>
+#include <rbpf/filter/Engine.h>
+#include <rbpf/io/Source.h>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace rbpf::run {
+
+/// What a run has produced so far, one entry per processed Step.
+struct RunRecord {
+    std::vector<filter::StepStats> steps;
+    std::vector<TimedPose> online;    ///< the best pose as estimated at each step
+    std::vector<TimedPose> odometry;  ///< the odometry pose of each step
+};
+
+/// Drives Steps from a Source through an Engine, one at a time: the one way through the data.
+/// Owns both; not thread-safe (the thread that runs it owns it).
+class Runner {
+   public:
+    Runner(std::unique_ptr<io::Source> source, filter::EnginePtr engine);
+
+    /// Reads and processes the next Step; nullopt at the end of the source.
+    std::optional<filter::StepStats> step();
+
+    const RunRecord& record() const { return record_; }
+    filter::Engine& engine() { return *engine_; }
+    const io::Source& source() const { return *source_; }
+
+   private:
+    std::unique_ptr<io::Source> source_;
+    filter::EnginePtr engine_;
+    RunRecord record_;
+};
+
+}  // namespace rbpf::run

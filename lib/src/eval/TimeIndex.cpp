@@ -1,0 +1,45 @@
+#include <rbpf/eval/TimeIndex.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rbpf::eval {
+
+TimeIndex::TimeIndex(const std::vector<TimedPose>& poses) {
+    sorted_.reserve(poses.size());
+    for (std::size_t i = 0; i < poses.size(); ++i) sorted_.emplace_back(poses[i].t, i);
+    std::stable_sort(sorted_.begin(), sorted_.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+}
+
+std::optional<std::size_t> TimeIndex::nearest(double t, double tolerance) const {
+    const auto after = std::lower_bound(sorted_.begin(), sorted_.end(), t,
+                                        [](const auto& e, double v) { return e.first < v; });
+    std::optional<std::size_t> best;
+    double best_gap = tolerance;
+    // The nearest is either the last entry before t or the first at or after it.
+    if (after != sorted_.begin()) {
+        const auto& before = *std::prev(after);
+        if (t - before.first <= best_gap) {
+            best_gap = t - before.first;
+            best = before.second;
+        }
+    }
+    if (after != sorted_.end() && after->first - t <= tolerance &&
+        (!best || after->first - t < best_gap)) {
+        best = after->second;
+    }
+    return best;
+}
+
+std::vector<Match> matchByTimestamp(const std::vector<TimedPose>& estimate,
+                                    const std::vector<TimedPose>& reference, double tolerance) {
+    const TimeIndex index(reference);
+    std::vector<Match> matches;
+    matches.reserve(estimate.size());
+    for (std::size_t i = 0; i < estimate.size(); ++i)
+        if (const auto j = index.nearest(estimate[i].t, tolerance)) matches.push_back({i, *j});
+    return matches;
+}
+
+}  // namespace rbpf::eval

@@ -1,0 +1,274 @@
+#include <rbpf/core/Errors.h>
+#include <rbpf/filter/RbpfEngine.h>
+#include <rbpf/filter/Weights.h>
+
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <thread>
+#include <unordered_set>
+
+namespace rbpf::filter {
+
+namespace {
+
+bool hasValidBeam(const io::Scan& scan) {
+    for (std::size_t k = 0; k < scan.size() && k < scan.valid.size(); ++k)
+        if (scan.valid[k]) return true;
+    return false;
+}
+
+double meanOfFinite(const std::vector<Particle>& ps, double ProposalInfo::*field) {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (const auto& p : ps)
+        if (std::isfinite(p.info.*field)) {
+            sum += p.info.*field;
+            ++n;
+        }
+    return n ? sum / static_cast<double>(n) : StepStats::kNaN;
+}
+
+}  // namespace
+
+RbpfEngine::RbpfEngine(const RbpfParams& params, std::size_t particles, std::uint64_t seed,
+                       std::unique_ptr<Proposal> proposal, std::unique_ptr<Resampler> resampler)
+    : params_(params),
+      n_(particles),
+      seed_(seed),
+      proposal_(std::move(proposal)),
+      resampler_(std::move(resampler)),
+      motion_(params.motion),
+      observation_(params.likelihood, params.resolution) {
+    if (n_ == 0) throw ConfigError("particles must be >= 1");
+    if (!proposal_ || !resampler_)
+        throw RuntimeError("RbpfEngine needs a proposal and a resampler");
+    particles_.assign(n_, Particle(params_.resolution));
+}
+
+RbpfEngine::~RbpfEngine() = default;
+
+double RbpfEngine::usableRange(const io::Scan& scan) const {
+    // The smallest positive of: our parameter, the source's usable range, the sensor's range.
+    double usable = 0.0;
+    for (const double r : {params_.max_usable_range, static_cast<double>(scan.max_usable_range),
+                           static_cast<double>(scan.max_range)})
+        if (r > 0.0) usable = usable > 0.0 ? std::min(usable, r) : r;
+    return usable;
+}
+
+void RbpfEngine::forEachParticle(const std::function<void(std::size_t)>& fn) {
+    if (params_.threads < 2 || n_ < 2) {
+        for (std::size_t i = 0; i < n_; ++i) fn(i);
+        return;
+    }
+    // Two fixed halves; every particle's work depends only on its own state and random stream.
+    const std::size_t half = n_ / 2;
+    std::exception_ptr worker_error;
+    std::thread worker([&] {
+        try {
+            for (std::size_t i = half; i < n_; ++i) fn(i);
+        } catch (...) {
+            worker_error = std::current_exception();
+        }
+    });
+    std::exception_ptr main_error;
+    try {
+        for (std::size_t i = 0; i < half; ++i) fn(i);
+    } catch (...) {
+        main_error = std::current_exception();
+    }
+    worker.join();
+    if (main_error) std::rethrow_exception(main_error);
+    if (worker_error) std::rethrow_exception(worker_error);
+}
+
+Pose2 RbpfEngine::displayPose(std::size_t i) const { return particles_[i].pose.oplus(partial_); }
+
+void RbpfEngine::appendPaths(double t) {
+    for (std::size_t i = 0; i < n_; ++i) {
+        Particle& p = particles_[i];
+        p.path = std::make_shared<const PathNode>(TimedPose{t, displayPose(i)}, p.path);
+    }
+}
+
+std::size_t RbpfEngine::pickBest(std::size_t reference) const {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < n_; ++i) {
+        const double a = particles_[i].log_weight, b = particles_[best].log_weight;
+        if (a > b || (a == b && particles_[i].ancestor == reference &&
+                      particles_[best].ancestor != reference))
+            best = i;
+    }
+    return best;
+}
+
+void RbpfEngine::insertScan(const io::Step& step) {
+    const io::Scan& s = step.scan;
+    const double usable = usableRange(s);
+    forEachParticle([&](std::size_t i) {
+        Particle& p = particles_[i];
+        p.map.insertScan(p.pose, s.sensor_pose, s.ranges, s.valid, s.angle_min, s.angle_increment,
+                         usable, s.max_range, params_.occupancy);
+    });
+}
+
+void RbpfEngine::initialise(const io::Step& step, StepStats& stats) {
+    const Pose2 start = step.has_odometry ? step.odometry : Pose2{};
+    Particle& first = particles_[0];
+    first.pose = first.prev_pose = start;
+    const io::Scan& s = step.scan;
+    first.map.insertScan(start, s.sensor_pose, s.ranges, s.valid, s.angle_min, s.angle_increment,
+                         usableRange(s), s.max_range, params_.occupancy);
+    // Every particle starts from the same map: they share its tiles.
+    for (std::size_t i = 1; i < n_; ++i) particles_[i] = first;
+    for (std::size_t i = 0; i < n_; ++i) particles_[i].ancestor = i;
+    if (!hasValidBeam(s)) stats.flags |= StepStats::kEmptyScan;
+    started_ = true;
+}
+
+void RbpfEngine::update(const io::Step& step, const Pose2& u, StepStats& stats) {
+    ++updates_;
+    const ScanPoints points = observation_.prepare(step.scan, usableRange(step.scan));
+    StepContext ctx;
+    ctx.k = updates_;
+    ctx.step_index = step.index;
+    ctx.u = u;
+    ctx.step = &step;
+    ctx.points = &points;
+    ctx.motion = &motion_;
+    ctx.observation = &observation_;
+    ctx.seed = seed_;
+
+    for (std::size_t i = 0; i < n_; ++i) {
+        Particle& p = particles_[i];
+        p.prev_pose = p.pose;
+        p.info = ProposalInfo{};
+        p.ancestor = i;
+        p.origin = ParticleOrigin::Proposal;
+        p.weight_class = WeightClass::None;
+    }
+    proposal_->beginStep(ctx);
+    forEachParticle([&](std::size_t i) {
+        Random rng = Random::stream(seed_, updates_, i);
+        proposal_->propose(ctx, particles_[i], rng);
+    });
+    proposal_->endStep(ctx, particles_, stats);
+    if (particles_.size() != n_) throw RuntimeError("the proposal changed the particle count");
+    stats.alpha_mean = meanOfFinite(particles_, &ProposalInfo::alpha);
+    stats.match_quality_mean = meanOfFinite(particles_, &ProposalInfo::match_quality);
+    for (const auto& p : particles_) stats.match_failures += p.info.match_failed ? 1 : 0;
+
+    std::vector<double> log_w(n_);
+    for (std::size_t i = 0; i < n_; ++i) log_w[i] = particles_[i].log_weight;
+    double n_eff = 0.0;
+    const std::vector<double> w = normaliseLogWeights(log_w, n_eff);
+    stats.n_eff = n_eff;
+    const std::size_t pre_best =
+        static_cast<std::size_t>(std::max_element(w.begin(), w.end()) - w.begin());
+
+    Random rng = Random::stream(seed_, updates_, ~std::uint64_t{0});
+    resampler_->resample(ctx, particles_, w, n_eff, rng, stats);
+    if (particles_.size() != n_) throw RuntimeError("the resampler changed the particle count");
+
+    // Keep log-weights near 0 (only differences matter), and non-finite ones at the bottom.
+    double l_max = -std::numeric_limits<double>::infinity();
+    for (const auto& p : particles_)
+        if (std::isfinite(p.log_weight)) l_max = std::max(l_max, p.log_weight);
+    if (std::isfinite(l_max))
+        for (auto& p : particles_) p.log_weight -= l_max;
+
+    // ALGORITHM.md section 8: the map update comes last, once every final pose is known.
+    insertScan(step);
+    best_ = pickBest(pre_best);
+}
+
+StepStats RbpfEngine::process(const io::Step& step) {
+    const auto t0 = std::chrono::steady_clock::now();
+    StepStats stats;
+    stats.index = step.index;
+    stats.timestamp = step.timestamp;
+    stats.particles = n_;
+    if (!step.has_odometry) stats.flags |= StepStats::kNoOdometry;
+
+    if (!started_) {
+        initialise(step, stats);
+        last_odometry_ = update_odometry_ = step.has_odometry ? step.odometry : Pose2{};
+    } else {
+        if (step.has_odometry) {
+            const Pose2 inc = step.odometry.ominus(last_odometry_);
+            travelled_ += std::hypot(inc.x, inc.y);
+            turned_ += std::fabs(inc.theta);
+            last_odometry_ = step.odometry;
+        }
+        partial_ = last_odometry_.ominus(update_odometry_);
+        const bool empty = !hasValidBeam(step.scan);
+        // Without odometry the motion is unknown: update on every scan.
+        const bool moved = !step.has_odometry || travelled_ >= params_.linear_update ||
+                           turned_ >= params_.angular_update;
+        if (empty) {
+            stats.flags |= StepStats::kEmptyScan;
+        } else if (!moved) {
+            stats.flags |= StepStats::kSkipped;
+        } else {
+            const Pose2 u = partial_;
+            partial_ = Pose2{};
+            update(step, u, stats);
+            update_odometry_ = last_odometry_;
+            travelled_ = turned_ = 0.0;
+        }
+        if (stats.flags & (StepStats::kEmptyScan | StepStats::kSkipped)) {
+            for (std::size_t i = 0; i < n_; ++i) particles_[i].ancestor = i;
+            best_ = pickBest(best_);
+        }
+    }
+
+    appendPaths(step.timestamp);
+    odometry_path_.push_back({step.timestamp, last_odometry_});
+    ++steps_;
+    last_timestamp_ = step.timestamp;
+
+    std::unordered_set<std::size_t> ancestors;
+    for (const auto& p : particles_) ancestors.insert(p.ancestor);
+    stats.distinct_ancestors = ancestors.size();
+    stats.best_pose = displayPose(best_);
+    stats.ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return stats;
+}
+
+std::shared_ptr<const Snapshot> RbpfEngine::snapshot() const {
+    auto s = std::make_shared<Snapshot>();
+    s->step = steps_;
+    s->timestamp = last_timestamp_;
+    s->best_index = best_;
+    s->map = particles_[best_].map.toMrpt();
+    s->best_path = PathNode::toVector(particles_[best_].path);
+    std::vector<double> log_w(n_);
+    for (std::size_t i = 0; i < n_; ++i) log_w[i] = particles_[i].log_weight;
+    double n_eff = 0.0;
+    const std::vector<double> w = normaliseLogWeights(log_w, n_eff);
+    s->particles.reserve(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+        const Particle& p = particles_[i];
+        s->particles.push_back({displayPose(i), w[i], p.ancestor, p.origin, p.weight_class});
+    }
+    s->odometry = odometry_path_;
+    return s;
+}
+
+MemoryStats RbpfEngine::memory() const {
+    std::vector<const map::TiledGrid*> grids;
+    grids.reserve(n_);
+    for (const auto& p : particles_) grids.push_back(&p.map);
+    MemoryStats m;
+    m.map_bytes_total = static_cast<double>(map::TiledGrid::sharedBytes(grids));
+    m.map_bytes_per_particle = m.map_bytes_total / static_cast<double>(n_);
+    return m;
+}
+
+}  // namespace rbpf::filter

@@ -1,0 +1,47 @@
+#include <rbpf/io/OdometryInterpolator.h>
+
+#include <algorithm>
+
+namespace rbpf::io {
+
+void OdometryInterpolator::addOdometry(const TimedPose& record) {
+    if (!odometry_.empty() && record.t < odometry_.back().t) return;
+    odometry_.push_back(record);
+    ++odometry_count_;
+}
+
+void OdometryInterpolator::addScan(Step step) { pending_.push_back(std::move(step)); }
+
+bool OdometryInterpolator::hasReady() const {
+    if (pending_.empty()) return false;
+    if (finished_ || pending_.size() > max_pending_) return true;
+    return !odometry_.empty() && odometry_.back().t >= pending_.front().timestamp;
+}
+
+Pose2 OdometryInterpolator::poseAt(double t) const {
+    if (t <= odometry_.front().t) return odometry_.front().pose;
+    if (t >= odometry_.back().t) return odometry_.back().pose;
+    // First record strictly after t; its predecessor is at or before t.
+    const auto b = std::upper_bound(odometry_.begin(), odometry_.end(), t,
+                                    [](double v, const TimedPose& r) { return v < r.t; });
+    const auto a = b - 1;
+    const double span = b->t - a->t;
+    const double u = span > 0.0 ? (t - a->t) / span : 1.0;
+    return interpolate(a->pose, b->pose, u);
+}
+
+std::optional<Step> OdometryInterpolator::pop() {
+    if (!hasReady()) return std::nullopt;
+    Step step = std::move(pending_.front());
+    pending_.pop_front();
+    step.index = next_index_++;
+    step.has_odometry = !odometry_.empty();
+    if (step.has_odometry) {
+        step.odometry = poseAt(step.timestamp);
+        // Records before the bracket of this scan are no longer needed (scans come in order).
+        while (odometry_.size() > 1 && odometry_[1].t <= step.timestamp) odometry_.pop_front();
+    }
+    return step;
+}
+
+}  // namespace rbpf::io

@@ -1,0 +1,11 @@
+target_sources(rbpf_core PRIVATE
+  KobukiProtocol.cpp
+  KobukiPacketParser.cpp
+  KobukiKinematics.cpp
+  EncoderOdometry.cpp
+  SimulatedBase.cpp
+  SerialPort.cpp
+  KobukiDriverParams.cpp
+  KobukiDriver.cpp
+  SimulatedKobuki.cpp
+)

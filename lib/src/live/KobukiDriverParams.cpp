@@ -1,0 +1,96 @@
+#include <rbpf/core/Errors.h>
+#include <rbpf/live/KobukiDriverParams.h>
+
+#include <cstdlib>
+
+namespace rbpf::live {
+namespace {
+
+double toDouble(const std::string& text, const std::string& where) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0') throw ConfigError(where + ": '" + text + "' is not a number");
+    return v;
+}
+
+std::size_t toCount(const std::string& text, const std::string& where) {
+    char* end = nullptr;
+    const long long v = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < 0)
+        throw ConfigError(where + ": '" + text + "' is not a non-negative integer");
+    return static_cast<std::size_t>(v);
+}
+
+bool toBool(const std::string& text, const std::string& where) {
+    if (text == "true" || text == "True" || text == "1") return true;
+    if (text == "false" || text == "False" || text == "0") return false;
+    throw ConfigError(where + ": '" + text + "' is not a boolean");
+}
+
+}  // namespace
+
+void KobukiDriverParams::validate(const std::string& key_path) const {
+    const std::string k = key_path + ".";
+    auto positive = [&k](double v, const char* key) {
+        if (!(v > 0)) throw ConfigError(k + key + ": must be > 0");
+    };
+    if (port.empty()) throw ConfigError(k + "port: empty device path");
+    positive(lost_timeout_s, "lost_timeout_s");
+    positive(reconnect_period_s, "reconnect_period_s");
+    if (!(command_timeout_s >= 0)) throw ConfigError(k + "command_timeout_s: must be >= 0");
+    if (max_queued_samples == 0) throw ConfigError(k + "max_queued_samples: must be > 0");
+    if (!(battery_dangerous_v < battery_low_v && battery_low_v < battery_capacity_v))
+        throw ConfigError(k + "battery_*_v: need battery_dangerous_v < battery_low_v < " +
+                          "battery_capacity_v");
+}
+
+KobukiDriverParams KobukiDriverParams::fromYaml(const mrpt::containers::yaml& node,
+                                                const std::string& key_path) {
+    KobukiDriverParams p;
+    if (node.isNullNode()) return p;
+    if (!node.isMap()) throw ConfigError(key_path + ": must be a mapping of keys");
+    for (const auto& kv : node.asMap()) {
+        const std::string key = kv.first.as<std::string>();
+        const std::string where = key_path + "." + key;
+        if (!kv.second.isScalar()) throw ConfigError(where + ": must be a scalar");
+        const std::string v = kv.second.as<std::string>();
+        if (key == "port")
+            p.port = v;
+        else if (key == "use_gyro_heading")
+            p.use_gyro_heading = toBool(v, where);
+        else if (key == "lost_timeout_s")
+            p.lost_timeout_s = toDouble(v, where);
+        else if (key == "reconnect_period_s")
+            p.reconnect_period_s = toDouble(v, where);
+        else if (key == "command_timeout_s")
+            p.command_timeout_s = toDouble(v, where);
+        else if (key == "max_queued_samples")
+            p.max_queued_samples = toCount(v, where);
+        else if (key == "battery_capacity_v")
+            p.battery_capacity_v = toDouble(v, where);
+        else if (key == "battery_low_v")
+            p.battery_low_v = toDouble(v, where);
+        else if (key == "battery_dangerous_v")
+            p.battery_dangerous_v = toDouble(v, where);
+        else
+            throw ConfigError(where + ": unknown key");
+    }
+    p.validate(key_path);
+    return p;
+}
+
+mrpt::containers::yaml KobukiDriverParams::toYaml() const {
+    mrpt::containers::yaml y;
+    y["port"] = port;
+    y["use_gyro_heading"] = use_gyro_heading;
+    y["lost_timeout_s"] = lost_timeout_s;
+    y["reconnect_period_s"] = reconnect_period_s;
+    y["command_timeout_s"] = command_timeout_s;
+    y["max_queued_samples"] = static_cast<uint64_t>(max_queued_samples);
+    y["battery_capacity_v"] = battery_capacity_v;
+    y["battery_low_v"] = battery_low_v;
+    y["battery_dangerous_v"] = battery_dangerous_v;
+    return y;
+}
+
+}  // namespace rbpf::live

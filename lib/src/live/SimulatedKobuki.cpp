@@ -1,0 +1,314 @@
+#include <rbpf/core/Errors.h>
+#include <rbpf/live/KobukiPacketParser.h>
+#include <rbpf/live/SimulatedKobuki.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include <fcntl.h>
+#include <termios.h>
+#include <unistd.h>
+
+namespace rbpf::live {
+
+using namespace kobuki;
+namespace fs = std::filesystem;
+
+struct SimulatedKobuki::Impl {
+    SimulatedKobukiOptions opt;
+    mutable std::mutex mutex;
+    std::condition_variable wake;
+    std::atomic<bool> running{false};
+    std::thread thread;
+
+    int master = -1;
+    std::string slave;
+    PacketParser parser;
+    SimulatedBase base;
+    std::uint16_t timestamp_ms = 0;
+    std::uint8_t gyro_frame = 0;
+    bool answer_versions = false, answer_gains = false;
+    Bytes garbage;
+    unsigned corrupt = 0;
+    std::uint8_t bumper = 0, cliff = 0, wheel_drop = 0;
+    double battery_v = 16.5;
+    SimulatedKobukiStats stats;
+
+    void openPty();   // under mutex
+    void closePty();  // under mutex
+    void tick();      // under mutex
+    void readCommands();
+    Bytes feedbackPayload();
+    void run();
+};
+
+void SimulatedKobuki::Impl::openPty() {
+    const int fd = ::posix_openpt(O_RDWR | O_NOCTTY);
+    if (fd < 0)
+        throw IoError(std::string("simulated kobuki: posix_openpt: ") + std::strerror(errno));
+    char name[128];
+    if (::grantpt(fd) != 0 || ::unlockpt(fd) != 0 || ::ptsname_r(fd, name, sizeof name) != 0) {
+        const std::string why = std::strerror(errno);
+        ::close(fd);
+        throw IoError("simulated kobuki: cannot set up the pty: " + why);
+    }
+    // Raw at once: the default line discipline would echo and translate bytes before the
+    // driver configures the slave (HARDWARE.md 3.5). Non-blocking, so an unread pty never
+    // stalls the simulation.
+    termios tio{};
+    if (::tcgetattr(fd, &tio) == 0) {
+        ::cfmakeraw(&tio);
+        ::tcsetattr(fd, TCSANOW, &tio);
+    }
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
+    ::fcntl(fd, F_SETFD, FD_CLOEXEC);
+    master = fd;
+    slave = name;
+    parser.clear();
+    if (!opt.link_path.empty()) {
+        // Replace the link atomically: create beside it, then rename over it.
+        const fs::path link(opt.link_path);
+        const fs::path tmp = link.string() + ".new";
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        fs::create_symlink(slave, tmp, ec);
+        if (!ec) fs::rename(tmp, link, ec);
+        if (ec) {
+            closePty();
+            throw IoError::at(opt.link_path, 0,
+                              "simulated kobuki: cannot create link: " + ec.message());
+        }
+    }
+}
+
+void SimulatedKobuki::Impl::closePty() {
+    if (!opt.link_path.empty()) {
+        std::error_code ec;
+        fs::remove(opt.link_path, ec);
+    }
+    if (master >= 0) ::close(master);
+    master = -1;
+}
+
+void SimulatedKobuki::Impl::readCommands() {
+    std::uint8_t buf[512];
+    while (master >= 0) {
+        const ssize_t n = ::read(master, buf, sizeof buf);
+        if (n <= 0) break;  // EAGAIN: nothing more; EIO: no slave open
+        parser.feed(buf, static_cast<std::size_t>(n),
+                    [this](const std::uint8_t* p, std::size_t len) {
+                        Commands cmd;
+                        if (!decodeCommands(p, len, cmd)) {
+                            ++stats.malformed_received;
+                            return;
+                        }
+                        ++stats.command_packets;
+                        if (cmd.base_control) {
+                            base.setCommand(*cmd.base_control);
+                            ++stats.base_controls;
+                        }
+                        if (cmd.request_extra) {
+                            ++stats.request_extras;
+                            answer_versions = true;
+                        }
+                        if (cmd.get_controller_gain) answer_gains = true;
+                        if (cmd.set_controller_gain) opt.gains = *cmd.set_controller_gain;
+                    });
+    }
+    stats.bad_checksums_received = parser.stats().bad_checksums;
+}
+
+Bytes SimulatedKobuki::Impl::feedbackPayload() {
+    BasicSensorData b;
+    b.timestamp_ms = timestamp_ms;
+    b.bumper = bumper;
+    b.wheel_drop = wheel_drop;
+    b.cliff = cliff;
+    b.left_encoder = base.leftEncoder();
+    b.right_encoder = base.rightEncoder();
+    b.battery_dv = static_cast<std::uint8_t>(std::clamp(std::lround(battery_v * 10.0), 0L, 255L));
+    Inertia in;
+    in.angle_cdeg = base.gyroAngleCdeg();
+    in.angle_rate_cdeg = base.gyroRateCdeg();
+
+    Bytes p;
+    auto add = [&p](const Bytes& s) { p.insert(p.end(), s.begin(), s.end()); };
+    add(encodeBasicSensorData(b));
+    add(encodeInertia(in));
+    add(encodeDockingIr(DockingIr{}));
+    add(encodeCliffPsd(CliffPsd{2000, 2000, 2000}));
+    add(encodeCurrent(MotorCurrent{}));
+    add(encodeGpInput(GpInput{}));
+    if (opt.stream_raw_gyro) {
+        // Two samples of the yaw rate in raw units (0.00875 deg/s) on the rotated z axis.
+        RawGyro g;
+        g.frame_id = gyro_frame++;
+        const double raw = in.angle_rate_cdeg / 100.0 / 0.00875;
+        const auto z = static_cast<std::uint16_t>(
+            static_cast<std::int16_t>(std::clamp(std::lround(raw), -32768L, 32767L)));
+        g.samples = {{0, 0, z}, {0, 0, z}};
+        add(encodeRawGyro(g));
+    }
+    if (answer_versions) {
+        // The driver completes its handshake on ID 19, so 10 and 11 go first.
+        add(encodeHardwareVersion(opt.hardware));
+        add(encodeFirmwareVersion(opt.firmware));
+        add(encodeUniqueDeviceId(opt.udid));
+        answer_versions = false;
+    }
+    if (answer_gains) {
+        add(encodeControllerInfo(opt.gains));
+        answer_gains = false;
+    }
+    return p;
+}
+
+void SimulatedKobuki::Impl::tick() {
+    readCommands();
+    base.step(opt.period_s);
+    timestamp_ms = static_cast<std::uint16_t>(timestamp_ms + std::lround(opt.period_s * 1000.0));
+    ++stats.ticks;
+    if (master < 0) return;
+    Bytes out = std::move(garbage);
+    garbage.clear();
+    Bytes packet = frame(feedbackPayload());
+    if (corrupt > 0) {
+        packet.back() ^= 0x5A;
+        --corrupt;
+    }
+    out.insert(out.end(), packet.begin(), packet.end());
+    // One write per tick; if nobody reads the slave the bytes are dropped, like a real link.
+    if (::write(master, out.data(), out.size()) == static_cast<ssize_t>(out.size()))
+        ++stats.packets_sent;
+}
+
+void SimulatedKobuki::Impl::run() {
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(opt.period_s));
+    auto next = std::chrono::steady_clock::now();
+    std::unique_lock<std::mutex> lock(mutex);
+    while (running) {
+        next += period;
+        const auto now = std::chrono::steady_clock::now();
+        if (now > next + 5 * period) next = now;  // fell far behind (machine busy): resync
+        wake.wait_until(lock, next, [this] { return !running; });
+        if (!running) break;
+        tick();
+    }
+}
+
+SimulatedKobuki::SimulatedKobuki(SimulatedKobukiOptions options) : impl_(std::make_unique<Impl>()) {
+    if (!(options.period_s > 0)) throw ConfigError("simulated_kobuki.period_s: must be > 0");
+    impl_->opt = std::move(options);
+    impl_->base.setEncoders(impl_->opt.initial_left_ticks, impl_->opt.initial_right_ticks);
+    impl_->timestamp_ms = impl_->opt.initial_timestamp_ms;
+    impl_->battery_v = impl_->opt.battery_v;
+}
+
+SimulatedKobuki::~SimulatedKobuki() {
+    stop();
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->closePty();
+}
+
+void SimulatedKobuki::start() {
+    if (impl_->running) return;
+    {
+        std::lock_guard<std::mutex> lock(impl_->mutex);
+        if (impl_->master < 0) impl_->openPty();
+    }
+    impl_->running = true;
+    impl_->thread = std::thread([this] { impl_->run(); });
+}
+
+void SimulatedKobuki::stop() {
+    if (!impl_->thread.joinable()) return;
+    {
+        std::lock_guard<std::mutex> lock(impl_->mutex);
+        impl_->running = false;
+        impl_->wake.notify_all();
+    }
+    impl_->thread.join();
+}
+
+std::string SimulatedKobuki::devicePath() const {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->opt.link_path.empty() ? impl_->slave : impl_->opt.link_path;
+}
+
+std::string SimulatedKobuki::slavePath() const {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->slave;
+}
+
+void SimulatedKobuki::closeDevice() {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->closePty();
+}
+
+void SimulatedKobuki::openDevice() {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (impl_->master < 0) impl_->openPty();
+}
+
+bool SimulatedKobuki::deviceOpen() const {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->master >= 0;
+}
+
+void SimulatedKobuki::injectGarbage(const Bytes& bytes) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->garbage.insert(impl_->garbage.end(), bytes.begin(), bytes.end());
+}
+
+void SimulatedKobuki::corruptNextPackets(unsigned n) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->corrupt += n;
+}
+
+void SimulatedKobuki::setBumper(std::uint8_t flags) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->bumper = flags;
+}
+void SimulatedKobuki::setCliff(std::uint8_t flags) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->cliff = flags;
+}
+void SimulatedKobuki::setWheelDrop(std::uint8_t flags) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->wheel_drop = flags;
+}
+void SimulatedKobuki::setBatteryVoltage(double volts) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->battery_v = volts;
+}
+
+Pose2 SimulatedKobuki::truePose() const {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->base.pose();
+}
+
+BaseControl SimulatedKobuki::lastCommand() const {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->base.command();
+}
+
+SimulatedKobukiStats SimulatedKobuki::stats() const {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->stats;
+}
+
+void SimulatedKobuki::withBase(const std::function<void(kobuki::SimulatedBase&)>& fn) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    fn(impl_->base);
+}
+
+}  // namespace rbpf::live

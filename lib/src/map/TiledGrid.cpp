@@ -1,0 +1,244 @@
+#include <rbpf/map/TiledGrid.h>
+
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <limits>
+#include <unordered_set>
+
+namespace rbpf::map {
+
+namespace {
+
+std::int16_t toRaw(double log_odds) {
+    const double v = std::round(log_odds * TiledGrid::kScale);
+    return static_cast<std::int16_t>(std::clamp(v, -32767.0, 32767.0));
+}
+
+// Our int16 log-odds of "occupied" -> MRPT's cell type, built once for every value. MRPT cells
+// hold the probability of being free (getCell() is 1 for free space, as in its images).
+const std::vector<mrpt::maps::COccupancyGridMap2D::cellType>& rawToMrptLut() {
+    static const auto lut = [] {
+        std::vector<mrpt::maps::COccupancyGridMap2D::cellType> t(65536);
+        for (int r = -32768; r <= 32767; ++r) {
+            const double l = r / TiledGrid::kScale;
+            const float p_free = static_cast<float>(1.0 / (1.0 + std::exp(l)));
+            t[static_cast<std::size_t>(r + 32768)] = mrpt::maps::COccupancyGridMap2D::p2l(p_free);
+        }
+        return t;
+    }();
+    return lut;
+}
+
+}  // namespace
+
+TiledGrid::TiledGrid(double resolution)
+    : resolution_(resolution), inv_resolution_(1.0 / resolution) {}
+
+void TiledGrid::reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max) {
+    if (ntx_ > 0 && tx_min >= tx0_ && ty_min >= ty0_ && tx_max < tx0_ + ntx_ &&
+        ty_max < ty0_ + nty_)
+        return;
+    int nx0 = tx_min, ny0 = ty_min, nx1 = tx_max, ny1 = ty_max;
+    if (ntx_ > 0) {
+        // Grow with some slack so a robot driving on does not reallocate every scan.
+        nx0 = std::min(nx0, tx0_);
+        ny0 = std::min(ny0, ty0_);
+        nx1 = std::max(nx1, tx0_ + ntx_ - 1);
+        ny1 = std::max(ny1, ty0_ + nty_ - 1);
+        if (nx0 < tx0_) nx0 -= 2;
+        if (ny0 < ty0_) ny0 -= 2;
+        if (nx1 >= tx0_ + ntx_) nx1 += 2;
+        if (ny1 >= ty0_ + nty_) ny1 += 2;
+    }
+    const int nw = nx1 - nx0 + 1, nh = ny1 - ny0 + 1;
+    std::vector<std::shared_ptr<const Tile>> grown(static_cast<std::size_t>(nw) * nh);
+    for (int ty = 0; ty < nty_; ++ty)
+        for (int tx = 0; tx < ntx_; ++tx)
+            grown[static_cast<std::size_t>(ty + ty0_ - ny0) * nw + (tx + tx0_ - nx0)] =
+                std::move(tiles_[static_cast<std::size_t>(ty) * ntx_ + tx]);
+    tiles_ = std::move(grown);
+    tx0_ = nx0;
+    ty0_ = ny0;
+    ntx_ = nw;
+    nty_ = nh;
+}
+
+TiledGrid::Tile& TiledGrid::writableTile(int cx, int cy) {
+    const int tx = (cx >> kTileBits) - tx0_, ty = (cy >> kTileBits) - ty0_;
+    auto& slot = tiles_[static_cast<std::size_t>(ty) * ntx_ + tx];
+    if (!slot) {
+        auto t = std::make_shared<Tile>();
+        Tile& ref = *t;
+        slot = std::move(t);
+        return ref;
+    }
+    if (slot.use_count() > 1) {
+        auto t = std::make_shared<Tile>(*slot);
+        Tile& ref = *t;
+        slot = std::move(t);
+        return ref;
+    }
+    // Sole owner: another grid that shared this tile released it, possibly from another thread
+    // after reading it. Pair with that release before writing.
+    std::atomic_thread_fence(std::memory_order_acquire);
+    // The tile was created non-const by make_shared<Tile> and nobody else holds it.
+    return const_cast<Tile&>(*slot);
+}
+
+void TiledGrid::addLogOdds(int cx, int cy, double delta, double clamp) {
+    reserveTiles(cx >> kTileBits, cy >> kTileBits, cx >> kTileBits, cy >> kTileBits);
+    std::int16_t& c = writableTile(cx, cy).cells[index(cx, cy)];
+    const int lim = toRaw(clamp);
+    c = static_cast<std::int16_t>(std::clamp(c + static_cast<int>(toRaw(delta)), -lim, lim));
+}
+
+void TiledGrid::castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss,
+                        std::int16_t hit, std::int16_t clamp) {
+    // Bresenham line from the sensor cell to the end cell; the tile pointer is cached while the
+    // ray stays in one tile.
+    const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
+    const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
+    int err = dx + dy;
+    int x = x0, y = y0;
+    int cached_tx = std::numeric_limits<int>::min(), cached_ty = 0;
+    Tile* tile = nullptr;
+    const auto update = [&](int cx, int cy, int delta) {
+        const int tx = cx >> kTileBits, ty = cy >> kTileBits;
+        if (tx != cached_tx || ty != cached_ty) {
+            tile = &writableTile(cx, cy);
+            cached_tx = tx;
+            cached_ty = ty;
+        }
+        std::int16_t& c = tile->cells[index(cx, cy)];
+        c = static_cast<std::int16_t>(std::clamp(c + delta, -int{clamp}, int{clamp}));
+    };
+    while (true) {
+        const bool at_end = (x == x1 && y == y1);
+        if (at_end) {
+            update(x, y, mark_end ? hit : miss);
+            return;
+        }
+        update(x, y, miss);
+        const int e2 = 2 * err;
+        if (e2 >= dy) {
+            err += dy;
+            x += sx;
+        }
+        if (e2 <= dx) {
+            err += dx;
+            y += sy;
+        }
+    }
+}
+
+void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
+                           const std::vector<float>& ranges,
+                           const std::vector<unsigned char>& valid, double angle_min,
+                           double angle_increment, double max_usable_range, double sensor_max_range,
+                           const OccupancyUpdate& update) {
+    const Pose2 sensor = robot.oplus(sensor_on_robot);
+    const double usable = max_usable_range > 0.0 ? max_usable_range : sensor_max_range;
+    const int sx = cellX(sensor.x), sy = cellY(sensor.y);
+
+    struct Ray {
+        int x, y;
+        bool hit;
+    };
+    std::vector<Ray> rays;
+    rays.reserve(ranges.size());
+    int min_x = sx, max_x = sx, min_y = sy, max_y = sy;
+    for (std::size_t k = 0; k < ranges.size(); ++k) {
+        const double r = ranges[k];
+        if (!std::isfinite(r) || r <= 0.0) continue;
+        const bool is_valid = k < valid.size() && valid[k];
+        // A beam without a return carries free space only when it reached the sensor's range
+        // (a "max-range" reading); other invalid beams (too close, errors) carry nothing.
+        if (!is_valid && !(sensor_max_range > 0.0 && r >= sensor_max_range - 1e-3) && r < usable)
+            continue;
+        const bool hit = is_valid && r <= usable;
+        const double len = std::min(r, usable);
+        const double a = sensor.theta + angle_min + static_cast<double>(k) * angle_increment;
+        const int ex = cellX(sensor.x + len * std::cos(a));
+        const int ey = cellY(sensor.y + len * std::sin(a));
+        rays.push_back({ex, ey, hit});
+        min_x = std::min(min_x, ex);
+        max_x = std::max(max_x, ex);
+        min_y = std::min(min_y, ey);
+        max_y = std::max(max_y, ey);
+    }
+    if (rays.empty()) return;
+    reserveTiles(min_x >> kTileBits, min_y >> kTileBits, max_x >> kTileBits, max_y >> kTileBits);
+    const std::int16_t miss = toRaw(update.miss), hit = toRaw(update.hit),
+                       clamp = toRaw(update.clamp);
+    for (const Ray& ray : rays) castRay(sx, sy, ray.x, ray.y, ray.hit, miss, hit, clamp);
+}
+
+bool TiledGrid::bounds(int& cx_min, int& cy_min, int& cx_max, int& cy_max) const {
+    int tx_min = std::numeric_limits<int>::max(), ty_min = tx_min;
+    int tx_max = std::numeric_limits<int>::min(), ty_max = tx_max;
+    for (int ty = 0; ty < nty_; ++ty)
+        for (int tx = 0; tx < ntx_; ++tx)
+            if (tiles_[static_cast<std::size_t>(ty) * ntx_ + tx]) {
+                tx_min = std::min(tx_min, tx);
+                tx_max = std::max(tx_max, tx);
+                ty_min = std::min(ty_min, ty);
+                ty_max = std::max(ty_max, ty);
+            }
+    if (tx_min > tx_max) return false;
+    cx_min = (tx_min + tx0_) * kTileSize;
+    cy_min = (ty_min + ty0_) * kTileSize;
+    cx_max = (tx_max + tx0_ + 1) * kTileSize;
+    cy_max = (ty_max + ty0_ + 1) * kTileSize;
+    return true;
+}
+
+std::size_t TiledGrid::tileCount() const {
+    return static_cast<std::size_t>(
+        std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) { return t != nullptr; }));
+}
+
+std::size_t TiledGrid::bytes() const {
+    return tileCount() * sizeof(Tile) + tiles_.size() * sizeof(tiles_[0]) + sizeof(*this);
+}
+
+std::size_t TiledGrid::sharedBytes(const std::vector<const TiledGrid*>& grids) {
+    std::unordered_set<const Tile*> unique;
+    std::size_t index_bytes = 0;
+    for (const TiledGrid* g : grids) {
+        index_bytes += g->tiles_.size() * sizeof(g->tiles_[0]) + sizeof(*g);
+        for (const auto& t : g->tiles_)
+            if (t) unique.insert(t.get());
+    }
+    return unique.size() * sizeof(Tile) + index_bytes;
+}
+
+bool TiledGrid::sharesTileWith(const TiledGrid& other, int cx, int cy) const {
+    const Tile* a = tileOf(cx, cy);
+    return a != nullptr && a == other.tileOf(cx, cy);
+}
+
+std::shared_ptr<mrpt::maps::COccupancyGridMap2D> TiledGrid::toMrpt() const {
+    auto out = std::make_shared<mrpt::maps::COccupancyGridMap2D>();
+    int cx0 = 0, cy0 = 0, cx1 = kTileSize, cy1 = kTileSize;
+    bounds(cx0, cy0, cx1, cy1);
+    const auto res = static_cast<float>(resolution_);
+    out->setSize(static_cast<float>(cx0 * resolution_), static_cast<float>(cx1 * resolution_),
+                 static_cast<float>(cy0 * resolution_), static_cast<float>(cy1 * resolution_), res,
+                 0.5f);
+    // MRPT rounds the bounds to its resolution; map its cells back to ours by their centres.
+    const auto& lut = rawToMrptLut();
+    const int w = static_cast<int>(out->getSizeX()), h = static_cast<int>(out->getSizeY());
+    const int off_x = cellX(out->getXMin() + 0.5 * resolution_);
+    const int off_y = cellY(out->getYMin() + 0.5 * resolution_);
+    for (int j = 0; j < h; ++j) {
+        auto* row = out->getRow(j);
+        for (int i = 0; i < w; ++i)
+            row[i] = lut[static_cast<std::size_t>(raw(off_x + i, off_y + j) + 32768)];
+    }
+    return out;
+}
+
+}  // namespace rbpf::map

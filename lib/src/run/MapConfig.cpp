@@ -1,0 +1,152 @@
+#include <rbpf/core/Errors.h>
+#include <rbpf/run/MapConfig.h>
+
+#include <mrpt/containers/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace rbpf::run {
+
+namespace {
+
+double parseReal(const std::string& text, const std::string& key) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v))
+        throw ConfigError("key '" + key + "': '" + text + "' is not a number");
+    return v;
+}
+
+long long parseInt(const std::string& text, const std::string& key, long long min) {
+    char* end = nullptr;
+    const long long v = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0')
+        throw ConfigError("key '" + key + "': '" + text + "' is not an integer");
+    if (v < min)
+        throw ConfigError("key '" + key + "': " + text + " is below the minimum " +
+                          std::to_string(min));
+    return v;
+}
+
+bool parseBool(const std::string& text, const std::string& key) {
+    if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
+    if (text == "false" || text == "0" || text == "no" || text == "off") return false;
+    throw ConfigError("key '" + key + "': '" + text + "' is not a boolean");
+}
+
+/// Sets one scalar key path. `where` prefixes messages (a file name, or "--set").
+void setKey(MapConfig& c, const std::string& key, const std::string& value) {
+    static const std::string kParams = "filter.params.";
+    if (key == "filter.name" || key == "filter") {
+        if (value.empty()) throw ConfigError("key '" + key + "' is empty");
+        c.filter = value;
+    } else if (key == "filter.particles" || key == "particles") {
+        c.particles = static_cast<std::size_t>(parseInt(value, key, 1));
+    } else if (key == "filter.seed" || key == "seed") {
+        c.seed = static_cast<std::uint64_t>(parseInt(value, key, 0));
+    } else if (key.compare(0, kParams.size(), kParams) == 0) {
+        c.params.push_back({key.substr(kParams.size()), value, key});
+    } else if (key == "source.max_usable_range") {
+        c.source.max_usable_range = parseReal(value, key);
+    } else if (key == "source.min_range") {
+        c.source.min_range = parseReal(value, key);
+    } else if (key == "output.octomap") {
+        c.write_octomap = parseBool(value, key);
+    } else if (key == "output.octomap_height") {
+        c.octomap_height = parseReal(value, key);
+        if (c.octomap_height <= 0) throw ConfigError("key '" + key + "' must be > 0");
+    } else {
+        throw ConfigError(
+            "unknown key '" + key +
+            "' (known: filter.name, filter.particles, filter.seed, filter.params.<name>, "
+            "source.max_usable_range, source.min_range, output.octomap, "
+            "output.octomap_height)");
+    }
+}
+
+void applyNode(MapConfig& c, const mrpt::containers::yaml& node, const std::string& prefix,
+               const std::string& file) {
+    for (const auto& kv : node.asMap()) {
+        const std::string key = prefix + kv.first.as<std::string>();
+        const auto& v = kv.second;
+        try {
+            if (v.isMap()) {
+                applyNode(c, v, key + ".", file);
+            } else if (v.isScalar()) {
+                setKey(c, key, v.as<std::string>());
+            } else if (v.isNullNode()) {
+                throw ConfigError("key '" + key + "' has no value");
+            } else {
+                throw ConfigError("key '" + key + "' must be a scalar or a mapping");
+            }
+        } catch (const ConfigError& e) {
+            const std::string what = e.what();
+            if (what.rfind(file, 0) == 0) throw;
+            throw ConfigError(file + ": " + what);
+        }
+    }
+}
+
+}  // namespace
+
+void MapConfig::applyYamlFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw IoError(path + ": cannot open config file");
+    std::stringstream text;
+    text << in.rdbuf();
+    mrpt::containers::yaml doc;
+    try {
+        doc = mrpt::containers::yaml::FromText(text.str());
+    } catch (const std::exception& e) {
+        throw ConfigError(path + ": not valid YAML: " + e.what());
+    }
+    if (doc.isNullNode() || (doc.isMap() && doc.asMap().empty())) return;
+    if (!doc.isMap()) throw ConfigError(path + ": the top level must be a mapping");
+    applyNode(*this, doc, "", path);
+}
+
+void MapConfig::applySet(const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw ConfigError("--set '" + assignment + "': expected key=value");
+    std::string key = assignment.substr(0, eq);
+    const std::string value = assignment.substr(eq + 1);
+    if (key.find('.') == std::string::npos && key != "filter" && key != "particles" &&
+        key != "seed")
+        key = "filter.params." + key;
+    try {
+        setKey(*this, key, value);
+    } catch (const ConfigError& e) {
+        throw ConfigError(std::string("--set: ") + e.what());
+    }
+}
+
+ParamSet MapConfig::resolveParams(const std::vector<ParamSpec>& specs) const {
+    ParamSet set(specs);
+    for (const auto& p : params) set.setFromText(p.name, p.text, p.key_path);
+    return set;
+}
+
+std::string MapConfig::toYaml(const ParamSet& resolved) const {
+    std::ostringstream o;
+    o.precision(10);
+    o << "filter:\n"
+      << "  name: " << filter << "\n"
+      << "  particles: " << particles << "\n"
+      << "  seed: " << seed << "\n"
+      << "  params:\n";
+    for (const auto& [name, value] : resolved.values())
+        o << "    " << name << ": " << toText(value) << "\n";
+    o << "source:\n"
+      << "  max_usable_range: " << source.max_usable_range << "\n"
+      << "  min_range: " << source.min_range << "\n"
+      << "output:\n"
+      << "  octomap: " << (write_octomap ? "true" : "false") << "\n"
+      << "  octomap_height: " << octomap_height << "\n";
+    return o.str();
+}
+
+}  // namespace rbpf::run

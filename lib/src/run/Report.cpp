@@ -1,0 +1,123 @@
+#include <rbpf/export/JsonWriter.h>
+#include <rbpf/run/Report.h>
+
+#include <cmath>
+#include <cstdint>
+
+namespace rbpf::run {
+
+namespace {
+
+using exporter::JsonWriter;
+
+void writeParam(JsonWriter& j, const ParamValue& v) {
+    if (const auto* b = std::get_if<bool>(&v))
+        j.value(*b);
+    else if (const auto* i = std::get_if<std::int64_t>(&v))
+        j.value(*i);
+    else if (const auto* d = std::get_if<double>(&v))
+        j.value(*d);
+    else
+        j.value(std::get<std::string>(v));
+}
+
+void writeCount(JsonWriter& j, const char* name, std::size_t n) {
+    if (n) j.key(name).value(static_cast<std::uint64_t>(n));
+}
+
+void writeMean(JsonWriter& j, const char* name, double v) {
+    if (!std::isnan(v)) j.key(name).value(v);
+}
+
+void writeStep(JsonWriter& j, const filter::StepStats& s) {
+    j.beginObject();
+    j.key("i").value(static_cast<std::uint64_t>(s.index));
+    j.key("t").value(s.timestamp);
+    j.key("n_eff").value(s.n_eff);
+    j.key("resampled").value(s.resampled);
+    if (s.ga_round) j.key("ga_round").value(true);
+    j.key("ms").value(s.ms);
+    writeMean(j, "alpha_mean", s.alpha_mean);
+    writeMean(j, "match_quality_mean", s.match_quality_mean);
+    writeCount(j, "match_failures", s.match_failures);
+    if (s.class_high + s.class_medium + s.class_low) {
+        j.key("classes").beginArray();
+        j.value(static_cast<std::uint64_t>(s.class_high));
+        j.value(static_cast<std::uint64_t>(s.class_medium));
+        j.value(static_cast<std::uint64_t>(s.class_low));
+        j.endArray();
+    }
+    writeCount(j, "crossovers", s.crossovers);
+    writeCount(j, "mutations", s.mutations);
+    writeCount(j, "mh_proposals", s.mh_proposals);
+    writeCount(j, "mh_accepts", s.mh_accepts);
+    j.key("distinct_ancestors").value(static_cast<std::uint64_t>(s.distinct_ancestors));
+    if (s.flags) {
+        j.key("flags").beginArray();
+        if (s.flags & filter::StepStats::kEmptyScan) j.value("empty_scan");
+        if (s.flags & filter::StepStats::kNoOdometry) j.value("no_odometry");
+        if (s.flags & filter::StepStats::kSkipped) j.value("skipped");
+        j.endArray();
+    }
+    j.endObject();
+}
+
+}  // namespace
+
+std::string buildReportJson(const ReportInputs& in) {
+    const RunRecord& rec = *in.record;
+    std::size_t resamplings = 0, ga_rounds = 0, updates = 0, empty = 0;
+    double ms_total = 0.0, ms_max = 0.0;
+    for (const auto& s : rec.steps) {
+        resamplings += s.resampled;
+        ga_rounds += s.ga_round;
+        updates += !(s.flags & filter::StepStats::kSkipped);
+        empty += (s.flags & filter::StepStats::kEmptyScan) != 0;
+        ms_total += s.ms;
+        ms_max = std::max(ms_max, s.ms);
+    }
+    const double n = static_cast<double>(rec.steps.size());
+
+    JsonWriter j(1);
+    j.beginObject();
+    j.key("rbpf_version").value(RBPF_VERSION);
+    j.key("input").value(in.input);
+    j.key("filter").beginObject();
+    j.key("name").value(in.config->filter);
+    j.key("particles").value(static_cast<std::uint64_t>(in.config->particles));
+    j.key("seed").value(static_cast<std::uint64_t>(in.config->seed));
+    j.key("params").beginObject();
+    for (const auto& [name, v] : in.params->values()) {
+        j.key(name);
+        writeParam(j, v);
+    }
+    j.endObject();
+    j.endObject();
+    j.key("source").beginObject();
+    j.key("max_usable_range").value(in.config->source.max_usable_range);
+    j.key("min_range").value(in.config->source.min_range);
+    j.endObject();
+
+    j.key("totals").beginObject();
+    j.key("steps").value(static_cast<std::uint64_t>(rec.steps.size()));
+    j.key("filter_updates").value(static_cast<std::uint64_t>(updates));
+    j.key("empty_scans").value(static_cast<std::uint64_t>(empty));
+    j.key("resampling_count").value(static_cast<std::uint64_t>(resamplings));
+    j.key("ga_rounds").value(static_cast<std::uint64_t>(ga_rounds));
+    j.key("wall_seconds").value(in.wall_seconds);
+    j.key("cpu_seconds").value(in.usage.cpu_seconds);
+    j.key("peak_rss_bytes").value(static_cast<std::uint64_t>(in.usage.peak_rss_bytes));
+    j.key("ms_per_step_mean").value(n > 0 ? ms_total / n : 0.0);
+    j.key("ms_per_step_max").value(ms_max);
+    j.key("map_bytes_per_particle").value(in.memory.map_bytes_per_particle);
+    j.key("map_bytes_total").value(in.memory.map_bytes_total);
+    j.endObject();
+
+    j.key("steps").beginArray();
+    for (const auto& s : rec.steps) writeStep(j, s);
+    j.endArray();
+    j.endObject();
+    return j.str() + "\n";
+}
+
+}  // namespace rbpf::run

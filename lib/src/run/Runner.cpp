@@ -1,0 +1,20 @@
+#include <rbpf/run/Runner.h>
+
+#include <utility>
+
+namespace rbpf::run {
+
+Runner::Runner(std::unique_ptr<io::Source> source, filter::EnginePtr engine)
+    : source_(std::move(source)), engine_(std::move(engine)) {}
+
+std::optional<filter::StepStats> Runner::step() {
+    std::optional<io::Step> s = source_->next();
+    if (!s) return std::nullopt;
+    filter::StepStats stats = engine_->process(*s);
+    record_.steps.push_back(stats);
+    record_.online.push_back({s->timestamp, stats.best_pose});
+    record_.odometry.push_back({s->timestamp, s->odometry});
+    return stats;
+}
+
+}  // namespace rbpf::run

@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# Configures and builds RBPF Studio into ./build (Release, warnings as errors).
+set -euo pipefail
+top="$(cd "$(dirname "$0")/.." && pwd)"
+cmake -S "$top" -B "$top/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRBPF_WERROR=ON
+cmake --build "$top/build" -j2

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <rbpf/annealed_ga/AnnealedGaParams.h>
+#include <rbpf/annealed_ga/PoseGaussian.h>
+#include <rbpf/annealed_ga/ScanMatcher.h>
+#include <rbpf/filter/Proposal.h>
+
+namespace rbpf::annealed_ga {
+
+/// The annealed mixture proposal (ALGORITHM.md E4-E14): scan matching from x' = x_{t-1} (+) u,
+/// the K-sample Gaussian of the target around the match, and a draw from
+/// q = alpha p_mot + (1 - alpha) N(mu, Sigma) (or the geometric bridge E14), weighted by
+/// target / proposal (E10). A failed match falls back to the motion model (alpha = 1).
+/// propose() is const and touches only its particle and random stream: thread-safe.
+class AnnealedProposal : public filter::Proposal {
+   public:
+    explicit AnnealedProposal(const ProposalParams& params);
+
+    void propose(const filter::StepContext& ctx, filter::Particle& p,
+                 filter::Random& rng) const override;
+    void endStep(const filter::StepContext& ctx, std::vector<filter::Particle>& particles,
+                 filter::StepStats& stats) override;
+
+    /// The Gaussian of E6-E7 around `x_hat` for particle p (motion term included when
+    /// `with_motion`, else L alone as Sigma_z of E14), and log eta in `log_eta`.
+    PoseGaussian targetGaussian(const filter::StepContext& ctx, const filter::Particle& p,
+                                const Pose2& x_hat, bool with_motion, double& log_eta) const;
+    /// E13: alpha before the draw, from the match quality and the update index k (from 1).
+    double scheduleAlpha(double quality, std::size_t k) const;
+    /// The grid of E5 around `center`: K = n_l^2 n_a poses.
+    std::vector<Pose2> sampleGrid(const Pose2& center) const;
+    /// Volume of one grid cell, Delta = s_l^2 s_a (E7).
+    double gridCellVolume() const;
+    const ScanMatcher& matcher() const { return matcher_; }
+    const ProposalParams& params() const { return p_; }
+
+   private:
+    /// Motion-model covariance in world coordinates around x' (E14's Sigma_u).
+    static Eigen::Matrix3d motionCovWorld(const filter::StepContext& ctx, const Pose2& prev);
+
+    ProposalParams p_;
+    ScanMatcher matcher_;
+    Eigen::Matrix3d floor_;  ///< Sigma_floor of E7
+};
+
+/// E10 in logs: log L + log p_mot - log q_alpha, q_alpha = alpha p_mot + (1 - alpha) N;
+/// alpha = 1 gives exactly log L, alpha = 0 log L + log p_mot - log N (E11).
+double logMixtureWeight(double log_l, double log_mot, double log_gauss, double alpha);
+
+}  // namespace rbpf::annealed_ga

@@ -1,0 +1,186 @@
+#include <rbpf/annealed_ga/AnnealedProposal.h>
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rbpf::annealed_ga {
+
+namespace {
+
+int gridCount(double range, double step) {
+    return static_cast<int>(std::floor(2.0 * range / step + 1e-9)) + 1;
+}
+
+}  // namespace
+
+double logMixtureWeight(double log_l, double log_mot, double log_gauss, double alpha) {
+    // ALGORITHM.md E10; alpha = 1 is returned exactly as log L (E11), so the motion density
+    // cancels without rounding.
+    if (alpha >= 1.0) return log_l;
+    const double ninf = -std::numeric_limits<double>::infinity();
+    const double motion_part = alpha > 0.0 ? std::log(alpha) + log_mot : ninf;
+    const double gauss_part = std::log1p(-alpha) + log_gauss;
+    return log_l + log_mot - logSumExp(motion_part, gauss_part);
+}
+
+AnnealedProposal::AnnealedProposal(const ProposalParams& params)
+    : p_(params), matcher_(params.lstep, params.astep, params.iterations) {
+    // E7: Sigma_floor = diag(s_l^2/12, s_l^2/12, s_a^2/12), the variance of one grid cell.
+    floor_ =
+        Eigen::Vector3d(p_.grid_lstep * p_.grid_lstep / 12.0, p_.grid_lstep * p_.grid_lstep / 12.0,
+                        p_.grid_astep * p_.grid_astep / 12.0)
+            .asDiagonal();
+}
+
+double AnnealedProposal::scheduleAlpha(double quality, std::size_t k) const {
+    switch (p_.schedule) {
+        case AlphaSchedule::Constant:
+            return p_.alpha;
+        case AlphaSchedule::Cooling:
+            // E13 (c): alpha_k = max(alpha_min, alpha_max gamma^k).
+            return std::max(p_.alpha_min,
+                            p_.alpha_max * std::pow(p_.alpha_gamma, static_cast<double>(k)));
+        case AlphaSchedule::Quality:
+            break;
+    }
+    // E13 (b): a good match (quality near 1) trusts the observation-driven Gaussian.
+    const double g = std::clamp(quality, 0.0, 1.0);
+    return p_.alpha_min + (p_.alpha_max - p_.alpha_min) * (1.0 - g);
+}
+
+std::vector<Pose2> AnnealedProposal::sampleGrid(const Pose2& c) const {
+    const int nl = gridCount(p_.grid_lrange, p_.grid_lstep);
+    const int na = gridCount(p_.grid_arange, p_.grid_astep);
+    std::vector<Pose2> s;
+    s.reserve(static_cast<std::size_t>(nl * nl * na));
+    for (int i = 0; i < nl; ++i)
+        for (int j = 0; j < nl; ++j)
+            for (int k = 0; k < na; ++k)
+                s.push_back({c.x - p_.grid_lrange + i * p_.grid_lstep,
+                             c.y - p_.grid_lrange + j * p_.grid_lstep,
+                             wrapAngle(c.theta - p_.grid_arange + k * p_.grid_astep)});
+    return s;
+}
+
+double AnnealedProposal::gridCellVolume() const {
+    return p_.grid_lstep * p_.grid_lstep * p_.grid_astep;
+}
+
+PoseGaussian AnnealedProposal::targetGaussian(const filter::StepContext& ctx,
+                                              const filter::Particle& p, const Pose2& x_hat,
+                                              bool with_motion, double& log_eta) const {
+    const std::vector<Pose2> xs = sampleGrid(x_hat);
+    std::vector<double> g(xs.size());
+    // E6: g_j = log L(x_j) + log p_mot(x_j) (E14's Sigma_z: log L alone).
+    for (std::size_t j = 0; j < xs.size(); ++j)
+        g[j] = ctx.logLikelihood(p, xs[j]) + (with_motion ? ctx.logMotion(p, xs[j]) : 0.0);
+    const MomentFit fit = fitMoments(xs, g, floor_);
+    log_eta = fit.ok ? fit.log_sum : -std::numeric_limits<double>::infinity();
+    if (!fit.ok) return PoseGaussian();
+    return PoseGaussian(with_motion ? fit.mean : x_hat, fit.cov);
+}
+
+Eigen::Matrix3d AnnealedProposal::motionCovWorld(const filter::StepContext& ctx,
+                                                 const Pose2& prev) {
+    // E1 noise is diagonal in x_{t-1}'s frame; x, y rotate into the world, theta does not.
+    const auto s = ctx.motion->sigmas(ctx.u);
+    const double c = std::cos(prev.theta), sn = std::sin(prev.theta);
+    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+    r(0, 0) = c;
+    r(0, 1) = -sn;
+    r(1, 0) = sn;
+    r(1, 1) = c;
+    const Eigen::Vector3d d(s.x * s.x, s.y * s.y, s.theta * s.theta);
+    return r * d.asDiagonal() * r.transpose();
+}
+
+void AnnealedProposal::propose(const filter::StepContext& ctx, filter::Particle& p,
+                               filter::Random& rng) const {
+    filter::ProposalInfo& info = p.info;
+    const auto motionStep = [&] {
+        // E11, alpha = 1: a motion-model draw weighted by L alone.
+        p.pose = ctx.motion->sample(p.prev_pose, ctx.u, rng);
+        const double log_l = ctx.logLikelihood(p, p.pose);
+        p.log_weight += log_l;
+        info.alpha = 1.0;
+        info.log_target = log_l + ctx.logMotion(p, p.pose);
+    };
+    if (p_.schedule == AlphaSchedule::Constant && p_.alpha >= 1.0) {
+        motionStep();
+        return;
+    }
+
+    // E4-E5: predict with the motion mean, then climb the likelihood from there.
+    const Pose2 x_pred = p.prev_pose.oplus(ctx.u);
+    const MatchResult m = matcher_.match(*ctx.observation, p.map, *ctx.points, x_pred);
+    info.match_quality = m.quality;
+    info.match_failed = !(m.quality >= p_.min_quality) || !std::isfinite(m.log_l);
+    const double alpha = info.match_failed ? 1.0 : scheduleAlpha(m.quality, ctx.k);
+    if (alpha >= 1.0) {
+        motionStep();
+        return;
+    }
+
+    PoseGaussian q;
+    double log_eta = 0.0;
+    if (p_.form == ProposalForm::Linear) {
+        q = targetGaussian(ctx, p, m.pose, true, log_eta);
+    } else {
+        // E14: N(x'; Sigma_u)^alpha N(x_hat; Sigma_z)^(1-alpha), in coordinates relative to x'.
+        const PoseGaussian gz = targetGaussian(ctx, p, m.pose, false, log_eta);
+        if (gz.valid()) {
+            const Eigen::Matrix3d iu = motionCovWorld(ctx, p.prev_pose).inverse();
+            const Eigen::Matrix3d iz = gz.cov().inverse();
+            const Eigen::Matrix3d lambda = alpha * iu + (1.0 - alpha) * iz;
+            const Eigen::Matrix3d cov = lambda.inverse();
+            const Eigen::Vector3d v_hat(m.pose.x - x_pred.x, m.pose.y - x_pred.y,
+                                        wrapAngle(m.pose.theta - x_pred.theta));
+            const Eigen::Vector3d mv = cov * ((1.0 - alpha) * iz * v_hat);
+            q = PoseGaussian({x_pred.x + mv(0), x_pred.y + mv(1), wrapAngle(x_pred.theta + mv(2))},
+                             0.5 * (cov + cov.transpose()));
+        }
+    }
+    if (!q.valid()) {
+        motionStep();
+        return;
+    }
+
+    const bool from_motion = p_.form == ProposalForm::Linear && rng.uniform() < alpha;
+    p.pose = from_motion ? ctx.motion->sample(p.prev_pose, ctx.u, rng) : q.sample(rng);
+    const double log_l = ctx.logLikelihood(p, p.pose);
+    const double log_mot = ctx.logMotion(p, p.pose);
+    const double log_q = q.logDensity(p.pose);
+    // E10 for the linear mixture; E14's weight tau / N(m, Lambda^-1) for the bridge.
+    p.log_weight += p_.form == ProposalForm::Linear ? logMixtureWeight(log_l, log_mot, log_q, alpha)
+                                                    : log_l + log_mot - log_q;
+    info.alpha = alpha;
+    info.has_gaussian = true;
+    info.mean = q.mean();
+    info.cov = q.cov();
+    info.log_target = log_l + log_mot;
+}
+
+void AnnealedProposal::endStep(const filter::StepContext& /*ctx*/,
+                               std::vector<filter::Particle>& particles, filter::StepStats& stats) {
+    // Means over the particles that report them. match_failures is counted by RbpfEngine from
+    // p.info after this call; counting it here as well would double it.
+    double a = 0.0, q = 0.0;
+    std::size_t na = 0, nq = 0;
+    for (const auto& p : particles) {
+        if (std::isfinite(p.info.alpha)) {
+            a += p.info.alpha;
+            ++na;
+        }
+        if (std::isfinite(p.info.match_quality)) {
+            q += p.info.match_quality;
+            ++nq;
+        }
+    }
+    stats.alpha_mean = na ? a / static_cast<double>(na) : filter::StepStats::kNaN;
+    stats.match_quality_mean = nq ? q / static_cast<double>(nq) : filter::StepStats::kNaN;
+}
+
+}  // namespace rbpf::annealed_ga

@@ -1,0 +1,81 @@
+#include <rbpf/annealed_ga/PoseGaussian.h>
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+#include <limits>
+
+namespace rbpf::annealed_ga {
+
+double logSumExp(double a, double b) {
+    if (a == -std::numeric_limits<double>::infinity()) return b;
+    if (b == -std::numeric_limits<double>::infinity()) return a;
+    // ALGORITHM.md §0: LSE(a, b) = max + log(1 + e^{-|a - b|}).
+    return std::max(a, b) + std::log1p(std::exp(-std::fabs(a - b)));
+}
+
+PoseGaussian::PoseGaussian(const Pose2& mean, const Eigen::Matrix3d& cov) : mean_(mean), cov_(cov) {
+    const Eigen::LLT<Eigen::Matrix3d> llt(cov_);
+    if (llt.info() != Eigen::Success || !cov_.allFinite()) return;
+    chol_ = llt.matrixL();
+    const double log_det =
+        2.0 * (std::log(chol_(0, 0)) + std::log(chol_(1, 1)) + std::log(chol_(2, 2)));
+    constexpr double kLog2Pi = 1.8378770664093453;
+    log_norm_ = -1.5 * kLog2Pi - 0.5 * log_det;
+    valid_ = std::isfinite(log_norm_);
+}
+
+double PoseGaussian::logDensity(const Pose2& x) const {
+    const Eigen::Vector3d d(x.x - mean_.x, x.y - mean_.y, wrapAngle(x.theta - mean_.theta));
+    // Mahalanobis term through the Cholesky factor: |L^{-1} d|^2.
+    const Eigen::Vector3d z = chol_.triangularView<Eigen::Lower>().solve(d);
+    return log_norm_ - 0.5 * z.squaredNorm();
+}
+
+Eigen::Vector3d PoseGaussian::sampleOffset(filter::Random& rng) const {
+    Eigen::Vector3d xi;
+    xi(0) = rng.normal();
+    xi(1) = rng.normal();
+    xi(2) = rng.normal();
+    return chol_ * xi;
+}
+
+Pose2 PoseGaussian::sample(filter::Random& rng) const {
+    const Eigen::Vector3d e = sampleOffset(rng);
+    return {mean_.x + e(0), mean_.y + e(1), wrapAngle(mean_.theta + e(2))};
+}
+
+MomentFit fitMoments(const std::vector<Pose2>& poses, const std::vector<double>& g,
+                     const Eigen::Matrix3d& floor) {
+    MomentFit fit;
+    double g_max = -std::numeric_limits<double>::infinity();
+    for (double v : g)
+        if (std::isfinite(v)) g_max = std::max(g_max, v);
+    if (!std::isfinite(g_max)) return fit;
+    // ALGORITHM.md E6-E7: omega_j = exp(g_j - g_max); circular mean of theta.
+    double sw = 0.0, sx = 0.0, sy = 0.0, ss = 0.0, sc = 0.0;
+    std::vector<double> w(poses.size(), 0.0);
+    for (std::size_t j = 0; j < poses.size(); ++j) {
+        if (!std::isfinite(g[j])) continue;
+        w[j] = std::exp(g[j] - g_max);
+        sw += w[j];
+        sx += w[j] * poses[j].x;
+        sy += w[j] * poses[j].y;
+        ss += w[j] * std::sin(poses[j].theta);
+        sc += w[j] * std::cos(poses[j].theta);
+    }
+    fit.mean = {sx / sw, sy / sw, std::atan2(ss, sc)};
+    Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+    for (std::size_t j = 0; j < poses.size(); ++j) {
+        if (w[j] == 0.0) continue;
+        const Eigen::Vector3d d(poses[j].x - fit.mean.x, poses[j].y - fit.mean.y,
+                                wrapAngle(poses[j].theta - fit.mean.theta));
+        c += w[j] * d * d.transpose();
+    }
+    fit.cov = c / sw + floor;
+    fit.log_sum = g_max + std::log(sw);
+    fit.ok = true;
+    return fit;
+}
+
+}  // namespace rbpf::annealed_ga

@@ -1,0 +1,120 @@
+#include <rbpf/annealed_ga/AnnealedGaFilter.h>
+#include <rbpf/core/Errors.h>
+#include <rbpf/io/Source.h>
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace rbpf::annealed_ga {
+namespace {
+
+const std::string kAces = std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz";
+
+struct RunResult {
+    std::vector<TimedPose> path;
+    std::size_t ga_rounds = 0, resamplings = 0, failures = 0, updates = 0;
+};
+
+RunResult run(const std::string& mode, std::uint64_t seed, std::size_t steps) {
+    filter::EngineConfig config;
+    config.particles = 8;
+    config.seed = seed;
+    config.params = ParamSet(annealedGaParamSpecs());
+    config.params.setFromText("mode", mode, "mode");
+    auto engine = makeAnnealedGaEngine(config);
+    auto source = io::openSource(kAces);
+    RunResult r;
+    for (std::size_t i = 0; i < steps; ++i) {
+        const auto step = source->next();
+        if (!step) break;
+        const filter::StepStats s = engine->process(*step);
+        EXPECT_EQ(s.particles, 8u);
+        EXPECT_LE(s.match_failures, 8u);
+        if (!(s.flags & (filter::StepStats::kSkipped | filter::StepStats::kEmptyScan)) && i > 0) {
+            ++r.updates;
+            EXPECT_GE(s.n_eff, 1.0);
+            EXPECT_LE(s.n_eff, 8.0);
+            EXPECT_TRUE(std::isfinite(s.alpha_mean));
+            EXPECT_GE(s.alpha_mean, 0.02);
+            EXPECT_LE(s.alpha_mean, 1.0);
+        }
+        if (s.ga_round) {
+            ++r.ga_rounds;
+            EXPECT_GT(s.class_high, 0u);
+            EXPECT_EQ(s.class_high + s.class_medium + s.class_low, 8u);
+        }
+        r.resamplings += s.resampled ? 1 : 0;
+        r.failures += s.match_failures;
+    }
+    // Weights stay a distribution after the GA.
+    const auto snap = engine->snapshot();
+    double sum = 0.0;
+    for (const auto& p : snap->particles) sum += p.weight;
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+    r.path = snap->best_path;
+    return r;
+}
+
+bool samePath(const std::vector<TimedPose>& a, const std::vector<TimedPose>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].t != b[i].t || a[i].pose.x != b[i].pose.x || a[i].pose.y != b[i].pose.y ||
+            a[i].pose.theta != b[i].pose.theta)
+            return false;
+    return true;
+}
+
+TEST(AnnealedGaEngine, SameSeedSamePathBothModes) {
+    for (const std::string mode : {"P", "S"}) {
+        const RunResult a = run(mode, 5, 80);
+        const RunResult b = run(mode, 5, 80);
+        const RunResult c = run(mode, 6, 80);
+        ASSERT_EQ(a.path.size(), 80u);
+        EXPECT_TRUE(samePath(a.path, b.path)) << "mode " << mode;
+        EXPECT_FALSE(samePath(a.path, c.path)) << "mode " << mode;
+        EXPECT_GT(a.updates, 30u);
+        EXPECT_GT(a.ga_rounds, 0u) << "mode " << mode;
+        std::printf("mode %s: %zu updates, %zu GA rounds, %zu systematic, %zu match failures\n",
+                    mode.c_str(), a.updates, a.ga_rounds, a.resamplings, a.failures);
+        if (mode == "S") {
+            EXPECT_EQ(a.ga_rounds, a.resamplings);
+        }
+    }
+}
+
+TEST(AnnealedGaEngine, RejectsInconsistentAlphaBounds) {
+    filter::EngineConfig config;
+    config.params = ParamSet(annealedGaParamSpecs());
+    config.params.setFromText("alpha_min", "0.7", "alpha_min");
+    try {
+        makeAnnealedGaEngine(config);
+        FAIL() << "expected ConfigError";
+    } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("alpha_min"), std::string::npos) << e.what();
+    }
+}
+
+TEST(AnnealedGaEngine, ParamSpecsCoverSectionTwelve) {
+    const ParamSet ps(annealedGaParamSpecs());
+    EXPECT_EQ(ps.getString("mode"), "P");
+    EXPECT_EQ(ps.getString("alpha_schedule"), "quality");
+    EXPECT_EQ(ps.getString("proposal_form"), "linear");
+    EXPECT_DOUBLE_EQ(ps.getDouble("alpha_max"), 0.6);
+    EXPECT_DOUBLE_EQ(ps.getDouble("alpha_min"), 0.02);
+    EXPECT_DOUBLE_EQ(ps.getDouble("alpha_gamma"), 0.9);
+    EXPECT_DOUBLE_EQ(ps.getDouble("grid_linear_range"), 0.05);
+    EXPECT_DOUBLE_EQ(ps.getDouble("grid_angular_step"), 0.025);
+    EXPECT_DOUBLE_EQ(ps.getDouble("mutation_kappa"), 1.5);
+    EXPECT_DOUBLE_EQ(ps.getDouble("ga_pm_floor"), 0.005);
+    EXPECT_DOUBLE_EQ(ps.getDouble("beta"), 0.5);
+    ParamSet set(annealedGaParamSpecs());
+    set.setFromText("alpha", "0", "alpha");  // the GMapping-style ablation
+    set.setFromText("alpha_schedule", "constant", "alpha_schedule");
+    EXPECT_EQ(annealedGaParamsFrom(set).proposal.alpha, 0.0);
+    EXPECT_THROW(set.setFromText("mode", "Q", "mode"), ConfigError);
+}
+
+}  // namespace
+}  // namespace rbpf::annealed_ga

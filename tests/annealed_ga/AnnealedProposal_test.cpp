@@ -1,0 +1,172 @@
+#include "RoomWorld.h"
+
+#include <rbpf/annealed_ga/AnnealedProposal.h>
+
+#include <Eigen/LU>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace rbpf::annealed_ga {
+namespace {
+
+using test::RoomContext;
+using test::roomGrid;
+using test::roomParticle;
+
+const Pose2 kTruePrev{1.2, 1.4, 0.3};
+const Pose2 kU{0.3, 0.0, 0.05};
+
+ProposalParams constantAlpha(double alpha) {
+    ProposalParams p;
+    p.schedule = AlphaSchedule::Constant;
+    p.alpha = alpha;
+    return p;
+}
+
+/// Runs propose() on a fresh copy of `p0` with stream (seed, step, draw); returns the particle.
+filter::Particle proposeOnce(const AnnealedProposal& q, const filter::StepContext& ctx,
+                             const filter::Particle& p0, std::uint64_t draw) {
+    filter::Particle p = p0;
+    filter::Random rng = filter::Random::stream(11, 1, draw);
+    q.propose(ctx, p, rng);
+    return p;
+}
+
+TEST(AnnealedProposal, GridHas125SamplesAndCellVolume) {
+    const AnnealedProposal q{ProposalParams{}};
+    EXPECT_EQ(q.sampleGrid({0, 0, 0}).size(), 125u);
+    EXPECT_DOUBLE_EQ(q.gridCellVolume(), 0.025 * 0.025 * 0.025);
+}
+
+TEST(AnnealedProposal, HillClimbFindsTheTruePose) {
+    const Pose2 truth = kTruePrev.oplus(kU);
+    RoomContext room(truth, kU);
+    const map::TiledGrid grid = roomGrid();
+    const AnnealedProposal q{ProposalParams{}};
+    const Pose2 start{truth.x + 0.08, truth.y - 0.06, truth.theta + 0.04};
+    const MatchResult m = q.matcher().match(room.field, grid, room.points, start);
+    std::printf("match: (%.3f %.3f %.3f) vs truth (%.3f %.3f %.3f), quality %.3f, %d evals\n",
+                m.pose.x, m.pose.y, m.pose.theta, truth.x, truth.y, truth.theta, m.quality,
+                m.evaluations);
+    EXPECT_LT(std::hypot(m.pose.x - truth.x, m.pose.y - truth.y), 0.04);
+    EXPECT_LT(std::fabs(wrapAngle(m.pose.theta - truth.theta)), 0.02);
+    EXPECT_GT(m.quality, 0.6);
+    EXPECT_GE(m.log_l, room.field.logLikelihood(grid, room.points, start));
+}
+
+TEST(AnnealedProposal, AlphaOneIsTheSirWeightExactly) {
+    // E11, alpha = 1: log w_t = log w_{t-1} + log L(x).
+    RoomContext room(kTruePrev.oplus(kU), kU);
+    const map::TiledGrid grid = roomGrid();
+    const AnnealedProposal q{constantAlpha(1.0)};
+    for (std::uint64_t i = 0; i < 20; ++i) {
+        filter::Particle p0 = roomParticle({kTruePrev.x + 0.01 * i, kTruePrev.y, 0.3}, grid);
+        p0.log_weight = -2.5;
+        const filter::Particle p = proposeOnce(q, room.ctx, p0, i);
+        EXPECT_EQ(p.log_weight, -2.5 + room.ctx.logLikelihood(p, p.pose));
+        EXPECT_EQ(p.info.alpha, 1.0);
+    }
+}
+
+TEST(AnnealedProposal, FailedMatchFallsBackToTheMotionModel) {
+    // An empty map gives quality 0 < q_min: alpha = 1 and the SIR weight, whatever the schedule.
+    RoomContext room(kTruePrev.oplus(kU), kU);
+    const map::TiledGrid empty(0.05);
+    const AnnealedProposal q{constantAlpha(0.02)};
+    const filter::Particle p = proposeOnce(q, room.ctx, roomParticle(kTruePrev, empty), 3);
+    EXPECT_TRUE(p.info.match_failed);
+    EXPECT_EQ(p.info.alpha, 1.0);
+    EXPECT_FALSE(p.info.has_gaussian);
+    EXPECT_EQ(p.log_weight, room.ctx.logLikelihood(p, p.pose));
+}
+
+TEST(AnnealedProposal, AlphaZeroGivesTheGrisettiWeightUpToACommonConstant) {
+    // E11, alpha = 0: w_t = tau(x) / N(x; mu, Sigma), whose mean over draws is int tau ~ eta Delta.
+    // Particles differ in x_{t-1}, so their eta (and weights) differ by several units of log:
+    // the weights must follow log eta, up to one constant shared by all particles.
+    // A finer K grid than the default, so that eta Delta is a good Riemann sum of int tau.
+    RoomContext room(kTruePrev.oplus(kU), kU);
+    const map::TiledGrid grid = roomGrid();
+    ProposalParams pp = constantAlpha(0.0);
+    pp.grid_lstep = pp.grid_astep = 0.0125;
+    const AnnealedProposal q{pp};
+    const std::vector<Pose2> offsets = {{0, 0, 0},         {0.04, 0, 0}, {0, -0.05, 0},
+                                        {0.08, 0.03, 0},   {0, 0, 0.03}, {-0.1, 0.05, 0},
+                                        {0.03, 0.1, -0.02}};
+    std::vector<double> diff;
+    double eta_min = 1e300, eta_max = -1e300;
+    for (const Pose2& o : offsets) {
+        const filter::Particle p0 =
+            roomParticle({kTruePrev.x + o.x, kTruePrev.y + o.y, kTruePrev.theta + o.theta}, grid);
+        constexpr int kDraws = 200;
+        double lme = -1e300;
+        for (int d = 0; d < kDraws; ++d) {
+            const filter::Particle p = proposeOnce(q, room.ctx, p0, 1000 + d);
+            ASSERT_FALSE(p.info.match_failed);
+            ASSERT_EQ(p.info.alpha, 0.0);
+            lme = logSumExp(lme, p.log_weight);
+        }
+        lme -= std::log(static_cast<double>(kDraws));
+        // eta of the same Gaussian construction, from the match the proposal made.
+        const filter::Particle p = proposeOnce(q, room.ctx, p0, 0);
+        const MatchResult m =
+            q.matcher().match(room.field, grid, room.points, p0.prev_pose.oplus(kU));
+        double log_eta = 0.0;
+        q.targetGaussian(room.ctx, p, m.pose, true, log_eta);
+        diff.push_back(lme - log_eta);
+        eta_min = std::min(eta_min, log_eta);
+        eta_max = std::max(eta_max, log_eta);
+        std::printf("log eta %.3f  log mean w %.3f  difference %.3f (log Delta %.3f)\n", log_eta,
+                    lme, lme - log_eta, std::log(q.gridCellVolume()));
+    }
+    EXPECT_GT(eta_max - eta_min, 3.0) << "the particles must differ for the test to mean much";
+    // The common constant is log Delta (E11): mean w = int tau ~ eta Delta for every particle.
+    for (double d : diff) EXPECT_NEAR(d, std::log(q.gridCellVolume()), 0.4);
+}
+
+TEST(AnnealedProposal, MixtureWeightLimits) {
+    // E10 / E11 on the formula alone.
+    EXPECT_EQ(logMixtureWeight(-3.0, 1.0, 2.0, 1.0), -3.0);
+    EXPECT_NEAR(logMixtureWeight(-3.0, 1.0, 2.0, 0.0), -3.0 + 1.0 - 2.0, 1e-12);
+    const double a = 0.3;
+    EXPECT_NEAR(logMixtureWeight(-3.0, 1.0, 2.0, a),
+                -3.0 + 1.0 - std::log(a * std::exp(1.0) + (1 - a) * std::exp(2.0)), 1e-12);
+}
+
+TEST(AnnealedProposal, QualityScheduleSpansAlphaMinToMax) {
+    const AnnealedProposal q{ProposalParams{}};
+    EXPECT_DOUBLE_EQ(q.scheduleAlpha(1.0, 5), 0.02);
+    EXPECT_DOUBLE_EQ(q.scheduleAlpha(0.0, 5), 0.6);
+    ProposalParams c;
+    c.schedule = AlphaSchedule::Cooling;
+    const AnnealedProposal cool{c};
+    EXPECT_NEAR(cool.scheduleAlpha(0.5, 2), 0.6 * 0.81, 1e-12);
+    EXPECT_DOUBLE_EQ(cool.scheduleAlpha(0.5, 200), 0.02);
+}
+
+TEST(AnnealedProposal, SamplesStayNearTheMatchAndFillTheInfo) {
+    const Pose2 truth = kTruePrev.oplus(kU);
+    RoomContext room(truth, kU);
+    const map::TiledGrid grid = roomGrid();
+    for (const auto form : {ProposalForm::Linear, ProposalForm::Geometric}) {
+        ProposalParams pp = constantAlpha(0.02);
+        pp.form = form;
+        const AnnealedProposal q{pp};
+        const filter::Particle p0 = roomParticle({kTruePrev.x + 0.06, kTruePrev.y, 0.3}, grid);
+        for (std::uint64_t d = 0; d < 10; ++d) {
+            const filter::Particle p = proposeOnce(q, room.ctx, p0, d);
+            ASSERT_TRUE(p.info.has_gaussian);
+            EXPECT_EQ(p.info.alpha, 0.02);
+            EXPECT_TRUE(std::isfinite(p.log_weight));
+            EXPECT_NEAR(p.info.log_target, room.ctx.logTarget(p, p.pose), 1e-9);
+            EXPECT_GT(p.info.cov.determinant(), 0.0);
+            EXPECT_LT(std::hypot(p.pose.x - truth.x, p.pose.y - truth.y), 0.25);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace rbpf::annealed_ga

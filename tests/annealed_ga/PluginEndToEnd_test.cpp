@@ -1,0 +1,86 @@
+// End to end: the annealed-ga plugin through the real `rbpf map`, scored by `rbpf eval`.
+#include <RunCommand.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using rbpf::test::rbpfExe;
+using rbpf::test::runCommand;
+using rbpf::test::shellQuote;
+
+namespace {
+
+const std::string kRadish = std::string(RBPF_DATASETS_DIR) + "/radish/";
+
+struct Scores {
+    double ate = 1e9, local = 1e9, loops = 1e9;
+};
+
+Scores score(const fs::path& estimate) {
+    const auto r = runCommand(rbpfExe() + " eval --json --estimate " + shellQuote(estimate) +
+                              " --reference " + shellQuote(kRadish + "aces.ref.txt") +
+                              " --relations " + shellQuote(kRadish + "aces.relations") +
+                              " --relations " + shellQuote(kRadish + "aces.loops"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    Scores s;
+    std::smatch m;
+    if (std::regex_search(r.output, m, std::regex("\"rmse\"\\s*:\\s*([0-9.eE+-]+)")))
+        s.ate = std::stod(m[1]);
+    const std::regex tr("\"translation\"\\s*:\\s*\\{\\s*\"mean\"\\s*:\\s*([0-9.eE+-]+)");
+    std::vector<double> means;
+    for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), tr);
+         it != std::sregex_iterator(); ++it)
+        means.push_back(std::stod((*it)[1]));
+    EXPECT_EQ(means.size(), 2u) << r.output;
+    if (means.size() == 2) {
+        s.local = means[0];
+        s.loops = means[1];
+    }
+    return s;
+}
+
+void runMode(const std::string& mode) {
+    const fs::path out = fs::temp_directory_path() / ("rbpf_annealed_ga_aces_" + mode);
+    fs::remove_all(out);
+    const auto r = runCommand(rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") +
+                              " --filter annealed-ga --plugin-path " + shellQuote(RBPF_PLUGIN_DIR) +
+                              " --particles 8 --seed 3 --set mode=" + mode + " --quiet --out " +
+                              shellQuote(out));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream report(out / "report.json");
+    std::stringstream text;
+    text << report.rdbuf();
+    EXPECT_NE(text.str().find("\"annealed-ga\""), std::string::npos);
+    EXPECT_NE(text.str().find("\"ga_rounds\""), std::string::npos);
+    const Scores f = score(out / "trajectory.txt");
+    const Scores o = score(out / "odometry.txt");
+    std::printf(
+        "aces, annealed-ga mode %s, 8 particles: ATE %.3f m (odometry %.3f), local %.4f m "
+        "(%.4f), loops %.3f m (%.3f)\n",
+        mode.c_str(), f.ate, o.ate, f.local, o.local, f.loops, o.loops);
+    // Globally far better than odometry (measured: ATE 0.27-0.89 m vs 5.42 m, loops 0.15-1.45 m
+    // vs 8.29 m). Locally aces odometry is already good (0.095 m): the filter must not be
+    // worse than it by more than 10 %.
+    EXPECT_LT(f.ate, 0.25 * o.ate);
+    EXPECT_LT(f.loops, 0.25 * o.loops);
+    EXPECT_LT(f.local, 1.1 * o.local);
+}
+
+TEST(AnnealedGaPlugin, ModePBeatsOdometryOnAces) { runMode("P"); }
+TEST(AnnealedGaPlugin, ModeSBeatsOdometryOnAces) { runMode("S"); }
+
+TEST(AnnealedGaPlugin, ListedByRbpfFilters) {
+    const auto r = runCommand(rbpfExe() + " filters --plugin-path " + shellQuote(RBPF_PLUGIN_DIR));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("annealed-ga"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("alpha_schedule"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,153 @@
+// End to end: both baseline plugins through the real `rbpf` executable on aces, scored with
+// `rbpf eval --json` against the reference.
+#include <RunCommand.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using rbpf::test::rbpfExe;
+using rbpf::test::runCommand;
+using rbpf::test::shellQuote;
+
+namespace {
+
+const std::string kRadish = std::string(RBPF_DATASETS_DIR) + "/radish/";
+
+struct Scores {
+    double ate = NAN, local = NAN, loop = NAN;
+};
+
+std::vector<std::vector<double>> readRows(const fs::path& p) {
+    std::ifstream in(p);
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream s(line);
+        std::vector<double> v;
+        for (double x; s >> x;) v.push_back(x);
+        rows.push_back(v);
+    }
+    return rows;
+}
+
+double firstNumberAfter(const std::string& text, std::size_t from, const std::string& key) {
+    const std::regex re("\"" + key + "\"\\s*:\\s*\\{\\s*\"mean\"\\s*:\\s*([0-9.eE+-]+)");
+    std::smatch m;
+    const std::string tail = text.substr(from);
+    return std::regex_search(tail, m, re) ? std::stod(m[1]) : NAN;
+}
+
+/// ATE RMSE, local (relations) and loop (loops) mean translation errors of `estimate`.
+Scores score(const fs::path& estimate) {
+    const auto r = runCommand(rbpfExe() + " eval --json --estimate " + shellQuote(estimate) +
+                              " --reference " + shellQuote(kRadish + "aces.ref.txt") +
+                              " --relations " + shellQuote(kRadish + "aces.relations") +
+                              " --relations " + shellQuote(kRadish + "aces.loops"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    Scores s;
+    std::smatch m;
+    if (std::regex_search(r.output, m, std::regex("\"rmse\"\\s*:\\s*([0-9.eE+-]+)")))
+        s.ate = std::stod(m[1]);
+    const std::size_t loops = r.output.find("aces.loops");
+    s.local = firstNumberAfter(r.output, 0, "translation");
+    if (loops != std::string::npos) s.loop = firstNumberAfter(r.output, loops, "translation");
+    return s;
+}
+
+struct MapRun {
+    fs::path out;
+    int exit_code = -1;
+    std::string output;
+};
+
+MapRun mapAces(const std::string& filter, int particles, const std::string& extra = "") {
+    MapRun run;
+    run.out = fs::temp_directory_path() / ("rbpf_baselines_" + filter);
+    fs::remove_all(run.out);
+    const auto r = runCommand(rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") +
+                              " --filter " + filter + " --particles " + std::to_string(particles) +
+                              " --seed 7 --quiet --plugin-path " + shellQuote(RBPF_PLUGIN_DIR) +
+                              " " + extra + " --out " + shellQuote(run.out));
+    run.exit_code = r.exit_code;
+    run.output = r.output;
+    return run;
+}
+
+/// Checks shared by both filters: one line per scan with the reference's timestamps, finite
+/// poses, a map image, a report.
+void expectSaneOutputs(const MapRun& run) {
+    for (const char* f :
+         {"map.png", "map.pgm", "map.yaml", "trajectory.txt", "odometry.txt", "report.json"})
+        EXPECT_TRUE(fs::exists(run.out / f) && fs::file_size(run.out / f) > 0) << f;
+    const auto traj = readRows(run.out / "trajectory.txt");
+    const auto ref = readRows(kRadish + "aces.ref.txt");
+    ASSERT_EQ(traj.size(), 440u);
+    ASSERT_EQ(ref.size(), 440u);
+    for (std::size_t i = 0; i < traj.size(); ++i) {
+        ASSERT_EQ(traj[i].size(), 4u) << "line " << i;
+        EXPECT_NEAR(traj[i][0], ref[i][0], 1e-3) << "line " << i;
+        for (double v : traj[i]) EXPECT_TRUE(std::isfinite(v)) << "line " << i;
+    }
+    EXPECT_EQ(readRows(run.out / "odometry.txt").size(), 440u);
+}
+
+}  // namespace
+
+// One TEST per filter: CTest runs every TEST in its own process, so a shared fixture would map
+// aces once per TEST.
+TEST(BaselinesCli, GaussianResamplingMapsAcesBetterThanOdometry) {
+    const MapRun run = mapAces("gaussian-resampling", 30);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    expectSaneOutputs(run);
+    const Scores f = score(run.out / "trajectory.txt");
+    const Scores o = score(run.out / "odometry.txt");
+    std::printf(
+        "aces gaussian-resampling (30 particles, seed 7): ATE %.3f m, local %.4f m, loop "
+        "%.3f m; odometry: ATE %.3f m, local %.4f m, loop %.3f m\n",
+        f.ate, f.local, f.loop, o.ate, o.local, o.loop);
+    EXPECT_LT(f.ate, o.ate);
+    EXPECT_LT(f.loop, o.loop);
+    EXPECT_LT(f.local, 0.5) << "locally smooth";
+
+    std::ifstream in(run.out / "report.json");
+    const std::string report((std::istreambuf_iterator<char>(in)), {});
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(report, m, std::regex("\"resampling_count\"\\s*:\\s*([0-9]+)")));
+    EXPECT_GT(std::stoi(m[1]), 0);
+    EXPECT_NE(report.find("\"mutations\""), std::string::npos) << "dispersed particles counted";
+    EXPECT_NE(report.find("\"bandwidth_scale\""), std::string::npos);
+}
+
+TEST(BaselinesCli, MrptRbpfMapsAcesSanelyAndQuietly) {
+    // MRPT copies a full grid per particle on every resampling: 10 particles keep the test
+    // short; the 30-particle figures are measured outside the test suite.
+    const MapRun run = mapAces("mrpt-rbpf", 10);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    expectSaneOutputs(run);
+    const Scores f = score(run.out / "trajectory.txt");
+    const Scores o = score(run.out / "odometry.txt");
+    std::printf(
+        "aces mrpt-rbpf (pfOptimalProposal, 10 particles, seed 7): ATE %.3f m, local "
+        "%.4f m, loop %.3f m; odometry: ATE %.3f m, local %.4f m, loop %.3f m\n",
+        f.ate, f.local, f.loop, o.ate, o.local, o.loop);
+    // Sane, not good (MRPT's own rbpf-slam does poorly on these logs): within twice
+    // odometry's error, locally smooth.
+    EXPECT_LT(f.ate, 2.0 * o.ate);
+    EXPECT_LT(f.local, 1.0);
+    // The map covers the building (aces is about 60 m x 60 m at 5 cm), not a point.
+    EXPECT_GT(fs::file_size(run.out / "map.pgm"), 400u * 400u);
+    // --quiet: no MRPT log lines on the console.
+    for (const char* tag :
+         {"[CMetricMapBuilderRBPF", "[PF_implementation", "[CParticleFilter", "WARN", "DEBUG"})
+        EXPECT_EQ(run.output.find(tag), std::string::npos) << tag << " in:\n" << run.output;
+}

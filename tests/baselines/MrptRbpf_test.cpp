@@ -1,0 +1,275 @@
+// The mrpt-rbpf adapter: configuration from MRPT's shipped .ini and from parameters, errors,
+// and the engine contract on the first scans of aces.
+#include <MrptRbpfConfig.h>
+#include <MrptRbpfEngine.h>
+
+#include <rbpf/core/Errors.h>
+#include <rbpf/io/Source.h>
+
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace mr = rbpf::mrpt_rbpf;
+namespace fs = std::filesystem;
+using mrpt::bayes::CParticleFilter;
+using mrpt::maps::COccupancyGridMap2D;
+
+namespace {
+
+const std::string kShippedIni =
+    "/usr/share/mrpt/config_files/rbpf-slam/gridmapping_optimal_sampling.ini";
+const std::string kAces = std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz";
+
+rbpf::filter::EngineConfig configWith(std::size_t particles,
+                                      const std::vector<std::pair<std::string, std::string>>& kv) {
+    rbpf::filter::EngineConfig c;
+    c.particles = particles;
+    c.seed = 5;
+    c.params = rbpf::ParamSet(mr::mrptRbpfParams());
+    for (const auto& [k, v] : kv) c.params.setFromText(k, v, "filter.params." + k);
+    return c;
+}
+
+const COccupancyGridMap2D::TMapDefinition* gridDefinition(const mr::MrptRbpfConfig& c) {
+    for (const auto& def : c.options.mapsInitializers)
+        if (auto g = dynamic_cast<const COccupancyGridMap2D::TMapDefinition*>(def.get())) return g;
+    return nullptr;
+}
+
+fs::path tempFile(const std::string& name, const std::string& text) {
+    const fs::path p =
+        fs::temp_directory_path() / ("rbpf-baselines-" + std::to_string(::getpid()) + "-" + name);
+    std::ofstream(p) << text;
+    return p;
+}
+
+std::vector<rbpf::io::Step> firstSteps(std::size_t n) {
+    auto src = rbpf::io::openSource(kAces);
+    std::vector<rbpf::io::Step> steps;
+    while (steps.size() < n) {
+        auto s = src->next();
+        if (!s) break;
+        steps.push_back(std::move(*s));
+    }
+    return steps;
+}
+
+}  // namespace
+
+TEST(MrptRbpfConfig, ReadsTheShippedIniAsRbpfSlamDoes) {
+    const auto c = mr::makeMrptRbpfConfig(configWith(30, {{"ini_file", kShippedIni}}));
+    const auto& pf = c.options.PF_options;
+    // The .ini says PF_algorithm=3: MRPT's 0-based enum, i.e. pfAuxiliaryPFOptimal.
+    EXPECT_EQ(pf.PF_algorithm, CParticleFilter::pfAuxiliaryPFOptimal);
+    EXPECT_EQ(pf.resamplingMethod, CParticleFilter::prMultinomial);
+    EXPECT_EQ(pf.sampleSize, 30u) << "--particles overrides the .ini's sampleSize=25";
+    EXPECT_DOUBLE_EQ(pf.BETA, 0.5);
+    EXPECT_DOUBLE_EQ(pf.powFactor, 0.01);
+    EXPECT_EQ(pf.pfAuxFilterOptimal_MaximumSearchSamples, 400u);
+    EXPECT_FLOAT_EQ(c.options.insertionLinDistance, 1.0f);
+    EXPECT_NEAR(c.options.insertionAngDistance, 40.0 * M_PI / 180.0, 1e-6);
+    EXPECT_NEAR(c.options.localizeAngDistance, 40.0 * M_PI / 180.0, 1e-6);
+    const auto* grid = gridDefinition(c);
+    ASSERT_NE(grid, nullptr);
+    EXPECT_FLOAT_EQ(grid->resolution, 0.07f);
+    EXPECT_FLOAT_EQ(grid->likelihoodOpts.LF_stdHit, 0.20f);
+    EXPECT_EQ(grid->likelihoodOpts.LF_decimation, 5u);
+    EXPECT_FLOAT_EQ(grid->insertionOpts.maxDistanceInsertion, 35.0f);
+    EXPECT_NE(c.source.find(kShippedIni), std::string::npos);
+}
+
+TEST(MrptRbpfConfig, EnumNamesInAnIniAreAccepted) {
+    const auto ini = tempFile("names.ini",
+                              "[S]\nPF_algorithm=pfOptimalProposal\nresamplingMethod=prSystematic\n"
+                              "adaptiveSampleSize=0\nsampleSize=7\nBETA=0.3\n"
+                              "insertionAngDistance_deg=20\nlocalizeAngDistance_deg=10\n"
+                              "pfOptimalProposal_mapSelection=0\n"
+                              "occupancyGrid_count=1\n[S_occupancyGrid_00_creationOpts]\n"
+                              "resolution=0.1\n");
+    const auto c =
+        mr::makeMrptRbpfConfig(configWith(12, {{"ini_file", ini.string()}, {"ini_section", "S"}}));
+    fs::remove(ini);
+    EXPECT_EQ(c.options.PF_options.PF_algorithm, CParticleFilter::pfOptimalProposal);
+    EXPECT_EQ(int(CParticleFilter::pfOptimalProposal), 2) << "MRPT's enum counts from 0";
+    EXPECT_EQ(c.options.PF_options.resamplingMethod, CParticleFilter::prSystematic);
+    EXPECT_DOUBLE_EQ(c.options.PF_options.BETA, 0.3);
+    EXPECT_EQ(c.options.PF_options.sampleSize, 12u);
+    ASSERT_NE(gridDefinition(c), nullptr);
+    EXPECT_FLOAT_EQ(gridDefinition(c)->resolution, 0.1f);
+}
+
+TEST(MrptRbpfConfig, FromParameters) {
+    const auto d = mr::makeMrptRbpfConfig(configWith(30, {}));
+    EXPECT_EQ(d.options.PF_options.PF_algorithm, CParticleFilter::pfOptimalProposal);
+    EXPECT_EQ(d.source, "parameters");
+    const std::vector<std::pair<std::string, CParticleFilter::TParticleFilterAlgorithm>> algos = {
+        {"pfStandardProposal", CParticleFilter::pfStandardProposal},
+        {"pfAuxiliaryPFStandard", CParticleFilter::pfAuxiliaryPFStandard},
+        {"pfOptimalProposal", CParticleFilter::pfOptimalProposal},
+        {"pfAuxiliaryPFOptimal", CParticleFilter::pfAuxiliaryPFOptimal}};
+    for (const auto& [name, value] : algos)
+        EXPECT_EQ(mr::makeMrptRbpfConfig(configWith(30, {{"pf_algorithm", name}}))
+                      .options.PF_options.PF_algorithm,
+                  value)
+            << name;
+    const auto c = mr::makeMrptRbpfConfig(configWith(20, {{"resampling", "prStratified"},
+                                                          {"beta", "0.25"},
+                                                          {"pow_factor", "0.5"},
+                                                          {"resolution", "0.1"},
+                                                          {"localize_lin_distance", "0.7"},
+                                                          {"insertion_ang_distance", "0.3"},
+                                                          {"lf_std_hit", "0.2"},
+                                                          {"lf_decimation", "4"},
+                                                          {"icp_min_quality", "0.5"},
+                                                          {"motion_model", "thrun"},
+                                                          {"thrun_alfa1", "0.1"}}));
+    const auto& pf = c.options.PF_options;
+    EXPECT_EQ(pf.resamplingMethod, CParticleFilter::prStratified);
+    EXPECT_DOUBLE_EQ(pf.BETA, 0.25);
+    EXPECT_DOUBLE_EQ(pf.powFactor, 0.5);
+    EXPECT_EQ(pf.sampleSize, 20u);
+    EXPECT_FLOAT_EQ(c.options.localizeLinDistance, 0.7f);
+    EXPECT_FLOAT_EQ(c.options.insertionAngDistance, 0.3f);
+    EXPECT_FLOAT_EQ(c.options.predictionOptions.ICPGlobalAlign_MinQuality, 0.5f);
+    ASSERT_NE(gridDefinition(c), nullptr);
+    EXPECT_FLOAT_EQ(gridDefinition(c)->resolution, 0.1f);
+    EXPECT_FLOAT_EQ(gridDefinition(c)->likelihoodOpts.LF_stdHit, 0.2f);
+    EXPECT_EQ(gridDefinition(c)->likelihoodOpts.LF_decimation, 4u);
+    EXPECT_EQ(c.motion.modelSelection, mrpt::obs::CActionRobotMovement2D::mmThrun);
+    EXPECT_FLOAT_EQ(c.motion.thrunModel.alfa1_rot_rot, 0.1f);
+}
+
+TEST(MrptRbpfConfig, ErrorsNameTheFileSectionOrKey) {
+    try {
+        mr::makeMrptRbpfConfig(configWith(5, {{"ini_file", "/nonexistent/x.ini"}}));
+        FAIL() << "no IoError";
+    } catch (const rbpf::IoError& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/x.ini"), std::string::npos);
+    }
+    try {
+        mr::makeMrptRbpfConfig(configWith(5, {{"ini_file", kShippedIni}, {"ini_section", "Nope"}}));
+        FAIL() << "no ConfigError";
+    } catch (const rbpf::ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("ini_section"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("[Nope]"), std::string::npos) << e.what();
+    }
+    const auto ini =
+        tempFile("nobeta.ini", "[MappingApplication]\nadaptiveSampleSize=0\nsampleSize=5\n");
+    try {
+        mr::makeMrptRbpfConfig(configWith(5, {{"ini_file", ini.string()}}));
+        FAIL() << "no ConfigError";
+    } catch (const rbpf::ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find(ini.string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("BETA"), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()).find("backtrace"), std::string::npos) << e.what();
+    }
+    fs::remove(ini);
+    auto c = configWith(5, {});
+    EXPECT_THROW(c.params.setFromText("pf_algorithm", "3", "filter.params.pf_algorithm"),
+                 rbpf::ConfigError)
+        << "numbers are ambiguous: names only";
+}
+
+TEST(MrptRbpfEngine, RejectsMapsWithoutAGrid) {
+    // The shipped .ini with its grid replaced by a points map.
+    std::ifstream shipped(kShippedIni);
+    std::string text;
+    for (std::string line; std::getline(shipped, line);) {
+        if (line.rfind("occupancyGrid_count", 0) == 0) line = "occupancyGrid_count=0";
+        if (line.rfind("pointsMap_count", 0) == 0) line = "pointsMap_count=1";
+        text += line + "\n";
+    }
+    ASSERT_NE(text.find("occupancyGrid_count=0"), std::string::npos);
+    const auto ini = tempFile("nogrid.ini", text);
+    try {
+        mr::makeMrptRbpfEngine(configWith(5, {{"ini_file", ini.string()}}));
+        FAIL() << "no ConfigError";
+    } catch (const rbpf::ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("no occupancy grid"), std::string::npos) << e.what();
+    }
+    fs::remove(ini);
+}
+
+class MrptRbpfOnAces : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MrptRbpfOnAces, OnePosePerStepAndAProperParticleSet) {
+    const auto steps = firstSteps(120);
+    ASSERT_EQ(steps.size(), 120u);
+    const std::size_t n = 10;
+    auto run = [&](std::vector<rbpf::filter::StepStats>& stats) {
+        auto engine = mr::makeMrptRbpfEngine(configWith(n, {{"pf_algorithm", GetParam()}}));
+        for (const auto& s : steps) stats.push_back(engine->process(s));
+        return engine->snapshot();
+    };
+    std::vector<rbpf::filter::StepStats> stats;
+    const auto snap = run(stats);
+    ASSERT_EQ(snap->best_path.size(), steps.size());
+    ASSERT_EQ(snap->odometry.size(), steps.size());
+    for (std::size_t i = 0; i < steps.size(); ++i)
+        EXPECT_DOUBLE_EQ(snap->best_path[i].t, steps[i].timestamp);
+    ASSERT_TRUE(snap->map);
+    EXPECT_NEAR(snap->map->getResolution(), 0.05, 1e-6);
+    EXPECT_GT(snap->map->getSizeX(), 100u);
+    ASSERT_EQ(snap->particles.size(), n);
+    double sum = 0;
+    for (const auto& p : snap->particles) sum += p.weight;
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+
+    std::size_t updates = 0, skipped = 0, empty = 0;
+    for (const auto& s : stats) {
+        EXPECT_EQ(s.particles, n);
+        if (std::isfinite(s.n_eff)) {
+            ++updates;
+            EXPECT_GE(s.n_eff, 1.0 - 1e-9);
+            EXPECT_LE(s.n_eff, n + 1e-9);
+        }
+        if (s.flags & rbpf::filter::StepStats::kSkipped) ++skipped;
+        if (s.flags & rbpf::filter::StepStats::kEmptyScan) ++empty;
+    }
+    EXPECT_GT(updates, 5u);
+    EXPECT_GT(skipped, 0u);
+    EXPECT_EQ(updates + skipped + empty, steps.size());
+    // The filter moved with the robot: the end is far from the start, as odometry says.
+    const auto& a = snap->best_path.front().pose;
+    const auto& b = snap->best_path.back().pose;
+    const auto& oa = snap->odometry.front().pose;
+    const auto& ob = snap->odometry.back().pose;
+    const double travelled = std::hypot(b.x - a.x, b.y - a.y);
+    EXPECT_NEAR(travelled, std::hypot(ob.x - oa.x, ob.y - oa.y), 0.3 * travelled + 0.5);
+    EXPECT_GT(travelled, 1.0);
+
+    std::vector<rbpf::filter::StepStats> again;
+    const auto snap2 = run(again);
+    ASSERT_EQ(snap2->best_path.size(), snap->best_path.size());
+    EXPECT_DOUBLE_EQ(snap2->best_path.back().pose.x, b.x) << "same seed, same path";
+    EXPECT_DOUBLE_EQ(snap2->best_path.back().pose.y, b.y);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, MrptRbpfOnAces,
+                         ::testing::Values("pfStandardProposal", "pfOptimalProposal"));
+
+TEST(MrptRbpfEngine, RunsAsConfiguredByTheShippedIni) {
+    // pfAuxiliaryPFOptimal on a 7 cm grid, as gridmapping_optimal_sampling.ini says.
+    const auto steps = firstSteps(40);
+    auto engine = mr::makeMrptRbpfEngine(configWith(4, {{"ini_file", kShippedIni}}));
+    std::size_t resampled = 0;
+    for (const auto& s : steps) {
+        const auto st = engine->process(s);
+        EXPECT_EQ(st.particles, 4u);
+        resampled += st.resampled ? 1 : 0;
+    }
+    const auto snap = engine->snapshot();
+    EXPECT_EQ(snap->best_path.size(), steps.size());
+    ASSERT_TRUE(snap->map);
+    EXPECT_NEAR(snap->map->getResolution(), 0.07, 1e-6);
+    EXPECT_GT(resampled, 0u) << "the auxiliary PF draws a new set on every update";
+    const auto* mrpt_engine = dynamic_cast<const mr::MrptRbpfEngine*>(engine.get());
+    ASSERT_NE(mrpt_engine, nullptr);
+    EXPECT_EQ(mrpt_engine->updates(), resampled);
+}

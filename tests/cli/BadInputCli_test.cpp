@@ -1,0 +1,107 @@
+// Bad input and wrong arguments: a message naming the file, line or key, the documented exit
+// code (1 usage/config, 2 input), never a crash.
+#include <RunCommand.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using rbpf::test::rbpfExe;
+using rbpf::test::runCommand;
+using rbpf::test::shellQuote;
+
+namespace {
+
+const std::string kAces = std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz";
+
+fs::path tempFile(const std::string& name, const std::string& content) {
+    const fs::path p = fs::temp_directory_path() / name;
+    std::ofstream(p, std::ios::binary) << content;
+    return p;
+}
+
+std::string mapCommand(const std::string& input, const std::string& extra = "") {
+    const fs::path out = fs::temp_directory_path() / "rbpf_cli_bad_out";
+    return rbpfExe() + " map " + shellQuote(input) + " --quiet --out " + shellQuote(out) + " " +
+           extra;
+}
+
+TEST(BadInputCli, MissingFileNamesIt) {
+    const auto r = runCommand(mapCommand("/nonexistent/run.clf"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("/nonexistent/run.clf"), std::string::npos) << r.output;
+}
+
+TEST(BadInputCli, EmptyFile) {
+    const auto p = tempFile("rbpf_empty.clf", "");
+    const auto r = runCommand(mapCommand(p.string()));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(p.string()), std::string::npos) << r.output;
+}
+
+TEST(BadInputCli, RandomBytes) {
+    std::string junk;
+    for (int i = 0; i < 4096; ++i) junk += static_cast<char>((i * 2654435761u) >> 13);
+    const auto p = tempFile("rbpf_random.rawlog", junk);
+    const auto r = runCommand(mapCommand(p.string()));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(p.string()), std::string::npos) << r.output;
+}
+
+TEST(BadInputCli, CarmenLineWithTooFewFieldsNamesTheLine) {
+    const auto p =
+        tempFile("rbpf_short.clf", "# test\nODOM 0 0 0 0 0 0 1.0 host 1.0\nFLASER 3 1.0 2.0\n");
+    const auto r = runCommand(mapCommand(p.string()));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(p.string() + ":3"), std::string::npos) << r.output;
+}
+
+TEST(BadInputCli, UnknownFilterIsAUsageError) {
+    const auto r = runCommand(mapCommand(kAces, "--filter no-such-filter"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("no-such-filter"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("basic"), std::string::npos) << "lists the known filters: " << r.output;
+}
+
+TEST(BadInputCli, UnknownParameterNamesTheKey) {
+    const auto r = runCommand(mapCommand(kAces, "--set no_such_param=1"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("filter.params.no_such_param"), std::string::npos) << r.output;
+}
+
+TEST(BadInputCli, OutOfRangeParameterNamesTheKey) {
+    const auto r = runCommand(mapCommand(kAces, "--set beta=7"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("beta"), std::string::npos) << r.output;
+}
+
+TEST(BadInputCli, NonNumericParticles) {
+    const auto r = runCommand(mapCommand(kAces, "--particles many"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("--particles"), std::string::npos) << r.output;
+}
+
+TEST(BadInputCli, UnknownConfigKeyNamesFileAndKey) {
+    const auto cfg = tempFile("rbpf_bad_config.yaml", "filter:\n  nmae: basic\n");
+    const auto r = runCommand(mapCommand(kAces, "--config " + shellQuote(cfg)));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(cfg.string()), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("filter.nmae"), std::string::npos) << r.output;
+}
+
+TEST(BadInputCli, UnknownOptionAndCommand) {
+    EXPECT_EQ(runCommand(rbpfExe() + " map " + shellQuote(kAces) + " --bogus").exit_code, 1);
+    EXPECT_EQ(runCommand(rbpfExe() + " frobnicate").exit_code, 1);
+    EXPECT_EQ(runCommand(rbpfExe()).exit_code, 1);
+}
+
+TEST(BadInputCli, MissingOutFolder) {
+    const auto r = runCommand(rbpfExe() + " map " + shellQuote(kAces) + " --quiet");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+}
+
+}  // namespace

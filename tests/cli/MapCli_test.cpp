@@ -1,0 +1,129 @@
+// End to end: `rbpf map` on a real log, scored by `rbpf eval` against the reference.
+#include <RunCommand.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using rbpf::test::rbpfExe;
+using rbpf::test::runCommand;
+using rbpf::test::shellQuote;
+
+namespace {
+
+const std::string kRadish = std::string(RBPF_DATASETS_DIR) + "/radish/";
+
+std::size_t countDataLines(const fs::path& p) {
+    std::ifstream in(p);
+    std::size_t n = 0;
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] != '#') ++n;
+    return n;
+}
+
+struct EvalFigures {
+    double ate = 1e9, local = 1e9, loop = 1e9;
+};
+
+double jsonNumber(const std::string& text, const std::regex& re, std::size_t nth) {
+    auto it = std::sregex_iterator(text.begin(), text.end(), re);
+    for (std::size_t i = 0; i < nth && it != std::sregex_iterator(); ++i) ++it;
+    return it == std::sregex_iterator() ? 1e9 : std::stod((*it)[1]);
+}
+
+/// ATE and mean translational relative errors (local, loop) of `estimate` on aces.
+EvalFigures evaluate(const fs::path& estimate) {
+    const auto r = runCommand(rbpfExe() + " eval --json --estimate " + shellQuote(estimate) +
+                              " --reference " + shellQuote(kRadish + "aces.ref.txt") +
+                              " --relations " + shellQuote(kRadish + "aces.relations") +
+                              " --relations " + shellQuote(kRadish + "aces.loops"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const std::regex rmse("\"rmse\"\\s*:\\s*([0-9.eE+-]+)");
+    const std::regex trans("\"translation\"\\s*:\\s*\\{\\s*\"mean\"\\s*:\\s*([0-9.eE+-]+)");
+    return {jsonNumber(r.output, rmse, 0), jsonNumber(r.output, trans, 0),
+            jsonNumber(r.output, trans, 1)};
+}
+
+std::string readAll(const fs::path& p) {
+    std::ifstream in(p);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+fs::path mapAces(const std::string& name, const std::string& filter_args) {
+    const fs::path out = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+    fs::remove_all(out);
+    const auto r = runCommand(rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") + " " +
+                              filter_args + " --out " + shellQuote(out));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find((out / "map.png").string()), std::string::npos)
+        << "prints where the map is: " << r.output;
+    return out;
+}
+
+// One run of the default filter on aces, checked for every output and for accuracy.
+TEST(MapCli, BasicOnAcesWritesEveryOutputAndBeatsOdometry) {
+    const fs::path out = mapAces("rbpf_cli_map_aces", "--filter basic --particles 30 --seed 7");
+    for (const char* f : {"map.png", "map.pgm", "map.yaml", "map.bt", "trajectory.txt",
+                          "trajectory.tum", "trajectory-online.txt", "odometry.txt", "report.json"})
+        EXPECT_TRUE(fs::exists(out / f) && fs::file_size(out / f) > 0) << f;
+
+    // One line per scan (aces has 440).
+    EXPECT_EQ(countDataLines(out / "trajectory.txt"), 440u);
+    EXPECT_EQ(countDataLines(out / "trajectory-online.txt"), 440u);
+    EXPECT_EQ(countDataLines(out / "odometry.txt"), 440u);
+    EXPECT_EQ(countDataLines(out / "trajectory.tum"), 440u);
+
+    const std::string json = readAll(out / "report.json");
+    for (const char* key : {"\"totals\"", "\"wall_seconds\"", "\"cpu_seconds\"",
+                            "\"peak_rss_bytes\"", "\"map_bytes_per_particle\"",
+                            "\"resampling_count\"", "\"steps\"", "\"n_eff\"", "\"seed\": 7"})
+        EXPECT_NE(json.find(key), std::string::npos) << key;
+
+    // Better than dead reckoning: globally (ATE, loops) and locally (relations).
+    const EvalFigures filter = evaluate(out / "trajectory.txt");
+    const EvalFigures odometry = evaluate(out / "odometry.txt");
+    std::printf(
+        "aces basic: ATE %.3f local %.3f loop %.3f m; odometry: ATE %.3f local %.3f loop %.3f m\n",
+        filter.ate, filter.local, filter.loop, odometry.ate, odometry.local, odometry.loop);
+    EXPECT_LT(filter.ate, odometry.ate);
+    EXPECT_LT(filter.local, odometry.local);
+    EXPECT_LT(filter.loop, odometry.loop);
+}
+
+TEST(MapCli, SameSeedSameTrajectoryBitForBit) {
+    const fs::path a = mapAces("rbpf_cli_seed_a", "--particles 10 --seed 5 --quiet");
+    const fs::path b = mapAces("rbpf_cli_seed_b", "--particles 10 --seed 5 --quiet");
+    EXPECT_EQ(readAll(a / "trajectory.txt"), readAll(b / "trajectory.txt"));
+    EXPECT_EQ(readAll(a / "trajectory-online.txt"), readAll(b / "trajectory-online.txt"));
+    const fs::path c = mapAces("rbpf_cli_seed_c", "--particles 10 --seed 6 --quiet");
+    EXPECT_NE(readAll(a / "trajectory.txt"), readAll(c / "trajectory.txt"))
+        << "a different seed should give a different path";
+}
+
+TEST(MapCliConfig, PrintConfigEchoesSetValues) {
+    const auto r = runCommand(rbpfExe() + " map --print-config --particles 12 --seed 3");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("particles: 12"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("seed: 3"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("name: basic"), std::string::npos) << r.output;
+}
+
+TEST(MapCliConfig, YamlFileAndSetOverride) {
+    const fs::path cfg = fs::temp_directory_path() / "rbpf_cli_config.yaml";
+    std::ofstream(cfg) << "filter:\n  name: basic\n  particles: 9\n  params:\n    beta: 0.25\n"
+                          "source:\n  max_usable_range: 25\n";
+    const auto r = runCommand(rbpfExe() + " map --print-config --config " + shellQuote(cfg) +
+                              " --set beta=0.4");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("particles: 9"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("beta: 0.4"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("max_usable_range: 25"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,135 @@
+#include "TempDir.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <cstdio>
+#include <string>
+
+using rbpf::eval_test::TempDir;
+
+namespace {
+
+struct CliRun {
+    int exit_code = -1;
+    std::string out;  ///< stdout
+    std::string err;  ///< stderr
+};
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+std::string slurp(const std::string& path) {
+    std::string s;
+    if (FILE* f = std::fopen(path.c_str(), "rb")) {
+        char buf[4096];
+        std::size_t n = 0;
+        while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
+        std::fclose(f);
+    }
+    return s;
+}
+
+// Runs `rbpf eval <args>` from this build, stdout and stderr kept apart.
+CliRun rbpfEval(const TempDir& dir, const std::string& args) {
+    const std::string out = dir.file("stdout"), err = dir.file("stderr");
+    const std::string cmd = quote(std::string(RBPF_BIN_DIR) + "/rbpf") + " eval " + args + " >" +
+                            quote(out) + " 2>" + quote(err);
+    const int status = std::system(cmd.c_str());
+    CliRun r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+const std::string kRadish = std::string(RBPF_DATASETS_DIR) + "/radish/";
+
+}  // namespace
+
+TEST(EvalCli, TextReportOnIntelAgainstItself) {
+    TempDir dir;
+    const std::string ref = quote(kRadish + "intel.ref.txt");
+    const CliRun r = rbpfEval(dir, "--estimate " + ref + " --reference " + ref + " --relations " +
+                                       quote(kRadish + "intel.relations"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("rmse 0.000000"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("matched 910  unmatched 0"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("intel.relations"), std::string::npos) << r.out;
+}
+
+TEST(EvalCli, JsonReport) {
+    TempDir dir;
+    const std::string ref = dir.write("ref.txt", "1 0 0 0\n2 1 0 0\n3 1 1 1.5707963\n");
+    const std::string est = dir.write("est.txt", "1 0 0 0\n2 2 0 0\n3 2 1 1.5707963\n");
+    const std::string rel = dir.write("a.relations", "1 2 1 0 0 0 0 0\n2 3 0 1 0 0 0 1.5707963\n");
+    const CliRun r =
+        rbpfEval(dir, "--json --estimate=" + quote(est) + " --reference " + quote(ref) +
+                          " --relations " + quote(rel) + " --relations " + quote(rel));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.front(), '{');
+    EXPECT_NE(r.out.find("\"ate\": {"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"matched\": 3"), std::string::npos) << r.out;
+    // Relation 1->2: estimated (2,0,0) vs (1,0,0): |e| = 1; 2->3 exact: mean 0.5, std 0.5.
+    EXPECT_NE(r.out.find("\"translation\": {\n        \"mean\": 0.5,\n        \"std\": 0.5"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\"count\": 2"), std::string::npos) << r.out;
+    // One object per --relations.
+    EXPECT_NE(r.out.find("\"file\""), r.out.rfind("\"file\"")) << r.out;
+}
+
+TEST(EvalCli, MissingFileExitsTwoNamingIt) {
+    TempDir dir;
+    const std::string ref = dir.write("ref.txt", "1 0 0 0\n");
+    const std::string missing = dir.file("no-such-estimate.txt");
+    const CliRun r = rbpfEval(dir, "--estimate " + quote(missing) + " --reference " + quote(ref));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
+}
+
+TEST(EvalCli, BadLineExitsTwoNamingFileAndLine) {
+    TempDir dir;
+    const std::string ref = dir.write("ref.txt", "1 0 0 0\n# c\n2 x 0 0\n");
+    const CliRun r = rbpfEval(dir, "--estimate " + quote(ref) + " --reference " + quote(ref));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(ref + ":3:"), std::string::npos) << r.err;
+}
+
+TEST(EvalCli, MissingArgumentExitsOne) {
+    TempDir dir;
+    const std::string ref = dir.write("ref.txt", "1 0 0 0\n");
+    CliRun r = rbpfEval(dir, "--estimate " + quote(ref));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--reference"), std::string::npos) << r.err;
+
+    r = rbpfEval(dir, "--reference " + quote(ref) + " --estimate");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--estimate"), std::string::npos) << r.err;
+
+    r = rbpfEval(dir, "--estimate " + quote(ref) + " --reference " + quote(ref) + " --bogus");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
+
+    r = rbpfEval(dir,
+                 "--estimate " + quote(ref) + " --reference " + quote(ref) + " --tolerance abc");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--tolerance"), std::string::npos) << r.err;
+}
+
+TEST(EvalCli, NoCommonTimestampsExitsTwo) {
+    TempDir dir;
+    const std::string ref = dir.write("ref.txt", "1 0 0 0\n2 1 0 0\n");
+    const std::string est = dir.write("est.txt", "1.5 0 0 0\n");
+    CliRun r = rbpfEval(dir, "--estimate " + quote(est) + " --reference " + quote(ref));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(est), std::string::npos) << r.err;
+    // A wider tolerance pairs them.
+    r = rbpfEval(dir,
+                 "--estimate " + quote(est) + " --reference " + quote(ref) + " --tolerance 0.5");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("matched 1  unmatched 0"), std::string::npos) << r.out;
+}

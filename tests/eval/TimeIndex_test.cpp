@@ -1,0 +1,50 @@
+#include <rbpf/eval/TimeIndex.h>
+
+#include <gtest/gtest.h>
+
+using rbpf::TimedPose;
+using rbpf::eval::matchByTimestamp;
+using rbpf::eval::TimeIndex;
+
+namespace {
+std::vector<TimedPose> atTimes(const std::vector<double>& ts) {
+    std::vector<TimedPose> v;
+    for (const double t : ts) v.push_back({t, {t, 0.0, 0.0}});
+    return v;
+}
+}  // namespace
+
+TEST(TimeIndex, FindsNearestWithinToleranceInUnsortedInput) {
+    const TimeIndex index(atTimes({3.0, 1.0, 2.0, 10.0}));
+    EXPECT_EQ(index.nearest(1.0, 1e-3), std::optional<std::size_t>(1));
+    EXPECT_EQ(index.nearest(2.0004, 1e-3), std::optional<std::size_t>(2));
+    EXPECT_EQ(index.nearest(2.9996, 1e-3), std::optional<std::size_t>(0));
+    EXPECT_EQ(index.nearest(2.5, 1e-3), std::nullopt);
+    EXPECT_EQ(index.nearest(0.0, 1e-3), std::nullopt);   // before the first
+    EXPECT_EQ(index.nearest(11.0, 1e-3), std::nullopt);  // after the last
+    EXPECT_EQ(index.nearest(2.4, 0.5), std::optional<std::size_t>(2));
+    EXPECT_EQ(index.nearest(2.6, 0.5), std::optional<std::size_t>(0));
+}
+
+TEST(TimeIndex, TieGoesToTheEarlierPose) {
+    const TimeIndex index(atTimes({1.0, 2.0}));
+    EXPECT_EQ(index.nearest(1.5, 1.0), std::optional<std::size_t>(0));
+}
+
+TEST(TimeIndex, EmptyIndexMatchesNothing) {
+    const TimeIndex index(atTimes({}));
+    EXPECT_EQ(index.nearest(0.0, 1e9), std::nullopt);
+}
+
+TEST(TimeIndex, MatchByTimestampLeavesOutUnmatchedPoses) {
+    const auto reference = atTimes({0.0, 1.0004, 2.0, 3.0});
+    const auto estimate = atTimes({0.0, 1.0, 1.5, 2.002, 3.0, 10.0});
+    const auto m = matchByTimestamp(estimate, reference, 1e-3);
+    ASSERT_EQ(m.size(), 3u);
+    EXPECT_EQ(m[0].estimate, 0u);
+    EXPECT_EQ(m[0].reference, 0u);
+    EXPECT_EQ(m[1].estimate, 1u);
+    EXPECT_EQ(m[1].reference, 1u);
+    EXPECT_EQ(m[2].estimate, 4u);
+    EXPECT_EQ(m[2].reference, 3u);
+}

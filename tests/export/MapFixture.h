@@ -1,0 +1,46 @@
+#pragma once
+
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
+#include <unistd.h>
+#include <filesystem>
+#include <string>
+
+namespace rbpf::export_test {
+
+/// A 10 x 8 grid at 0.1 m, x in [-0.5, 0.5], y in [-0.2, 0.6], all unknown except
+/// occupied cells (2,1) and the 3 x 2 block (5..7, 3..4), and free cells (7,6) and (0,0).
+inline mrpt::maps::COccupancyGridMap2D smallGrid() {
+    mrpt::maps::COccupancyGridMap2D grid(-0.5f, 0.5f, -0.2f, 0.6f, 0.1f);
+    grid.setCell(2, 1, 0.0f);  // MRPT stores p(free): 0 is occupied
+    for (int cx = 5; cx <= 7; ++cx)
+        for (int cy = 3; cy <= 4; ++cy) grid.setCell(cx, cy, 0.05f);
+    grid.setCell(7, 6, 1.0f);
+    grid.setCell(0, 0, 0.9f);
+    return grid;
+}
+constexpr int kOccupiedCells = 7;
+constexpr int kFreeCells = 2;
+
+/// A fresh temp folder for one test, removed afterwards.
+class TempDir {
+   public:
+    explicit TempDir(const std::string& tag)
+        : path_(std::filesystem::temp_directory_path() /
+                ("rbpf-export-" + tag + "-" + std::to_string(::getpid()))) {
+        std::filesystem::remove_all(path_);
+        std::filesystem::create_directories(path_);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+   private:
+    std::filesystem::path path_;
+};
+
+}  // namespace rbpf::export_test

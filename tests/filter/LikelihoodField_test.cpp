@@ -1,0 +1,78 @@
+#include <rbpf/filter/LikelihoodField.h>
+#include <rbpf/map/TiledGrid.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using rbpf::Pose2;
+using rbpf::filter::LikelihoodField;
+using rbpf::filter::LikelihoodParams;
+using rbpf::map::TiledGrid;
+
+namespace {
+
+constexpr double kRes = 0.05;
+
+// A wall of occupied cells along cx = 20 (x in [1.00, 1.05) m), cy in [-40, 40).
+TiledGrid wallMap() {
+    TiledGrid g(kRes);
+    for (int cy = -40; cy < 40; ++cy) g.addLogOdds(20, cy, 2.0, 5.0);
+    return g;
+}
+
+double byHand(const LikelihoodParams& p, double d) {
+    return std::log(p.z_hit * std::exp(-d * d / (2 * p.std_hit * p.std_hit)) +
+                    p.z_random / p.z_max);
+}
+
+}  // namespace
+
+TEST(LikelihoodField, PointTermsMatchTheFormulaNearAWall) {
+    LikelihoodParams p;
+    p.std_hit = 0.1;
+    p.max_corr_dist = 0.3;
+    const LikelihoodField lf(p, kRes);
+    const TiledGrid g = wallMap();
+    // Points in cells cx = 20 (on the wall), 18 (2 cells off), 14 (6 cells = 0.3 m), 10 (far).
+    EXPECT_NEAR(lf.pointTerm(g, 1.02, 0.0), byHand(p, 0.0), 1e-12);
+    EXPECT_NEAR(lf.pointTerm(g, 0.92, 0.0), byHand(p, 0.10), 1e-12);
+    EXPECT_NEAR(lf.pointTerm(g, 0.72, 0.0), byHand(p, 0.30), 1e-12);
+    EXPECT_NEAR(lf.pointTerm(g, 0.52, 0.0), byHand(p, 0.30), 1e-12) << "beyond: the miss value";
+    EXPECT_NEAR(lf.pointTerm(g, 1.13, 0.0), byHand(p, 0.10), 1e-12) << "other side";
+    // Near the end of the wall (cy = 39) the nearest cell is diagonal: sqrt(2^2 + 1^2) cells.
+    EXPECT_NEAR(lf.pointTerm(g, 0.92, 40 * kRes + 0.01), byHand(p, std::sqrt(5.0) * kRes), 1e-12);
+    // Unknown space far from anything.
+    EXPECT_NEAR(lf.pointTerm(g, -50.0, 30.0), byHand(p, 0.30), 1e-12);
+}
+
+TEST(LikelihoodField, ScanLogLikelihoodIsTemperedSumAndPeaksAtTruePose) {
+    LikelihoodParams p;
+    p.std_hit = 0.1;
+    p.decimation = 2;
+    p.lambda = 0.5;
+    const LikelihoodField lf(p, kRes);
+    const TiledGrid g = wallMap();
+    // A 5-beam scan from the origin towards the wall: beams at -0.2 .. 0.2 rad.
+    rbpf::io::Scan scan;
+    scan.angle_min = -0.2f;
+    scan.angle_increment = 0.1f;
+    scan.max_range = 10.0f;
+    for (int k = 0; k < 5; ++k) {
+        const double a = -0.2 + 0.1 * k;
+        scan.ranges.push_back(static_cast<float>(1.025 / std::cos(a)));
+        scan.valid.push_back(1);
+    }
+    scan.valid[1] = 0;  // valid beams: 0, 2, 3, 4 -> decimated: 0, 3
+    const auto pts = lf.prepare(scan, 0.0);
+    ASSERT_EQ(pts.size(), 2u);
+    EXPECT_NEAR(pts.x[0], 1.025, 1e-5);
+    EXPECT_NEAR(pts.y[1], 1.025 * std::tan(0.1), 1e-5);
+
+    const double at_truth = lf.logLikelihood(g, pts, {0.0, 0.0, 0.0});
+    EXPECT_NEAR(at_truth, 0.5 * 2 * byHand(p, 0.0), 1e-9);
+    const double shifted = lf.logLikelihood(g, pts, {-0.1, 0.0, 0.0});
+    EXPECT_NEAR(shifted, 0.5 * 2 * byHand(p, 0.10), 1e-9);
+    EXPECT_GT(at_truth, shifted);
+    EXPECT_EQ(lf.prepare(scan, 1.0).size(), 0u) << "max_range drops longer beams";
+}

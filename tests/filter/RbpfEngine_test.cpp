@@ -1,0 +1,227 @@
+#include <rbpf/core/Errors.h>
+#include <rbpf/filter/BasicFilter.h>
+#include <rbpf/filter/RbpfEngine.h>
+#include <rbpf/filter/RbpfParams.h>
+
+#include <gtest/gtest.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <vector>
+
+using namespace rbpf::filter;
+using rbpf::Pose2;
+
+namespace {
+
+struct Segment {
+    double x0, y0, x1, y1;
+};
+
+// A 12 m x 3 m corridor with a few notches, so the along-corridor position is observable.
+std::vector<Segment> corridor() {
+    std::vector<Segment> w{
+        {0, -1.5, 12, -1.5}, {0, 1.5, 12, 1.5}, {0, -1.5, 0, 1.5}, {12, -1.5, 12, 1.5}};
+    for (double cx : {2.5, 5.5, 8.5}) {
+        w.push_back({cx, 1.5, cx, 1.1});
+        w.push_back({cx, 1.1, cx + 0.6, 1.1});
+        w.push_back({cx + 0.6, 1.1, cx + 0.6, 1.5});
+    }
+    for (double cx : {4.0, 7.0, 10.0}) {
+        w.push_back({cx, -1.5, cx, -1.2});
+        w.push_back({cx, -1.2, cx + 0.4, -1.2});
+        w.push_back({cx + 0.4, -1.2, cx + 0.4, -1.5});
+    }
+    return w;
+}
+
+double castRay(const std::vector<Segment>& world, double ox, double oy, double a) {
+    const double dx = std::cos(a), dy = std::sin(a);
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& s : world) {
+        const double ex = s.x1 - s.x0, ey = s.y1 - s.y0;
+        const double den = dx * ey - dy * ex;
+        if (std::fabs(den) < 1e-12) continue;
+        const double t = ((s.x0 - ox) * ey - (s.y0 - oy) * ex) / den;
+        const double u = ((s.x0 - ox) * dy - (s.y0 - oy) * dx) / den;
+        if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
+    }
+    return best;
+}
+
+struct Recording {
+    std::vector<rbpf::io::Step> steps;
+    std::vector<Pose2> truth;
+};
+
+// 90 steps of 0.1 m along the corridor; odometry over-reads distance by 5 % and drifts
+// 0.04 rad per metre to the left.
+Recording simulate() {
+    const auto world = corridor();
+    Recording run;
+    Pose2 truth{1.0, 0.0, 0.0}, odo = truth;
+    for (int k = 0; k < 90; ++k) {
+        if (k > 0) {
+            const double th = 0.1 * std::sin(k / 10.0);
+            const Pose2 next{truth.x + 0.1 * std::cos(th), truth.y + 0.1 * std::sin(th), th};
+            const Pose2 u = next.ominus(truth);
+            odo = odo.oplus({u.x * 1.05, u.y, u.theta + 0.004});
+            truth = next;
+        }
+        rbpf::io::Step s;
+        s.index = static_cast<std::size_t>(k);
+        s.timestamp = 100.0 + 0.2 * k;
+        s.odometry = odo;
+        s.has_odometry = true;
+        s.scan.timestamp = s.timestamp;
+        s.scan.angle_min = static_cast<float>(-M_PI / 2);
+        s.scan.angle_increment = static_cast<float>(M_PI / 180);
+        s.scan.max_range = 8.0f;
+        for (int b = 0; b <= 180; ++b) {
+            const double r = castRay(world, truth.x, truth.y, truth.theta + s.scan.angle(b));
+            const bool ok = r < 8.0;
+            s.scan.ranges.push_back(static_cast<float>(ok ? r : 8.0));
+            s.scan.valid.push_back(ok ? 1 : 0);
+        }
+        run.steps.push_back(std::move(s));
+        run.truth.push_back(truth);
+    }
+    return run;
+}
+
+EngineConfig config(std::uint64_t seed, std::size_t particles = 30) {
+    EngineConfig c;
+    c.particles = particles;
+    c.seed = seed;
+    c.params = rbpf::ParamSet(basicFilterParams());
+    // Update every 0.5 m of the 0.1 m steps (the defaults, 1 m / 0.5 rad, suit the radish logs).
+    c.params.setFromText("linear_update", "0.5", "linear_update");
+    c.params.setFromText("angular_update", "0.25", "angular_update");
+    return c;
+}
+
+double dist(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+}  // namespace
+
+TEST(RbpfParams, CommonParamsRoundTripAndNameTheKey) {
+    rbpf::ParamSet ps(rbpfCommonParams());
+    ps.setFromText("lf_std_hit", "0.2", "filter.params.lf_std_hit");
+    ps.setFromText("lf_decimation", "4", "filter.params.lf_decimation");
+    const RbpfParams p = fromParamSet(ps);
+    EXPECT_DOUBLE_EQ(p.likelihood.std_hit, 0.2);
+    EXPECT_EQ(p.likelihood.decimation, 4);
+    EXPECT_DOUBLE_EQ(p.resolution, 0.05);
+    EXPECT_DOUBLE_EQ(p.beta, 0.5);
+    EXPECT_DOUBLE_EQ(p.motion.srt, 0.2);
+    try {
+        ps.setFromText("beta", "2", "filter.params.beta");
+        FAIL() << "beta = 2 must be rejected";
+    } catch (const rbpf::ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("filter.params.beta"), std::string::npos);
+    }
+}
+
+TEST(BasicEngine, MapsASyntheticCorridorAndBeatsOdometry) {
+    const Recording run = simulate();
+    auto engine = makeBasicEngine(config(3));
+    std::size_t skipped = 0, resampled = 0, updates = 0;
+    double sq = 0.0;
+    for (std::size_t k = 0; k < run.steps.size(); ++k) {
+        const StepStats s = engine->process(run.steps[k]);
+        EXPECT_EQ(s.index, k);
+        EXPECT_EQ(s.particles, 30u);
+        EXPECT_GE(s.distinct_ancestors, 1u);
+        EXPECT_LE(s.distinct_ancestors, 30u);
+        if (s.flags & StepStats::kSkipped) {
+            ++skipped;
+            EXPECT_TRUE(std::isnan(s.n_eff));
+        } else if (k > 0) {
+            ++updates;
+            EXPECT_GE(s.n_eff, 1.0);
+            EXPECT_LE(s.n_eff, 30.0);
+        }
+        resampled += s.resampled ? 1 : 0;
+        sq += std::pow(dist(s.best_pose, run.truth[k]), 2);
+    }
+    const double rmse = std::sqrt(sq / run.steps.size());
+    const auto snap = engine->snapshot();
+    ASSERT_TRUE(snap->map);
+    ASSERT_EQ(snap->best_path.size(), run.steps.size());
+    ASSERT_EQ(snap->odometry.size(), run.steps.size());
+    ASSERT_EQ(snap->particles.size(), 30u);
+    EXPECT_EQ(snap->step, run.steps.size());
+    double wsum = 0;
+    for (const auto& p : snap->particles) wsum += p.weight;
+    EXPECT_NEAR(wsum, 1.0, 1e-9);
+
+    const Pose2 end = snap->best_path.back().pose, truth_end = run.truth.back();
+    const double odo_err = dist(snap->odometry.back().pose, truth_end);
+    std::cout << "updates " << updates << " skipped " << skipped << " resampled " << resampled
+              << " path RMSE " << rmse << " m; end error " << dist(end, truth_end)
+              << " m (odometry " << odo_err << " m), heading error "
+              << rbpf::wrapAngle(end.theta - truth_end.theta) << " rad\n";
+    EXPECT_EQ(updates + skipped + 1, run.steps.size());
+    EXPECT_GE(updates, 15u);  // 0.5 m linear_update, 0.1 m per step
+    EXPECT_LE(updates, 19u);
+    EXPECT_GT(resampled, 0u);
+    EXPECT_GT(odo_err, 1.0) << "the test needs a drifting odometry";
+    EXPECT_LT(dist(end, truth_end), 0.45);
+    EXPECT_LT(std::fabs(rbpf::wrapAngle(end.theta - truth_end.theta)), 0.05);
+    EXPECT_LT(rmse, 0.3);
+
+    // The map: the corridor centre free, its side wall occupied (MRPT cells hold p(free)).
+    EXPECT_GT(snap->map->getPos(6.0f, 0.0f), 0.7f);
+    float wall = 1.0f;
+    for (float y = 1.2f; y < 1.8f; y += 0.05f) wall = std::min(wall, snap->map->getPos(7.0f, y));
+    EXPECT_LT(wall, 0.4f) << "the side wall at y = 1.5 m (+-0.3 m of drift)";
+
+    // Shared tiles are counted once: far less than 30 independent copies.
+    const auto* rbpf_engine = dynamic_cast<const RbpfEngine*>(engine.get());
+    ASSERT_NE(rbpf_engine, nullptr);
+    const MemoryStats m = engine->memory();
+    const double one_map = double(rbpf_engine->particles()[0].map.bytes());
+    EXPECT_GT(m.map_bytes_per_particle, 0.0);
+    EXPECT_LT(m.map_bytes_total, 0.5 * 30 * one_map);
+    EXPECT_NEAR(m.map_bytes_per_particle * 30, m.map_bytes_total, 1e-6);
+}
+
+TEST(BasicEngine, SameSeedSamePathWhateverTheThreadCount) {
+    const Recording run = simulate();
+    auto bestPath = [&](std::uint64_t seed, const char* threads) {
+        EngineConfig c = config(seed, 12);
+        c.params.setFromText("threads", threads, "threads");
+        auto e = makeBasicEngine(c);
+        for (const auto& s : run.steps) e->process(s);
+        return e->snapshot()->best_path;
+    };
+    const auto a = bestPath(9, "2"), b = bestPath(9, "2"), c = bestPath(9, "1"),
+               d = bestPath(10, "2");
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_EQ(a.size(), c.size());
+    bool differs = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].pose.x, b[i].pose.x);
+        EXPECT_EQ(a[i].pose.theta, b[i].pose.theta);
+        EXPECT_EQ(a[i].pose.x, c[i].pose.x);
+        EXPECT_EQ(a[i].pose.y, c[i].pose.y);
+        differs = differs || a[i].pose.x != d[i].pose.x;
+    }
+    EXPECT_TRUE(differs) << "another seed must give another path";
+}
+
+TEST(BasicEngine, EmptyScanOnlyMovesParticles) {
+    Recording run = simulate();
+    auto e = makeBasicEngine(config(1, 5));
+    e->process(run.steps[0]);
+    rbpf::io::Step empty = run.steps[10];
+    std::fill(empty.scan.valid.begin(), empty.scan.valid.end(), 0);
+    std::fill(empty.scan.ranges.begin(), empty.scan.ranges.end(), 0.0f);
+    const StepStats s = e->process(empty);
+    EXPECT_TRUE(s.flags & StepStats::kEmptyScan);
+    EXPECT_NEAR(s.best_pose.x, run.steps[10].odometry.x, 1e-9);
+    EXPECT_EQ(e->snapshot()->best_path.size(), 2u);
+}

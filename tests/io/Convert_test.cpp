@@ -1,0 +1,133 @@
+#include "TestFiles.h"
+
+#include <rbpf/io/LogFormat.h>
+#include <rbpf/io/LogSummary.h>
+#include <rbpf/io/Source.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
+namespace rbpf::io {
+namespace {
+
+std::vector<Step> readAll(const std::string& path) {
+    auto src = openSource(path);
+    std::vector<Step> steps;
+    while (auto s = src->next()) steps.push_back(std::move(*s));
+    return steps;
+}
+
+// Runs the rbpf CLI; returns its exit code and fills `out` with stdout+stderr.
+int rbpf(const std::string& args, std::string* out = nullptr, const std::string& dir = "/tmp") {
+    const std::string capture = dir + "/cli-output.txt";
+    const std::string cmd =
+        std::string(RBPF_BIN_DIR) + "/rbpf " + args + " > '" + capture + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    if (out) *out = test::readBytes(capture);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+void expectSameSteps(const std::vector<Step>& a, const std::vector<Step>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        SCOPED_TRACE("step " + std::to_string(i));
+        ASSERT_NEAR(a[i].timestamp, b[i].timestamp, 1e-6);
+        ASSERT_EQ(a[i].has_odometry, b[i].has_odometry);
+        ASSERT_NEAR(a[i].odometry.x, b[i].odometry.x, 1e-5);
+        ASSERT_NEAR(a[i].odometry.y, b[i].odometry.y, 1e-5);
+        ASSERT_NEAR(wrapAngle(a[i].odometry.theta - b[i].odometry.theta), 0.0, 1e-6);
+        const Scan& sa = a[i].scan;
+        const Scan& sb = b[i].scan;
+        ASSERT_EQ(sa.size(), sb.size());
+        ASSERT_FLOAT_EQ(sa.max_range, sb.max_range);
+        for (std::size_t k = 0; k < sa.size(); ++k) {
+            ASSERT_NEAR(wrapAngle(sa.sensor_pose.theta + sa.angle(k) -
+                                  (sb.sensor_pose.theta + sb.angle(k))),
+                        0.0, 1e-5)
+                << "beam " << k;
+            ASSERT_EQ(sa.valid[k], sb.valid[k]) << "beam " << k;
+            ASSERT_FLOAT_EQ(sa.ranges[k], sb.ranges[k]) << "beam " << k;
+        }
+    }
+}
+
+TEST(Convert, CarmenToSensoryFramesToObservationsKeepsScansAndOdometry) {
+    test::TempDir dir;
+    const std::string in = test::datasets() + "/radish/aces.clf.gz";
+    const std::string sf = dir.file("aces-sf.rawlog.gz");
+    const std::string obs = dir.file("aces-obs.rawlog");
+    std::string out;
+    ASSERT_EQ(rbpf("convert '" + in + "' '" + sf + "'", &out, dir.file("")), 0) << out;
+    EXPECT_NE(out.find("converted 440 scans"), std::string::npos) << out;
+    EXPECT_EQ(detectLogFormat(sf), LogFormat::RawlogSensoryFrames);
+    ASSERT_EQ(rbpf("convert '" + sf + "' '" + obs + "'", &out, dir.file("")), 0) << out;
+    EXPECT_EQ(detectLogFormat(obs), LogFormat::RawlogObservations);
+    const auto original = readAll(in);
+    expectSameSteps(original, readAll(sf));
+    expectSameSteps(original, readAll(obs));
+}
+
+TEST(Convert, ExplicitFormatAndErrorsGiveTheDocumentedExitCodes) {
+    test::TempDir dir;
+    const std::string in = dir.file("tiny.log");
+    test::writeText(in, "FLASER 3 1 2 3 0 0 0 1 0 0 5 h 5\nFLASER 3 1 2 3 0 0 0 2 0 0 6 h 6\n");
+    const std::string out_obs = dir.file("tiny.rawlog");
+    std::string out;
+    ASSERT_EQ(rbpf("convert '" + in + "' '" + out_obs + "' --format obs", &out, dir.file("")), 0)
+        << out;
+    EXPECT_EQ(detectLogFormat(out_obs), LogFormat::RawlogObservations);
+    EXPECT_EQ(readAll(out_obs).size(), 2u);
+    EXPECT_EQ(rbpf("convert '" + in + "' x.rawlog --format xml", &out, dir.file("")), 1) << out;
+    EXPECT_NE(out.find("--format"), std::string::npos) << out;
+    EXPECT_EQ(rbpf("convert only-one-arg", &out, dir.file("")), 1) << out;
+    EXPECT_EQ(rbpf("convert /nonexistent.clf '" + dir.file("o.rawlog") + "'", &out, dir.file("")),
+              2)
+        << out;
+    EXPECT_NE(out.find("/nonexistent.clf"), std::string::npos) << out;
+    // A failed conversion leaves no half-written output behind.
+    const std::string bad = dir.file("bad.log");
+    test::writeText(bad, "FLASER 3 1 2 3 0 0 0 1 0 0 5 h 5\nFLASER 3 1 2\n");
+    const std::string partial = dir.file("partial.rawlog");
+    EXPECT_EQ(rbpf("convert '" + bad + "' '" + partial + "'", &out, dir.file("")), 2) << out;
+    EXPECT_NE(out.find(bad + ":2:"), std::string::npos) << out;
+    EXPECT_FALSE(std::filesystem::exists(partial));
+}
+
+TEST(LogSummary, DescribesAces) {
+    const LogSummary s = summarizeLog(test::datasets() + "/radish/aces.clf.gz");
+    EXPECT_EQ(s.format, LogFormat::Carmen);
+    EXPECT_EQ(s.scans, 440u);
+    EXPECT_EQ(s.odometry_records, 440u);
+    ASSERT_EQ(s.sensors.size(), 1u);
+    EXPECT_EQ(s.sensors[0].label, "FLASER");
+    EXPECT_EQ(s.sensors[0].beam_counts, (std::vector<std::size_t>{180}));
+    EXPECT_NEAR(s.sensors[0].aperture, 179.0 * M_PI / 180.0, 1e-5);
+    EXPECT_NEAR(s.sensors[0].angle_min, -M_PI / 2, 1e-5);
+    EXPECT_NEAR(s.first_time, 21.0199, 1e-9);
+    EXPECT_GT(s.duration, 0.0);
+    EXPECT_NEAR(s.scan_rate, 439.0 / s.duration, 1e-9);
+    EXPECT_GT(s.odometry_path_length, 10.0);
+    EXPECT_EQ(s.beams, 440u * 180u);
+    EXPECT_GE(s.invalid_fraction, 0.0);
+    EXPECT_LT(s.invalid_fraction, 0.5);
+}
+
+TEST(LogSummary, InfoCommandPrintsTextAndJson) {
+    test::TempDir dir;
+    const std::string in = test::datasets() + "/radish/aces.clf.gz";
+    std::string out;
+    ASSERT_EQ(rbpf("info '" + in + "'", &out, dir.file("")), 0) << out;
+    EXPECT_NE(out.find("scans:             440"), std::string::npos) << out;
+    ASSERT_EQ(rbpf("info '" + in + "' --json", &out, dir.file("")), 0) << out;
+    EXPECT_NE(out.find("\"scans\": 440,"), std::string::npos) << out;
+    EXPECT_NE(out.find("\"format\": \"carmen\""), std::string::npos) << out;
+    EXPECT_NE(out.find("\"beam_counts\": [180]"), std::string::npos) << out;
+    EXPECT_EQ(rbpf("info", &out, dir.file("")), 1) << out;
+    EXPECT_EQ(rbpf("info /nonexistent.rawlog", &out, dir.file("")), 2) << out;
+}
+
+}  // namespace
+}  // namespace rbpf::io

@@ -1,0 +1,5 @@
+# tests for live (Kobuki codec, driver, simulator)
+rbpf_add_test(live_kobuki_protocol_test KobukiProtocol_test.cpp)
+rbpf_add_test(live_kobuki_parser_test KobukiPacketParser_test.cpp)
+rbpf_add_test(live_kobuki_odometry_test KobukiOdometry_test.cpp)
+rbpf_add_test(live_kobuki_driver_test KobukiDriver_test.cpp KobukiDriverParams_test.cpp)

@@ -1,0 +1,369 @@
+// The driver against the simulated Kobuki over a real pseudo-terminal: handshake, odometry on a
+// commanded path, encoder wrap, faults mid-stream, safety stop, and the device vanishing.
+// Every wait is an explicit condition with a timeout that fails the test.
+#include <rbpf/core/Errors.h>
+#include <rbpf/live/KobukiDriver.h>
+#include <rbpf/live/SimulatedKobuki.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <thread>
+
+#include <unistd.h>
+
+using namespace rbpf::live;
+using rbpf::Pose2;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Polls `cond` every 2 ms for at most `timeout_s`; true when it held.
+bool eventually(const std::function<bool()>& cond, double timeout_s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < end) {
+        if (cond()) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return cond();
+}
+
+KobukiDriverParams paramsFor(const SimulatedKobuki& sim) {
+    KobukiDriverParams p;
+    p.port = sim.devicePath();
+    return p;
+}
+
+bool connected(const KobukiDriver& d, double timeout_s = 3.0) {
+    return d.waitUntil([](const KobukiDriverStatus& s) { return s.link == LinkStatus::Connected; },
+                       timeout_s);
+}
+
+// Stops the base and waits until the driver has seen packets sent after the sim obeyed, so
+// driver odometry and ground truth describe the same, now stationary, robot.
+void stopAndSettle(KobukiDriver& driver, SimulatedKobuki& sim) {
+    driver.stopMotion();
+    ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{}; }, 2.0));
+    const auto sent = sim.stats().packets_sent;
+    ASSERT_TRUE(eventually([&] { return sim.stats().packets_sent >= sent + 3; }, 2.0));
+    const auto seen = driver.status().packets;
+    ASSERT_TRUE(
+        driver.waitUntil([&](const KobukiDriverStatus& s) { return s.packets >= seen + 3; }, 2.0));
+}
+
+void expectPoseNear(const Pose2& actual, const Pose2& expected, double tol_xy, double tol_theta) {
+    EXPECT_NEAR(actual.x, expected.x, tol_xy);
+    EXPECT_NEAR(actual.y, expected.y, tol_xy);
+    EXPECT_NEAR(rbpf::wrapAngle(actual.theta - expected.theta), 0.0, tol_theta);
+}
+
+class TempDir {
+   public:
+    TempDir() {
+        char tmpl[] = "/tmp/rbpf-live-XXXXXX";
+        path_ = ::mkdtemp(tmpl);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    std::string path() const { return path_; }
+
+   private:
+    std::string path_;
+};
+
+}  // namespace
+
+TEST(KobukiDriver, HandshakeReadsVersionsAndUdid) {
+    SimulatedKobukiOptions opt;
+    opt.udid = {0x11223344, 0x55667788, 0x99AABBCC};
+    SimulatedKobuki sim(opt);
+    sim.start();
+    EXPECT_EQ(sim.devicePath().rfind("/dev/pts/", 0), 0u) << sim.devicePath();
+    KobukiDriver driver(paramsFor(sim));
+    EXPECT_EQ(driver.status().link, LinkStatus::Stopped);
+    driver.start();
+    ASSERT_TRUE(connected(driver)) << driver.status().last_error;
+    ASSERT_TRUE(
+        driver.waitUntil([](const KobukiDriverStatus& s) { return s.gains.has_value(); }, 2.0));
+    const KobukiDriverStatus st = driver.status();
+    ASSERT_TRUE(st.version);
+    EXPECT_EQ(st.version->firmware.text(), "1.2.0");
+    EXPECT_EQ(st.version->hardware.text(), "1.0.4");
+    EXPECT_EQ(st.version->udid, opt.udid);
+    EXPECT_TRUE(st.version->firmware_supported);
+    EXPECT_TRUE(st.version->firmware_recommended);
+    EXPECT_EQ(st.gains->p, 100000u);
+    EXPECT_NEAR(st.battery.voltage, 16.5, 1e-9);
+    EXPECT_EQ(st.battery.level, BatteryLevel::Healthy);
+    EXPECT_NEAR(st.battery.percent, 100.0, 1e-9);
+    EXPECT_EQ(st.bad_checksums, 0u);
+    // The driver stops asking once answered: requests stop growing.
+    const auto asked = sim.stats().request_extras;
+    const auto seen = st.packets;
+    ASSERT_TRUE(
+        driver.waitUntil([&](const KobukiDriverStatus& s) { return s.packets >= seen + 5; }, 2.0));
+    EXPECT_LE(sim.stats().request_extras, asked + 1);
+    EXPECT_GT(sim.stats().base_controls, 0u);
+    EXPECT_EQ(sim.stats().bad_checksums_received, 0u);
+}
+
+TEST(KobukiDriver, IncompatibleFirmwareRefusesMotion) {
+    SimulatedKobukiOptions opt;
+    opt.firmware = {2, 0, 0};
+    SimulatedKobuki sim(opt);
+    sim.start();
+    KobukiDriver driver(paramsFor(sim));
+    driver.start();
+    ASSERT_TRUE(driver.waitUntil(
+        [](const KobukiDriverStatus& s) { return s.link == LinkStatus::Incompatible; }, 3.0));
+    driver.setVelocity(0.2, 0.0);
+    const auto seen = driver.status().packets;
+    ASSERT_TRUE(
+        driver.waitUntil([&](const KobukiDriverStatus& s) { return s.packets >= seen + 5; }, 2.0));
+    EXPECT_EQ(sim.lastCommand(), kobuki::BaseControl{});
+    EXPECT_GT(driver.status().safety.refused_commands, 0u);
+}
+
+TEST(KobukiDriver, OdometryFollowsStraightThenRotationInPlace) {
+    SimulatedKobuki sim;
+    sim.start();
+    KobukiDriver driver(paramsFor(sim));
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    driver.takeSamples();
+
+    // 0.2 m/s straight for about 2 s (until the true base has covered 0.4 m).
+    driver.setVelocity(0.2, 0.0);
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.4; }, 4.0));
+    const auto moving = driver.latest();
+    ASSERT_TRUE(moving);
+    EXPECT_NEAR(moving->v, 0.2, 0.01);
+    stopAndSettle(driver, sim);
+    const Pose2 truth1 = sim.truePose();
+    EXPECT_GE(truth1.x, 0.4);
+    EXPECT_LT(truth1.x, 0.45);  // the stop took effect within ~10 packets
+    const OdometrySample s1 = *driver.latest();
+    // Tolerance: encoder quantisation (1 tick = 0.085 mm) plus gyro quantisation (0.01 deg).
+    expectPoseNear(s1.pose, truth1, 0.002, 0.002);
+    expectPoseNear(s1.encoder_pose, truth1, 0.002, 0.002);
+    EXPECT_TRUE(s1.has_gyro);
+
+    // Rotation in place, 1 rad/s counter-clockwise, to about 90 degrees.
+    driver.setVelocity(0.0, 1.0);
+    ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{115, 1}; }, 2.0));
+    ASSERT_TRUE(eventually([&] { return sim.truePose().theta >= kPi / 2; }, 4.0));
+    stopAndSettle(driver, sim);
+    const Pose2 truth2 = sim.truePose();
+    EXPECT_LT(truth2.theta, kPi / 2 + 0.3);
+    EXPECT_NEAR(truth2.x, truth1.x, 1e-9);  // in place
+    const OdometrySample s2 = *driver.latest();
+    expectPoseNear(s2.pose, truth2, 0.002, 0.002);
+    expectPoseNear(s2.encoder_pose, truth2, 0.002, 0.003);
+
+    // The samples are time-ordered and the MRPT form carries the same pose.
+    const auto samples = driver.takeSamples();
+    ASSERT_GT(samples.size(), 100u);
+    for (std::size_t k = 1; k < samples.size(); ++k) ASSERT_GE(samples[k].t, samples[k - 1].t);
+    const auto obs = toObservation(samples.back());
+    EXPECT_NEAR(obs->odometry.phi(), samples.back().pose.theta, 1e-12);
+    EXPECT_EQ(obs->encoderLeftTicks, samples.back().left_ticks);
+}
+
+TEST(KobukiDriver, EncoderWrapAroundNear65535) {
+    SimulatedKobukiOptions opt;
+    opt.initial_left_ticks = 65300;
+    opt.initial_right_ticks = 65500;
+    opt.initial_timestamp_ms = 65400;
+    SimulatedKobuki sim(opt);
+    sim.start();
+    KobukiDriverParams p = paramsFor(sim);
+    p.use_gyro_heading = false;  // odometry from the encoders alone
+    KobukiDriver driver(p);
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    driver.setVelocity(0.2, 0.0);
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.1; }, 3.0));  // 1172 ticks
+    stopAndSettle(driver, sim);
+    const OdometrySample s = *driver.latest();
+    EXPECT_LT(s.left_ticks, 2000);  // the counters did wrap
+    EXPECT_LT(s.right_ticks, 2000);
+    EXPECT_FALSE(s.has_gyro);
+    expectPoseNear(s.pose, sim.truePose(), 0.001, 0.002);
+}
+
+TEST(KobukiDriver, GarbageAndBadChecksumsMidStream) {
+    SimulatedKobuki sim;
+    sim.start();
+    KobukiDriver driver(paramsFor(sim));
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    driver.setVelocity(0.2, 0.0);
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.05; }, 3.0));
+
+    kobuki::Bytes noise;  // no 0xAA, so none of it can start a frame
+    for (int k = 0; k < 300; ++k) noise.push_back(std::uint8_t((k * 37 + 11) % 0xAA));
+    sim.injectGarbage(noise);
+    sim.corruptNextPackets(5);
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.15; }, 3.0));
+    sim.injectGarbage({0xAA, 0x55, 0x01});              // impossible LENGTH
+    sim.injectGarbage({0xAA, 0x55, 0x05, 0x01, 0x02});  // truncated frame eating the next header
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.25; }, 3.0));
+    stopAndSettle(driver, sim);
+
+    const KobukiDriverStatus st = driver.status();
+    EXPECT_EQ(st.link, LinkStatus::Connected);
+    EXPECT_EQ(st.bad_checksums, 6u);
+    EXPECT_EQ(st.malformed, 1u);
+    EXPECT_GE(st.discarded_bytes, noise.size());
+    EXPECT_EQ(st.lost_count, 0u);
+    expectPoseNear(driver.latest()->pose, sim.truePose(), 0.002, 0.002);
+}
+
+TEST(KobukiDriver, SafetyStopOnBumperAndWheelDrop) {
+    SimulatedKobuki sim;
+    sim.setBatteryVoltage(13.9);
+    sim.start();
+    KobukiDriver driver(paramsFor(sim));
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    EXPECT_EQ(driver.status().battery.level, BatteryLevel::Low);
+
+    sim.setBumper(0x02);
+    ASSERT_TRUE(driver.waitUntil(
+        [](const KobukiDriverStatus& s) { return s.safety.forward_blocked; }, 2.0));
+    driver.setVelocity(0.2, 0.0);
+    const auto seen = driver.status().packets;
+    ASSERT_TRUE(
+        driver.waitUntil([&](const KobukiDriverStatus& s) { return s.packets >= seen + 5; }, 2.0));
+    EXPECT_EQ(sim.lastCommand(), kobuki::BaseControl{});
+    EXPECT_GT(driver.status().safety.refused_commands, 0u);
+    // Backing away and turning are still allowed.
+    driver.setVelocity(-0.1, 0.0);
+    ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{-100, 0}; }, 2.0));
+    driver.setVelocity(0.0, 1.0);
+    ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{115, 1}; }, 2.0));
+
+    sim.setBumper(0);
+    sim.setWheelDrop(0x01);  // wheel drop: nothing moves
+    ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{}; }, 2.0));
+    EXPECT_TRUE(driver.status().safety.motion_blocked);
+    EXPECT_FALSE(driver.status().safety.forward_blocked);
+    sim.setWheelDrop(0);
+    ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{115, 1}; }, 2.0));
+}
+
+TEST(KobukiDriver, DeviceVanishesAndComesBack) {
+    TempDir dir;
+    SimulatedKobukiOptions opt;
+    opt.link_path = dir.path() + "/kobuki";  // like udev's /dev/kobuki symlink
+    SimulatedKobuki sim(opt);
+    sim.start();
+    ASSERT_TRUE(std::filesystem::is_symlink(opt.link_path));
+    KobukiDriver driver(paramsFor(sim));
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    driver.setVelocity(0.2, 0.0);
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.05; }, 3.0));
+    stopAndSettle(driver, sim);
+    const Pose2 before = driver.latest()->pose;
+    const auto asked = sim.stats().request_extras;
+
+    sim.closeDevice();  // unplugged: hang-up on the slave, link removed
+    ASSERT_TRUE(
+        driver.waitUntil([](const KobukiDriverStatus& s) { return s.lost_count == 1; }, 2.0));
+    ASSERT_TRUE(driver.waitUntil(
+        [](const KobukiDriverStatus& s) { return s.link == LinkStatus::Reconnecting; }, 2.0));
+    EXPECT_FALSE(driver.status().last_error.empty());
+
+    sim.openDevice();  // plugged back in: a new pty behind the same link
+    ASSERT_TRUE(driver.waitUntil(
+        [](const KobukiDriverStatus& s) {
+            return s.link == LinkStatus::Connected && s.reconnects == 1;
+        },
+        3.0))
+        << toString(driver.status().link) << ": " << driver.status().last_error;
+    EXPECT_GT(sim.stats().request_extras, asked);  // the handshake ran again
+    // The pose carries on without a jump, and motion works again.
+    const auto seen = driver.status().packets;
+    ASSERT_TRUE(
+        driver.waitUntil([&](const KobukiDriverStatus& s) { return s.packets >= seen + 2; }, 2.0));
+    expectPoseNear(driver.latest()->pose, before, 1e-9, 1e-9);
+    driver.setVelocity(0.2, 0.0);
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.1; }, 3.0));
+    stopAndSettle(driver, sim);
+    expectPoseNear(driver.latest()->pose, sim.truePose(), 0.002, 0.002);
+}
+
+TEST(KobukiDriver, SilentDeviceTimesOutAndRecovers) {
+    SimulatedKobuki sim;
+    sim.start();
+    KobukiDriverParams p = paramsFor(sim);
+    p.lost_timeout_s = 0.3;
+    KobukiDriver driver(p);
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    sim.stop();  // the pty stays open but nothing is streamed
+    ASSERT_TRUE(
+        driver.waitUntil([](const KobukiDriverStatus& s) { return s.lost_count == 1; }, 2.0));
+    EXPECT_NE(driver.status().last_error.find("no valid packet"), std::string::npos)
+        << driver.status().last_error;
+    sim.start();
+    ASSERT_TRUE(driver.waitUntil(
+        [](const KobukiDriverStatus& s) {
+            return s.link == LinkStatus::Connected && s.reconnects == 1;
+        },
+        3.0))
+        << driver.status().last_error;
+}
+
+TEST(KobukiDriver, CommandTimeoutStopsAndResetZeroesThePose) {
+    SimulatedKobuki sim;
+    sim.start();
+    KobukiDriverParams p = paramsFor(sim);
+    p.command_timeout_s = 0.2;
+    KobukiDriver driver(p);
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    driver.setVelocity(0.2, 0.0);
+    ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{200, 0}; }, 2.0));
+    // Nobody renews the command: the driver itself sends the stop.
+    ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{}; }, 2.0));
+    EXPECT_GT(sim.truePose().x, 0.01);  // it did drive for most of the 0.2 s first
+
+    driver.resetOdometry();
+    const auto seen = driver.status().packets;
+    ASSERT_TRUE(
+        driver.waitUntil([&](const KobukiDriverStatus& s) { return s.packets >= seen + 2; }, 2.0));
+    expectPoseNear(driver.latest()->pose, Pose2{}, 1e-3, 1e-3);
+}
+
+TEST(KobukiDriver, MissingPortKeepsTryingWithoutThrowing) {
+    TempDir dir;
+    KobukiDriverParams p;
+    p.port = dir.path() + "/nothing-here";
+    KobukiDriver driver(p);
+    driver.start();
+    ASSERT_TRUE(
+        driver.waitUntil([](const KobukiDriverStatus& s) { return !s.last_error.empty(); }, 2.0));
+    EXPECT_EQ(driver.status().link, LinkStatus::Connecting);
+    EXPECT_NE(driver.status().last_error.find("nothing-here"), std::string::npos);
+    driver.stop();
+    EXPECT_EQ(driver.status().link, LinkStatus::Stopped);
+}
+
+TEST(KobukiDriver, BadParamsNameTheKey) {
+    KobukiDriverParams p;
+    p.lost_timeout_s = 0;
+    try {
+        KobukiDriver driver(p);
+        FAIL() << "expected ConfigError";
+    } catch (const rbpf::ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("kobuki.lost_timeout_s"), std::string::npos);
+    }
+}
