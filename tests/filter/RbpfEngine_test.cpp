@@ -225,3 +225,33 @@ TEST(BasicEngine, EmptyScanOnlyMovesParticles) {
     EXPECT_NEAR(s.best_pose.x, run.steps[10].odometry.x, 1e-9);
     EXPECT_EQ(e->snapshot()->best_path.size(), 2u);
 }
+
+TEST(BasicEngine, RestoredStateReplaysToTheSamePath) {
+    const Recording run = simulate();
+    auto e = makeBasicEngine(config(4, 12));
+    std::shared_ptr<const rbpf::filter::EngineState> at40;
+    for (std::size_t k = 0; k < run.steps.size(); ++k) {
+        e->process(run.steps[k]);
+        if (k == 40) at40 = e->saveState();
+    }
+    ASSERT_TRUE(at40);
+    const auto first = e->snapshot()->best_path;
+
+    e->restoreState(*at40);
+    EXPECT_EQ(e->snapshot()->step, 41u);
+    for (std::size_t k = 41; k < run.steps.size(); ++k) e->process(run.steps[k]);
+    const auto again = e->snapshot()->best_path;
+    ASSERT_EQ(again.size(), first.size());
+    for (std::size_t i = 0; i < first.size(); ++i) {
+        EXPECT_EQ(first[i].pose.x, again[i].pose.x) << i;
+        EXPECT_EQ(first[i].pose.theta, again[i].pose.theta) << i;
+    }
+}
+
+TEST(BasicEngine, RejectsAStateOfAnotherParticleCount) {
+    const Recording run = simulate();
+    auto a = makeBasicEngine(config(4, 12));
+    auto b = makeBasicEngine(config(4, 5));
+    a->process(run.steps[0]);
+    EXPECT_THROW(b->restoreState(*a->saveState()), rbpf::RuntimeError);
+}

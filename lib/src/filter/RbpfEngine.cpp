@@ -261,6 +261,54 @@ std::shared_ptr<const Snapshot> RbpfEngine::snapshot() const {
     return s;
 }
 
+// Particles copy cheaply (shared map tiles and path nodes), so a checkpoint costs little.
+struct RbpfEngine::SavedState : EngineState {
+    std::size_t n = 0;
+    std::vector<Particle> particles;
+    bool started = false;
+    std::size_t steps = 0, updates = 0, best = 0;
+    double last_timestamp = 0.0;
+    Pose2 last_odometry, update_odometry, partial;
+    double travelled = 0.0, turned = 0.0;
+    std::vector<TimedPose> odometry_path;
+};
+
+std::shared_ptr<const EngineState> RbpfEngine::saveState() const {
+    auto s = std::make_shared<SavedState>();
+    s->n = n_;
+    s->particles = particles_;
+    s->started = started_;
+    s->steps = steps_;
+    s->updates = updates_;
+    s->best = best_;
+    s->last_timestamp = last_timestamp_;
+    s->last_odometry = last_odometry_;
+    s->update_odometry = update_odometry_;
+    s->partial = partial_;
+    s->travelled = travelled_;
+    s->turned = turned_;
+    s->odometry_path = odometry_path_;
+    return s;
+}
+
+void RbpfEngine::restoreState(const EngineState& state) {
+    const auto* s = dynamic_cast<const SavedState*>(&state);
+    if (!s) throw RuntimeError("restoreState: the state was not saved by an RbpfEngine");
+    if (s->n != n_) throw RuntimeError("restoreState: the state has another particle count");
+    particles_ = s->particles;
+    started_ = s->started;
+    steps_ = s->steps;
+    updates_ = s->updates;
+    best_ = s->best;
+    last_timestamp_ = s->last_timestamp;
+    last_odometry_ = s->last_odometry;
+    update_odometry_ = s->update_odometry;
+    partial_ = s->partial;
+    travelled_ = s->travelled;
+    turned_ = s->turned;
+    odometry_path_ = s->odometry_path;
+}
+
 MemoryStats RbpfEngine::memory() const {
     std::vector<const map::TiledGrid*> grids;
     grids.reserve(n_);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <rbpf/core/Errors.h>
 #include <rbpf/core/Params.h>
 #include <rbpf/filter/Snapshot.h>
 #include <rbpf/filter/StepStats.h>
@@ -26,6 +27,12 @@ struct MemoryStats {
     double map_bytes_total = 0.0;
 };
 
+/// An engine's whole filter state at one step, opaque to everyone but the engine that saved it.
+class EngineState {
+   public:
+    virtual ~EngineState() = default;
+};
+
 /// A SLAM filter: consumes Steps, hands out Snapshots. Not thread-safe: one owner (the Runner).
 class Engine {
    public:
@@ -35,6 +42,15 @@ class Engine {
     /// The current state, built on demand (cost ~ one grid conversion).
     virtual std::shared_ptr<const Snapshot> snapshot() const = 0;
     virtual MemoryStats memory() const { return {}; }
+
+    /// Checkpoints for seeking back (the GUI keeps one every K steps, then replays): the state
+    /// after the last process() call, or nullptr when this engine cannot save one.
+    virtual std::shared_ptr<const EngineState> saveState() const { return nullptr; }
+    /// Returns to a state this engine (or one created with the same config) saved. Throws
+    /// RuntimeError for a state of another kind.
+    virtual void restoreState(const EngineState& /*state*/) {
+        throw RuntimeError("this filter cannot restore a saved state");
+    }
 };
 
 /// Engines from plugins must be destroyed by their plugin: the deleter carries that.

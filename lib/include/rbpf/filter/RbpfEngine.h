@@ -41,7 +41,11 @@ class RbpfEngine : public Engine {
     const MotionModel& motionModel() const { return motion_; }
     const LikelihoodField& observationModel() const { return observation_; }
 
+    std::shared_ptr<const EngineState> saveState() const override;
+    void restoreState(const EngineState& state) override;
+
    private:
+    struct SavedState;
     void initialise(const io::Step& step, StepStats& stats);
     void update(const io::Step& step, const Pose2& u, StepStats& stats);
     void insertScan(const io::Step& step);
