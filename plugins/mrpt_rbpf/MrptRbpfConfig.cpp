@@ -13,6 +13,12 @@ namespace rbpf::mrpt_rbpf {
 
 namespace {
 
+constexpr auto real = &ParamSpec::real;
+constexpr auto integer = &ParamSpec::integer;
+constexpr auto flag = &ParamSpec::flag;
+constexpr auto text = &ParamSpec::text;
+constexpr auto choice = &ParamSpec::choice;
+
 using mrpt::bayes::CParticleFilter;
 using mrpt::obs::CActionRobotMovement2D;
 
@@ -22,52 +28,6 @@ const std::vector<std::string> kAlgorithms = {"pfStandardProposal", "pfAuxiliary
                                               "pfOptimalProposal", "pfAuxiliaryPFOptimal"};
 const std::vector<std::string> kResampling = {"prMultinomial", "prResidual", "prStratified",
                                               "prSystematic"};
-
-ParamSpec real(const std::string& name, double def, double lo, double hi,
-               const std::string& description) {
-    ParamSpec s;
-    s.name = name;
-    s.type = ParamSpec::Type::Double;
-    s.default_value = def;
-    s.min = lo;
-    s.max = hi;
-    s.description = description;
-    return s;
-}
-
-ParamSpec integer(const std::string& name, std::int64_t def, double lo, double hi,
-                  const std::string& description) {
-    ParamSpec s = real(name, 0.0, lo, hi, description);
-    s.type = ParamSpec::Type::Int;
-    s.default_value = def;
-    return s;
-}
-
-ParamSpec flag(const std::string& name, bool def, const std::string& description) {
-    ParamSpec s;
-    s.name = name;
-    s.type = ParamSpec::Type::Bool;
-    s.default_value = def;
-    s.description = description;
-    return s;
-}
-
-ParamSpec text(const std::string& name, const std::string& def, const std::string& description) {
-    ParamSpec s;
-    s.name = name;
-    s.type = ParamSpec::Type::String;
-    s.default_value = def;
-    s.description = description;
-    return s;
-}
-
-ParamSpec choice(const std::string& name, const std::string& def,
-                 const std::vector<std::string>& choices, const std::string& description) {
-    ParamSpec s = text(name, def, description);
-    s.type = ParamSpec::Type::Enum;
-    s.choices = choices;
-    return s;
-}
 
 std::size_t indexOf(const std::vector<std::string>& names, const std::string& name) {
     for (std::size_t i = 0; i < names.size(); ++i)

@@ -117,13 +117,13 @@ TEST(MapCliConfig, PrintConfigEchoesSetValues) {
 TEST(MapCliConfig, YamlFileAndSetOverride) {
     const fs::path cfg = fs::temp_directory_path() / "rbpf_cli_config.yaml";
     std::ofstream(cfg) << "filter:\n  name: basic\n  particles: 9\n  params:\n    beta: 0.25\n"
-                          "source:\n  max_usable_range: 25\n";
+                          "source:\n  min_range: 0.05\n";
     const auto r = runCommand(rbpfExe() + " map --print-config --config " + shellQuote(cfg) +
                               " --set beta=0.4");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("particles: 9"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("beta: 0.4"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("max_usable_range: 25"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("min_range: 0.05"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ void checkTiny(const std::vector<Step>& steps) {
     EXPECT_NEAR(a.odometry.y, 2.0, 1e-12);
     EXPECT_NEAR(a.odometry.theta, 0.5, 1e-12);
     EXPECT_FLOAT_EQ(a.scan.max_range, 10.0f);
-    EXPECT_FLOAT_EQ(a.scan.max_usable_range, 10.0f);  // default 30 m capped at the sensor max
+    EXPECT_FLOAT_EQ(a.scan.max_usable_range, 10.0f);  // no cap by default: the sensor max
     EXPECT_DOUBLE_EQ(a.scan.sensor_pose.x, 0.2);
     ASSERT_EQ(a.scan.size(), 4u);
     EXPECT_NEAR(a.scan.angle_min, -90 * kDeg, 1e-6);
@@ -158,8 +158,8 @@ TEST(CarmenSource, AcesDatasetHas440IncreasingScansOf180Beams) {
     EXPECT_NEAR(steps[4].odometry.x, -0.279782, 1e-9);
     EXPECT_NEAR(steps[4].odometry.y, -1.148336, 1e-9);
     EXPECT_NEAR(steps[4].odometry.theta, -1.671877, 1e-9);
-    // 50 m readings are below the default max (no PARAM): valid, and usable only to 30 m.
-    EXPECT_FLOAT_EQ(steps[0].scan.max_usable_range, 30.0f);
+    // 50 m readings are below the default max (no PARAM): valid; the engine caps their use.
+    EXPECT_FLOAT_EQ(steps[0].scan.max_usable_range, 81.92f);
 }
 
 }  // namespace

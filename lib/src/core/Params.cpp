@@ -24,6 +24,56 @@ std::string lower(std::string s) {
 
 }  // namespace
 
+ParamSpec ParamSpec::real(const std::string& name, double def, double lo, double hi,
+                          const std::string& description) {
+    ParamSpec s;
+    s.name = name;
+    s.type = Type::Double;
+    s.default_value = def;
+    s.min = lo;
+    s.max = hi;
+    s.description = description;
+    return s;
+}
+
+ParamSpec ParamSpec::integer(const std::string& name, std::int64_t def, double lo, double hi,
+                             const std::string& description) {
+    ParamSpec s = real(name, 0.0, lo, hi, description);
+    s.type = Type::Int;
+    s.default_value = def;
+    return s;
+}
+
+ParamSpec ParamSpec::flag(const std::string& name, bool def, const std::string& description) {
+    ParamSpec s;
+    s.name = name;
+    s.type = Type::Bool;
+    s.default_value = def;
+    s.description = description;
+    return s;
+}
+
+ParamSpec ParamSpec::text(const std::string& name, const std::string& def,
+                          const std::string& description) {
+    ParamSpec s;
+    s.name = name;
+    s.type = Type::String;
+    s.default_value = def;
+    s.description = description;
+    return s;
+}
+
+ParamSpec ParamSpec::choice(const std::string& name, const std::string& def,
+                            std::vector<std::string> choices, const std::string& description) {
+    ParamSpec s;
+    s.name = name;
+    s.type = Type::Enum;
+    s.default_value = def;
+    s.choices = std::move(choices);
+    s.description = description;
+    return s;
+}
+
 std::string toText(const ParamValue& v) {
     struct Visitor {
         std::string operator()(bool b) const { return b ? "true" : "false"; }

@@ -5,25 +5,8 @@ namespace rbpf::filter {
 
 namespace {
 
-ParamSpec real(const std::string& name, double def, double lo, double hi,
-               const std::string& description) {
-    ParamSpec s;
-    s.name = name;
-    s.type = ParamSpec::Type::Double;
-    s.default_value = def;
-    s.min = lo;
-    s.max = hi;
-    s.description = description;
-    return s;
-}
-
-ParamSpec integer(const std::string& name, std::int64_t def, double lo, double hi,
-                  const std::string& description) {
-    ParamSpec s = real(name, 0.0, lo, hi, description);
-    s.type = ParamSpec::Type::Int;
-    s.default_value = def;
-    return s;
-}
+constexpr auto real = &ParamSpec::real;
+constexpr auto integer = &ParamSpec::integer;
 
 }  // namespace
 

@@ -49,8 +49,6 @@ void setKey(MapConfig& c, const std::string& key, const std::string& value) {
         c.seed = static_cast<std::uint64_t>(parseInt(value, key, 0));
     } else if (key.compare(0, kParams.size(), kParams) == 0) {
         c.params.push_back({key.substr(kParams.size()), value, key});
-    } else if (key == "source.max_usable_range") {
-        c.source.max_usable_range = parseReal(value, key);
     } else if (key == "source.min_range") {
         c.source.min_range = parseReal(value, key);
     } else if (key == "output.octomap") {
@@ -62,7 +60,7 @@ void setKey(MapConfig& c, const std::string& key, const std::string& value) {
         throw ConfigError(
             "unknown key '" + key +
             "' (known: filter.name, filter.particles, filter.seed, filter.params.<name>, "
-            "source.max_usable_range, source.min_range, output.octomap, "
+            "source.min_range, output.octomap, "
             "output.octomap_height)");
     }
 }
@@ -141,7 +139,6 @@ std::string MapConfig::toYaml(const ParamSet& resolved) const {
     for (const auto& [name, value] : resolved.values())
         o << "    " << name << ": " << toText(value) << "\n";
     o << "source:\n"
-      << "  max_usable_range: " << source.max_usable_range << "\n"
       << "  min_range: " << source.min_range << "\n"
       << "output:\n"
       << "  octomap: " << (write_octomap ? "true" : "false") << "\n"

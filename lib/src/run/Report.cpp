@@ -94,7 +94,6 @@ std::string buildReportJson(const ReportInputs& in) {
     j.endObject();
     j.endObject();
     j.key("source").beginObject();
-    j.key("max_usable_range").value(in.config->source.max_usable_range);
     j.key("min_range").value(in.config->source.min_range);
     j.endObject();
 

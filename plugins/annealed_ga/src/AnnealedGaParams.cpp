@@ -7,45 +7,10 @@ namespace rbpf::annealed_ga {
 
 namespace {
 
-ParamSpec real(const std::string& name, double def, double lo, double hi,
-               const std::string& description) {
-    ParamSpec s;
-    s.name = name;
-    s.type = ParamSpec::Type::Double;
-    s.default_value = def;
-    s.min = lo;
-    s.max = hi;
-    s.description = description;
-    return s;
-}
-
-ParamSpec integer(const std::string& name, std::int64_t def, double lo, double hi,
-                  const std::string& description) {
-    ParamSpec s = real(name, 0.0, lo, hi, description);
-    s.type = ParamSpec::Type::Int;
-    s.default_value = def;
-    return s;
-}
-
-ParamSpec flag(const std::string& name, bool def, const std::string& description) {
-    ParamSpec s;
-    s.name = name;
-    s.type = ParamSpec::Type::Bool;
-    s.default_value = def;
-    s.description = description;
-    return s;
-}
-
-ParamSpec choice(const std::string& name, const std::string& def, std::vector<std::string> choices,
-                 const std::string& description) {
-    ParamSpec s;
-    s.name = name;
-    s.type = ParamSpec::Type::Enum;
-    s.default_value = def;
-    s.choices = std::move(choices);
-    s.description = description;
-    return s;
-}
+constexpr auto real = &ParamSpec::real;
+constexpr auto integer = &ParamSpec::integer;
+constexpr auto flag = &ParamSpec::flag;
+constexpr auto choice = &ParamSpec::choice;
 
 const char* scheduleName(AlphaSchedule s) {
     switch (s) {

@@ -21,6 +21,17 @@ struct ParamSpec {
     double max = 1e300;
     std::vector<std::string> choices;  ///< allowed values for Enum
     std::string description;
+
+    // Builders for spec lists.
+    static ParamSpec real(const std::string& name, double def, double lo, double hi,
+                          const std::string& description);
+    static ParamSpec integer(const std::string& name, std::int64_t def, double lo, double hi,
+                             const std::string& description);
+    static ParamSpec flag(const std::string& name, bool def, const std::string& description);
+    static ParamSpec text(const std::string& name, const std::string& def,
+                          const std::string& description);
+    static ParamSpec choice(const std::string& name, const std::string& def,
+                            std::vector<std::string> choices, const std::string& description);
 };
 
 /// Parameter values by name, always complete and validated against a spec list.

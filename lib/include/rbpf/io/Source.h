@@ -10,8 +10,9 @@ namespace rbpf::io {
 
 /// Options that shape how every source normalises scans.
 struct SourceOptions {
-    /// Beams longer than this carry free space only (GMapping's maxUrange); <= 0: sensor max.
-    double max_usable_range = 30.0;
+    /// Beams longer than this carry free space only (GMapping's maxUrange); <= 0 (default): no
+    /// cap at the source (the filters' max_usable_range parameter applies; live sources may cap).
+    double max_usable_range = 0.0;
     /// Ranges below this are invalid (metres).
     double min_range = 0.01;
 };
