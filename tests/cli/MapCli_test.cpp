@@ -127,3 +127,25 @@ TEST(MapCliConfig, YamlFileAndSetOverride) {
 }
 
 }  // namespace
+
+namespace {
+
+// On a terminal (a pty from `script`), `rbpf map` draws a progress line; --quiet removes it.
+TEST(MapCliProgress, DrawsAProgressLineOnATerminalOnly) {
+    const fs::path out =
+        fs::temp_directory_path() / ("rbpf_cli_progress_" + std::to_string(::getpid()));
+    const std::string map = rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") +
+                            " --particles 5 --out " + shellQuote(out);
+    const auto tty = runCommand("script -qec " + shellQuote(map) + " /dev/null");
+    ASSERT_EQ(tty.exit_code, 0) << tty.output;
+    for (const char* part : {"%]", "scans/s", "ETA", "Neff"})
+        EXPECT_NE(tty.output.find(part), std::string::npos) << part << " in: " << tty.output;
+    const auto quiet = runCommand("script -qec " + shellQuote(map + " --quiet") + " /dev/null");
+    ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
+    EXPECT_EQ(quiet.output.find("scans/s"), std::string::npos) << quiet.output;
+    const auto piped = runCommand(map);
+    EXPECT_EQ(piped.output.find("scans/s"), std::string::npos)
+        << "not a terminal: " << piped.output;
+}
+
+}  // namespace
