@@ -3,6 +3,7 @@ project(rbpf_studio VERSION 0.1.0 LANGUAGES CXX)
 
 option(RBPF_WERROR "Treat compiler warnings as errors" OFF)
 option(RBPF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RBPF_BUILD_GUI "Build the rbpf-studio desktop application (Qt5)" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -35,10 +36,21 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(octomap REQUIRED)
 find_package(ZLIB REQUIRED)
+if(RBPF_BUILD_GUI)
+  find_package(Qt5 REQUIRED COMPONENTS Widgets Charts Test)
+endif()
 
 add_subdirectory(lib)
 add_subdirectory(plugins)
 add_subdirectory(app)
+
+# `product`: the executables and plugins a user runs, without the tests (packaging/quickstart.sh).
+get_property(rbpf_product_plugins GLOBAL PROPERTY RBPF_PRODUCT_PLUGINS)
+add_custom_target(product)
+add_dependencies(product rbpf ${rbpf_product_plugins})
+if(TARGET rbpf-studio)
+  add_dependencies(product rbpf-studio)
+endif()
 
 if(RBPF_BUILD_TESTS)
   enable_testing()

@@ -26,6 +26,7 @@ function(rbpf_add_plugin target plugin_name)
   target_link_libraries(${target} PRIVATE rbpf::core)
   if(NOT PLUGIN_NO_INSTALL)
     install(TARGETS ${target} LIBRARY DESTINATION "${RBPF_PLUGIN_SUBDIR}")
+    set_property(GLOBAL APPEND PROPERTY RBPF_PRODUCT_PLUGINS ${target})
   endif()
 endfunction()
 

@@ -1,4 +1,5 @@
 # rbpf_core: the Qt-free library every app and plugin links.
+find_package(mrpt-hwdrivers REQUIRED)  # live lidars (src/live)
 add_library(rbpf_core SHARED)
 add_library(rbpf::core ALIAS rbpf_core)
 rbpf_target_defaults(rbpf_core)
@@ -8,7 +9,7 @@ target_include_directories(rbpf_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rbpf_core
   PUBLIC mrpt::maps mrpt::obs mrpt::poses mrpt::containers mrpt::system Eigen3::Eigen
-  PRIVATE mrpt::io mrpt::slam ${OpenCV_LIBS} octomap ZLIB::ZLIB ${CMAKE_DL_LIBS})
+  PRIVATE mrpt::io mrpt::slam mrpt::hwdrivers ${OpenCV_LIBS} octomap ZLIB::ZLIB ${CMAKE_DL_LIBS})
 target_include_directories(rbpf_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(rbpf_core PRIVATE
   RBPF_VERSION="${PROJECT_VERSION}"
@@ -29,6 +30,7 @@ add_subdirectory(src/export)
 add_subdirectory(src/run)
 add_subdirectory(src/sim)
 add_subdirectory(src/live)
+add_subdirectory(src/bench)
 
 install(TARGETS rbpf_core EXPORT rbpfTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

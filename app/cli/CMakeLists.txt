@@ -7,7 +7,9 @@ add_executable(rbpf
   ConvertCommand.cpp
   InfoCommand.cpp
   FiltersCommand.cpp
-  SimCommand.cpp)
+  SimCommand.cpp
+  BenchCommand.cpp
+  LiveCommand.cpp)
 rbpf_target_defaults(rbpf)
 target_link_libraries(rbpf PRIVATE rbpf::core)
 install(TARGETS rbpf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

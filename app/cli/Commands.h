@@ -13,5 +13,7 @@ int runConvert(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runFilters(const std::vector<std::string>& args);
 int runSim(const std::vector<std::string>& args);
+int runLive(const std::vector<std::string>& args);
+int runBench(const std::vector<std::string>& args);
 
 }  // namespace rbpf::cli

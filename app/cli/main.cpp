@@ -26,6 +26,12 @@ constexpr const char* kUsage =
     "  filters [--plugin-path DIR]...    list filters and their parameters\n"
     "  sim [CONFIG.yaml] --out DIR [--world lab|building|IMAGE] [--seed S] ...\n"
     "                                    simulated world and robot with exact ground truth\n"
+    "  live [CONFIG.yaml] --out DIR [--simulated] [--duration S] [--filter F] [--particles N]\n"
+    "                                    live mapping (Kobuki + lidar, or the simulated robot);\n"
+    "                                    rbpf map's outputs plus live.rawlog; Ctrl-C saves\n"
+    "  bench SPEC.yaml --out DIR [-j N] [--quiet] [--datasets DIR] [--commit SHA]\n"
+    "                                    every dataset x filter x N x seed as rbpf map runs;\n"
+    "                                    results.csv, report.md (95 % intervals), plots\n"
     "\n"
     "exit codes: 0 success, 1 bad usage or config, 2 unreadable or invalid input, 3 runtime "
     "failure\n";
@@ -47,6 +53,8 @@ int main(int argc, char** argv) {
         if (command == "info") return rbpf::cli::runInfo(args);
         if (command == "filters") return rbpf::cli::runFilters(args);
         if (command == "sim") return rbpf::cli::runSim(args);
+        if (command == "live") return rbpf::cli::runLive(args);
+        if (command == "bench") return rbpf::cli::runBench(args);
         std::fprintf(stderr, "rbpf: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return 1;
     } catch (const rbpf::ConfigError& e) {

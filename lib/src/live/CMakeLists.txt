@@ -8,4 +8,11 @@ target_sources(rbpf_core PRIVATE
   KobukiDriverParams.cpp
   KobukiDriver.cpp
   SimulatedKobuki.cpp
+  ScipProtocol.cpp
+  ScipSimulator.cpp
+  LidarDevice.cpp
+  LiveSource.cpp
+  WaypointPilot.cpp
+  SimulatedRobot.cpp
+  LiveConfig.cpp
 )

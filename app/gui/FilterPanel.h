@@ -1,0 +1,60 @@
+#pragma once
+
+// Picks a filter from the registry and edits its configuration: a parameter form generated
+// from its ParamSpecs, the seed, the particle count. "Restart" asks for a new run with them;
+// "Compare" asks for a second session running another filter on the same log.
+
+#include "ParamForm.h"
+#include "SessionWorker.h"
+
+#include <rbpf/plugin/FilterRegistry.h>
+
+#include <QWidget>
+
+#include <memory>
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QScrollArea;
+class QSpinBox;
+
+namespace rbpf::gui {
+
+class FilterPanel : public QWidget {
+    Q_OBJECT
+   public:
+    FilterPanel(std::shared_ptr<const plugin::FilterRegistry> registry, QWidget* parent = nullptr);
+
+    /// The configuration shown. Throws ConfigError naming the key of a bad value.
+    SessionConfig config() const;
+    /// A configuration for the compare session: the compare filter at its defaults, same
+    /// seed and particle count.
+    SessionConfig compareConfig() const;
+    /// Selects `name` (false when the registry has no such filter).
+    bool selectFilter(const QString& name);
+    /// Selects the filter the compare session runs (false when unknown).
+    bool selectCompareFilter(const QString& name);
+    void setParticles(int n);
+    void setSeed(int seed);
+    QString filterName() const;
+    ParamForm* form() const { return form_; }
+
+   signals:
+    void restartRequested();
+    void compareRequested();
+
+   private:
+    void onFilterChanged();
+
+    std::shared_ptr<const plugin::FilterRegistry> registry_;
+    QComboBox* filter_ = nullptr;
+    QLabel* description_ = nullptr;
+    ParamForm* form_ = nullptr;
+    QScrollArea* scroll_ = nullptr;
+    QSpinBox* seed_ = nullptr;
+    QSpinBox* particles_ = nullptr;
+    QComboBox* compare_filter_ = nullptr;
+};
+
+}  // namespace rbpf::gui

@@ -1,0 +1,558 @@
+#include "MainWindow.h"
+
+#include "FilterPanel.h"
+#include "MapView.h"
+#include "PlotPanel.h"
+#include "ScorePanel.h"
+
+#include <rbpf/core/Errors.h>
+#include <rbpf/eval/Ate.h>
+#include <rbpf/export/MapImage.h>
+#include <rbpf/export/TrajectoryWriter.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QSlider>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QThread>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rbpf::gui {
+
+namespace {
+constexpr int kMaxRecent = 8;
+constexpr qint64 kScoreIntervalMs = 500;
+
+std::shared_ptr<const plugin::FilterRegistry> discoverFilters(const MainWindowOptions& o,
+                                                              QStringList& warnings) {
+    try {
+        auto r = std::make_shared<plugin::FilterRegistry>(
+            plugin::FilterRegistry::discover(o.plugin_paths));
+        for (const auto& d : r->diagnostics()) warnings << QString::fromStdString(d.message);
+        return r;
+    } catch (const std::exception& e) {
+        warnings << QString::fromStdString(e.what());
+        return std::make_shared<plugin::FilterRegistry>(plugin::FilterRegistry::discover());
+    }
+}
+
+QString originName(filter::ParticleOrigin o) {
+    switch (o) {
+        case filter::ParticleOrigin::Proposal:
+            return "proposal";
+        case filter::ParticleOrigin::Copy:
+            return "copy (resampled)";
+        case filter::ParticleOrigin::Crossover:
+            return "crossover";
+        case filter::ParticleOrigin::Mutation:
+            return "mutation";
+        case filter::ParticleOrigin::Move:
+            return "move";
+    }
+    return "?";
+}
+
+QString className(filter::WeightClass c) {
+    switch (c) {
+        case filter::WeightClass::None:
+            return "none";
+        case filter::WeightClass::High:
+            return "high";
+        case filter::WeightClass::Medium:
+            return "medium";
+        case filter::WeightClass::Low:
+            return "low";
+    }
+    return "?";
+}
+
+/// Starts `worker` in a new thread; the thread deletes it when it finishes.
+QThread* startWorker(SessionWorker* worker, QObject* parent) {
+    auto* thread = new QThread(parent);
+    worker->moveToThread(thread);
+    QObject::connect(thread, &QThread::finished, worker, &QObject::deleteLater);
+    thread->start();
+    return thread;
+}
+
+void stopWorker(SessionWorker*& worker, QThread*& thread) {
+    if (!thread) return;
+    QMetaObject::invokeMethod(worker, &SessionWorker::shutdown, Qt::BlockingQueuedConnection);
+    thread->quit();
+    thread->wait();
+    delete thread;
+    thread = nullptr;
+    worker = nullptr;
+}
+}  // namespace
+
+MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
+    : QMainWindow(parent), options_(options) {
+    qRegisterMetaType<rbpf::gui::FramePtr>();
+    qRegisterMetaType<rbpf::gui::SessionConfig>();
+    qRegisterMetaType<std::shared_ptr<rbpf::gui::StepCache>>();
+    setWindowTitle(tr("RBPF Studio"));
+    setAcceptDrops(true);
+    QStringList warnings;
+    registry_ = discoverFilters(options_, warnings);
+
+    map_view_ = new MapView(this);
+    map_view_->setObjectName("mapView");
+    views_ = new QSplitter(Qt::Horizontal, this);
+    views_->addWidget(map_view_);
+    auto* central = new QWidget(this);
+    auto* layout = new QVBoxLayout(central);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->addWidget(views_, 1);
+    setCentralWidget(central);
+    buildTransport();
+    layout->addWidget(slider_->parentWidget());
+    buildDocks();
+    buildActions();
+
+    status_cursor_ = new QLabel(this);
+    status_run_ = new QLabel(this);
+    statusBar()->addWidget(status_run_, 1);
+    statusBar()->addPermanentWidget(status_cursor_);
+    connect(map_view_, &MapView::cursorMoved, this, [this](double x, double y) {
+        status_cursor_->setText(tr("x %1 m  y %2 m").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
+    });
+    connect(map_view_, &MapView::particleClicked, this, &MainWindow::onParticleClicked);
+
+    worker_ = new SessionWorker(registry_, options_.checkpoint_every);
+    connect(worker_, &SessionWorker::frameReady, this, &MainWindow::onFrame);
+    connect(worker_, &SessionWorker::logOpened, this, &MainWindow::onLogOpened);
+    connect(worker_, &SessionWorker::error, this, &MainWindow::showError);
+    connect(worker_, &SessionWorker::playingChanged, this, [this](bool p) {
+        playing_ = p;
+        play_action_->setText(p ? tr("Pause") : tr("Play"));
+        updateStatus();
+    });
+    thread_ = startWorker(worker_, this);
+
+    resize(1400, 900);
+    if (options_.use_settings) {
+        QSettings s;
+        restoreGeometry(s.value("window/geometry").toByteArray());
+        restoreState(s.value("window/state").toByteArray());
+        recent_ = s.value("recent").toStringList();
+        filter_panel_->selectFilter(s.value("filter/name", "basic").toString());
+        filter_panel_->setParticles(s.value("filter/particles", 30).toInt());
+        filter_panel_->setSeed(s.value("filter/seed", 1).toInt());
+    }
+    updateRecentMenu();
+    updateThreshold();
+    updateStatus();
+    if (!warnings.isEmpty()) summary_->setPlainText(tr("Plugin warnings:\n") + warnings.join("\n"));
+}
+
+MainWindow::~MainWindow() {
+    stopWorker(compare_worker_, compare_thread_);
+    stopWorker(worker_, thread_);
+}
+
+QString MainWindow::askSavePath(const QString& title, const QString& filter,
+                                const QString& suffix) {
+    QSettings s;
+    const QString dir = options_.use_settings ? s.value("lastDir").toString() : QString();
+    QString p = QFileDialog::getSaveFileName(this, title, dir, filter);
+    if (!p.isEmpty() && QFileInfo(p).suffix().isEmpty()) p += "." + suffix;
+    return p;
+}
+
+void MainWindow::showError(const QString& message) {
+    // Non-blocking, window-modal: the application keeps running and tests can find the box.
+    auto* box =
+        new QMessageBox(QMessageBox::Critical, tr("RBPF Studio"), message, QMessageBox::Ok, this);
+    box->setObjectName("errorBox");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+    statusBar()->showMessage(message, 10000);
+    if (!last_frame_) step_label_->setText(tr("no log"));
+    emit errorShown(message);
+}
+
+void MainWindow::openLog(const QString& path) {
+    if (!QFileInfo(path).isFile()) {
+        showError(tr("%1: no such file").arg(path));
+        return;
+    }
+    stopWorker(compare_worker_, compare_thread_);
+    if (compare_view_) {
+        delete compare_view_;
+        compare_view_ = nullptr;
+    }
+    SessionConfig config;
+    try {
+        config = filter_panel_->config();
+    } catch (const std::exception& e) {
+        showError(QString::fromStdString(e.what()));
+        return;
+    }
+    config.session = ++session_;
+    last_frame_.reset();
+    plots_->reset();
+    scores_->clear();
+    map_view_->setReference({});
+    summary_->setPlainText(tr("Reading %1 ...").arg(path));
+    step_label_->setText(tr("reading log..."));
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, path, config] { w->openLog(path, config); }, Qt::QueuedConnection);
+}
+
+void MainWindow::onLogOpened(const QString& path, const QString& summary, quint64 scans,
+                             std::shared_ptr<StepCache> cache) {
+    log_path_ = path;
+    total_scans_ = scans;
+    cache_ = std::move(cache);
+    summary_->setPlainText(summary);
+    slider_->blockSignals(true);
+    slider_->setRange(0, static_cast<int>(scans));
+    slider_->setValue(0);
+    slider_->blockSignals(false);
+    setWindowTitle(tr("RBPF Studio - %1").arg(QFileInfo(path).fileName()));
+    addRecent(path);
+    if (options_.use_settings) QSettings().setValue("lastDir", QFileInfo(path).path());
+    // Ground truth next to the log (the radish layout: NAME.clf.gz, NAME.ref.txt, NAME.relations).
+    QString base = path;
+    for (const char* ext : {".gz", ".clf", ".log", ".rawlog"})
+        if (base.endsWith(ext)) base.chop(static_cast<int>(qstrlen(ext)));
+    if (QFileInfo(base + ".ref.txt").isFile()) loadReference(base + ".ref.txt");
+    if (QFileInfo(base + ".relations").isFile()) loadRelations(base + ".relations");
+}
+
+void MainWindow::loadReference(const QString& path) {
+    try {
+        scores_->loadReference(path);
+    } catch (const std::exception& e) {
+        showError(QString::fromStdString(e.what()));
+    }
+}
+
+void MainWindow::loadRelations(const QString& path) {
+    try {
+        scores_->loadRelations(path);
+    } catch (const std::exception& e) {
+        showError(QString::fromStdString(e.what()));
+    }
+}
+
+void MainWindow::onFrame(const FramePtr& frame) {
+    if (frame->session != session_) {  // queued before a restart or a new log
+        worker_->acknowledgeFrame();
+        return;
+    }
+    const bool force = !frame->playing;
+    last_frame_ = frame;
+    ++frames_shown_;
+    map_view_->setFrame(frame);
+    plots_->addFrame(*frame, force);
+    const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    if (scores_->hasReference() && frame->snapshot &&
+        (force || now - last_score_ms_ > kScoreIntervalMs)) {
+        scores_->score(frame->snapshot->best_path);
+        map_view_->setReference(scores_->alignedReference());
+        last_score_ms_ = now;
+    }
+    const double t_s = static_cast<double>(now) / 1000.0;
+    if (t_s - rate_window_start_s_ >= 1.0) {
+        scans_per_s_ = frame->processed >= rate_window_steps_
+                           ? static_cast<double>(frame->processed - rate_window_steps_) /
+                                 (t_s - rate_window_start_s_)
+                           : 0.0;
+        if (rate_window_start_s_ == 0.0) scans_per_s_ = 0.0;
+        rate_window_start_s_ = t_s;
+        rate_window_steps_ = frame->processed;
+    }
+    slider_->blockSignals(true);
+    slider_->setValue(static_cast<int>(frame->processed));
+    slider_->blockSignals(false);
+    step_label_->setText(tr("step %1 / %2   t = %3 s")
+                             .arg(frame->processed)
+                             .arg(total_scans_)
+                             .arg(frame->step
+                                      ? frame->step->timestamp -
+                                            (frame->snapshot && !frame->snapshot->odometry.empty()
+                                                 ? frame->snapshot->odometry.front().t
+                                                 : 0.0)
+                                      : 0.0,
+                                  0, 'f', 1));
+    if (inspected_) onParticleClicked(static_cast<int>(*inspected_));
+    if (compare_worker_) {
+        // Lockstep: the comparison follows the main run's step.
+        QMetaObject::invokeMethod(
+            compare_worker_, [w = compare_worker_, k = frame->processed] { w->seek(k); },
+            Qt::QueuedConnection);
+    }
+    updateStatus();
+    worker_->acknowledgeFrame();
+    emit frameShown();
+}
+
+void MainWindow::onCompareFrame(const FramePtr& frame) {
+    compare_frame_ = frame;
+    if (compare_view_) compare_view_->setFrame(frame);
+    const QString right = QString::fromStdString(filter_panel_->compareConfig().filter);
+    QString text = tr("Left: %1 at step %2\nRight: %3 at step %4\n")
+                       .arg(filter_panel_->filterName())
+                       .arg(processedSteps())
+                       .arg(right)
+                       .arg(frame->processed);
+    if (scores_->hasReference() && frame->snapshot && last_frame_ && last_frame_->snapshot) {
+        const auto left_ate =
+            eval::computeAte(last_frame_->snapshot->best_path, scores_->reference());
+        const auto right_ate = eval::computeAte(frame->snapshot->best_path, scores_->reference());
+        text += tr("ATE RMSE: left %1 m, right %2 m")
+                    .arg(left_ate.rmse, 0, 'f', 3)
+                    .arg(right_ate.rmse, 0, 'f', 3);
+        if (compare_view_ && right_ate.matched > 0) {
+            const Pose2 inv = right_ate.alignment.inverse();
+            std::vector<TimedPose> aligned;
+            aligned.reserve(scores_->reference().size());
+            for (const auto& p : scores_->reference()) aligned.push_back({p.t, inv.oplus(p.pose)});
+            compare_view_->setReference(std::move(aligned));
+        }
+    }
+    compare_label_->setText(text);
+    if (compare_worker_) compare_worker_->acknowledgeFrame();
+}
+
+void MainWindow::onParticleClicked(int index) {
+    inspected_ = static_cast<std::size_t>(index);
+    if (!last_frame_ || !last_frame_->snapshot) return;
+    const auto& ps = last_frame_->snapshot->particles;
+    if (static_cast<std::size_t>(index) >= ps.size()) {
+        inspector_->setText(tr("Particle %1 is gone.").arg(index));
+        return;
+    }
+    const auto& p = ps[static_cast<std::size_t>(index)];
+    inspector_->setText(
+        tr("particle %1%2\npose x %3 m, y %4 m, theta %5 deg\nweight %6, ancestor %7\n"
+           "origin %8, class %9")
+            .arg(index)
+            .arg(static_cast<std::size_t>(index) == last_frame_->snapshot->best_index
+                     ? tr(" (best)")
+                     : QString())
+            .arg(p.pose.x, 0, 'f', 3)
+            .arg(p.pose.y, 0, 'f', 3)
+            .arg(p.pose.theta * 180.0 / M_PI, 0, 'f', 1)
+            .arg(p.weight, 0, 'g', 4)
+            .arg(p.ancestor)
+            .arg(originName(p.origin))
+            .arg(className(p.weight_class)));
+}
+
+QString MainWindow::inspectorText() const { return inspector_->text(); }
+QString MainWindow::summaryText() const { return summary_->toPlainText(); }
+
+void MainWindow::updateStatus() {
+    QString s = playing_ ? tr("playing") : tr("paused");
+    if (last_frame_) {
+        s += tr("   step %1").arg(last_frame_->processed);
+        if (last_frame_->snapshot)
+            s += tr("   particles %1").arg(last_frame_->snapshot->particles.size());
+        if (playing_) s += tr("   %1 scans/s").arg(scans_per_s_, 0, 'f', 1);
+        s += tr("   map memory %1 MB").arg(last_frame_->memory.map_bytes_total / 1e6, 0, 'f', 1);
+        if (last_frame_->at_end) s += tr("   (end of log)");
+    }
+    status_run_->setText(s);
+}
+
+void MainWindow::updateThreshold() {
+    try {
+        const SessionConfig c = filter_panel_->config();
+        double beta = 0.0;
+        if (c.engine.params.values().count("beta")) beta = c.engine.params.getDouble("beta");
+        plots_->setThreshold(beta * static_cast<double>(c.engine.particles));
+    } catch (const std::exception&) {
+        plots_->setThreshold(0.0);
+    }
+}
+
+void MainWindow::addRecent(const QString& path) {
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    recent_.removeAll(abs);
+    recent_.prepend(abs);
+    while (recent_.size() > kMaxRecent) recent_.removeLast();
+    if (options_.use_settings) QSettings().setValue("recent", recent_);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+    recent_menu_->clear();
+    for (const QString& p : recent_) recent_menu_->addAction(p, this, [this, p] { openLog(p); });
+    recent_menu_->setEnabled(!recent_.isEmpty());
+}
+
+void MainWindow::play() {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_] { w->play(); }, Qt::QueuedConnection);
+}
+void MainWindow::pause() {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_] { w->pause(); }, Qt::QueuedConnection);
+}
+void MainWindow::togglePlay() { playing_ ? pause() : play(); }
+void MainWindow::stepOnce() {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_] { w->stepOnce(); }, Qt::QueuedConnection);
+}
+void MainWindow::stepBack() {
+    if (processedSteps() > 0) seekTo(processedSteps() - 1);
+}
+void MainWindow::seekTo(std::size_t steps) {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, steps] { w->seek(steps); }, Qt::QueuedConnection);
+}
+void MainWindow::runTo(std::size_t steps) {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, steps] { w->runTo(steps); }, Qt::QueuedConnection);
+}
+void MainWindow::setSpeed(double factor) {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, factor] { w->setSpeed(factor); }, Qt::QueuedConnection);
+}
+
+void MainWindow::restartSession() {
+    SessionConfig config;
+    try {
+        config = filter_panel_->config();
+    } catch (const std::exception& e) {
+        showError(QString::fromStdString(e.what()));
+        return;
+    }
+    if (options_.use_settings) {
+        QSettings s;
+        s.setValue("filter/name", QString::fromStdString(config.filter));
+        s.setValue("filter/particles", static_cast<int>(config.engine.particles));
+        s.setValue("filter/seed", static_cast<qulonglong>(config.engine.seed));
+    }
+    config.session = ++session_;
+    last_frame_.reset();
+    plots_->reset();
+    updateThreshold();
+    inspected_.reset();
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, config] { w->restart(config); }, Qt::QueuedConnection);
+}
+
+void MainWindow::startCompare() {
+    if (!cache_) {
+        showError(tr("Open a log before starting a comparison."));
+        return;
+    }
+    stopWorker(compare_worker_, compare_thread_);
+    if (!compare_view_) {
+        compare_view_ = new MapView(this);
+        compare_view_->setObjectName("compareView");
+        views_->addWidget(compare_view_);
+    }
+    compare_worker_ = new SessionWorker(registry_, options_.checkpoint_every);
+    connect(compare_worker_, &SessionWorker::frameReady, this, &MainWindow::onCompareFrame);
+    connect(compare_worker_, &SessionWorker::error, this, &MainWindow::showError);
+    compare_thread_ = startWorker(compare_worker_, this);
+    const SessionConfig config = filter_panel_->compareConfig();
+    QMetaObject::invokeMethod(
+        compare_worker_,
+        [w = compare_worker_, c = cache_, config, k = processedSteps()] {
+            w->openCache(c, config);
+            w->seek(k);
+        },
+        Qt::QueuedConnection);
+}
+
+bool MainWindow::exportMapPng(const QString& path) {
+    if (!last_frame_ || !last_frame_->snapshot || !last_frame_->snapshot->map) {
+        showError(tr("There is no map to export yet."));
+        return false;
+    }
+    try {
+        exporter::writeMapPng(*last_frame_->snapshot->map, path.toStdString());
+    } catch (const std::exception& e) {
+        showError(QString::fromStdString(e.what()));
+        return false;
+    }
+    statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
+    return true;
+}
+
+bool MainWindow::exportMapPgmYaml(const QString& pgm_path) {
+    if (!last_frame_ || !last_frame_->snapshot || !last_frame_->snapshot->map) {
+        showError(tr("There is no map to export yet."));
+        return false;
+    }
+    QString yaml = pgm_path;
+    if (yaml.endsWith(".pgm")) yaml.chop(4);
+    yaml += ".yaml";
+    try {
+        exporter::writeMapPgmYaml(*last_frame_->snapshot->map, pgm_path.toStdString(),
+                                  yaml.toStdString());
+    } catch (const std::exception& e) {
+        showError(QString::fromStdString(e.what()));
+        return false;
+    }
+    statusBar()->showMessage(tr("Wrote %1 and %2").arg(pgm_path, yaml), 5000);
+    return true;
+}
+
+bool MainWindow::exportTrajectory(const QString& path) {
+    if (!last_frame_ || !last_frame_->snapshot) {
+        showError(tr("There is no trajectory to export yet."));
+        return false;
+    }
+    try {
+        exporter::writeTrajectory(path.toStdString(), last_frame_->snapshot->best_path);
+    } catch (const std::exception& e) {
+        showError(QString::fromStdString(e.what()));
+        return false;
+    }
+    statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
+    return true;
+}
+
+bool MainWindow::exportScreenshot(const QString& path) {
+    if (!views_->grab().save(path, "PNG")) {
+        showError(tr("%1: cannot write the screenshot").arg(path));
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const auto urls = event->mimeData()->urls();
+    if (!urls.isEmpty() && urls.front().isLocalFile()) openLog(urls.front().toLocalFile());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (options_.use_settings) {
+        QSettings s;
+        s.setValue("window/geometry", saveGeometry());
+        s.setValue("window/state", saveState());
+        s.setValue("filter/name", filter_panel_->filterName());
+    }
+    QMainWindow::closeEvent(event);
+}
+
+}  // namespace rbpf::gui

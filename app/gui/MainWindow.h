@@ -1,0 +1,158 @@
+#pragma once
+
+// The RBPF Studio main window: opens a log, drives a SessionWorker in its own thread through
+// queued calls, shows its frames (map view, plots, inspector, scores) and exports results with
+// the library's writers. It holds no SLAM logic.
+
+#include "Frame.h"
+#include "SessionWorker.h"
+
+#include <rbpf/plugin/FilterRegistry.h>
+
+#include <QMainWindow>
+#include <QStringList>
+
+#include <optional>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+class QAction;
+class QComboBox;
+class QLabel;
+class QMenu;
+class QPlainTextEdit;
+class QSlider;
+class QSplitter;
+class QThread;
+class QToolButton;
+
+namespace rbpf::gui {
+
+class FilterPanel;
+class MapView;
+class PlotPanel;
+class ScorePanel;
+
+struct MainWindowOptions {
+    std::vector<std::string> plugin_paths;  ///< searched before RBPF_PLUGIN_PATH and the default
+    bool use_settings = true;               ///< read and write QSettings (tests turn it off)
+    std::size_t checkpoint_every = 50;      ///< Steps between engine checkpoints
+};
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+   public:
+    explicit MainWindow(const MainWindowOptions& options = {}, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Opens `path` (asynchronously; errors appear in a dialog). Also loads `<base>.ref.txt`
+    /// and `<base>.relations` next to it when they exist.
+    void openLog(const QString& path);
+    void play();
+    void pause();
+    void togglePlay();
+    void stepOnce();
+    void stepBack();
+    void seekTo(std::size_t steps);
+    void runTo(std::size_t steps);
+    /// Restarts the run with the filter panel's settings.
+    void restartSession();
+    void startCompare();
+    /// Real-time factor; <= 0: as fast as possible.
+    void setSpeed(double factor);
+
+    /// Exports with the library's writers; false (and a dialog) on failure.
+    bool exportMapPng(const QString& path);
+    bool exportMapPgmYaml(const QString& pgm_path);
+    bool exportTrajectory(const QString& path);
+    bool exportScreenshot(const QString& path);
+    void loadReference(const QString& path);
+    void loadRelations(const QString& path);
+
+    // Read access for tests and the status bar.
+    const FramePtr& lastFrame() const { return last_frame_; }
+    std::size_t processedSteps() const { return last_frame_ ? last_frame_->processed : 0; }
+    quint64 framesShown() const { return frames_shown_; }
+    bool isPlaying() const { return playing_; }
+    QString currentLog() const { return log_path_; }
+    const QStringList& recentFiles() const { return recent_; }
+    QString summaryText() const;
+    MapView* mapView() const { return map_view_; }
+    MapView* compareView() const { return compare_view_; }
+    PlotPanel* plotPanel() const { return plots_; }
+    FilterPanel* filterPanel() const { return filter_panel_; }
+    ScorePanel* scorePanel() const { return scores_; }
+    const FramePtr& lastCompareFrame() const { return compare_frame_; }
+    QString inspectorText() const;
+    const plugin::FilterRegistry& registry() const { return *registry_; }
+
+   signals:
+    /// A frame was shown (tests wait on it).
+    void frameShown();
+    void errorShown(const QString& message);
+
+   protected:
+    void dragEnterEvent(class QDragEnterEvent* event) override;
+    void dropEvent(class QDropEvent* event) override;
+    void closeEvent(class QCloseEvent* event) override;
+
+   private:
+    void buildActions();
+    void buildDocks();
+    void buildTransport();
+    void onFrame(const FramePtr& frame);
+    void onCompareFrame(const FramePtr& frame);
+    void onLogOpened(const QString& path, const QString& summary, quint64 scans,
+                     std::shared_ptr<StepCache> cache);
+    void onParticleClicked(int index);
+    void showError(const QString& message);
+    void updateStatus();
+    void updateRecentMenu();
+    void addRecent(const QString& path);
+    void updateThreshold();
+    QString askSavePath(const QString& title, const QString& filter, const QString& suffix);
+
+    MainWindowOptions options_;
+    std::shared_ptr<const plugin::FilterRegistry> registry_;
+    QThread* thread_ = nullptr;
+    SessionWorker* worker_ = nullptr;  ///< lives in thread_; deleted on thread finish
+    QThread* compare_thread_ = nullptr;
+    SessionWorker* compare_worker_ = nullptr;
+    std::shared_ptr<StepCache> cache_;
+
+    MapView* map_view_ = nullptr;
+    MapView* compare_view_ = nullptr;
+    QSplitter* views_ = nullptr;
+    PlotPanel* plots_ = nullptr;
+    FilterPanel* filter_panel_ = nullptr;
+    ScorePanel* scores_ = nullptr;
+    QPlainTextEdit* summary_ = nullptr;
+    QLabel* inspector_ = nullptr;
+    QLabel* compare_label_ = nullptr;
+    QSlider* slider_ = nullptr;
+    QLabel* step_label_ = nullptr;
+    QComboBox* speed_ = nullptr;
+    QAction* play_action_ = nullptr;
+    QMenu* recent_menu_ = nullptr;
+    QLabel* status_cursor_ = nullptr;
+    QLabel* status_run_ = nullptr;
+
+    QString log_path_;
+    quint64 total_scans_ = 0;
+    FramePtr last_frame_;
+    FramePtr compare_frame_;
+    std::optional<std::size_t> inspected_;
+    bool playing_ = false;
+    quint64 frames_shown_ = 0;
+    quint64 session_ = 0;  ///< id of the current main run; frames of older runs are dropped
+    qint64 last_score_ms_ = 0;
+    QStringList recent_;
+    double rate_window_start_s_ = 0.0;
+    std::size_t rate_window_steps_ = 0;
+    double scans_per_s_ = 0.0;
+};
+
+}  // namespace rbpf::gui

@@ -1,0 +1,287 @@
+#include "MapView.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rbpf::gui {
+
+namespace {
+/// Blue (lightest weight) to red (heaviest), by weight relative to the largest.
+QColor weightColour(double relative) {
+    const double t = std::clamp(relative, 0.0, 1.0);
+    return QColor::fromHsvF((1.0 - t) * 240.0 / 360.0, 0.9, 0.95);
+}
+}  // namespace
+
+MapView::MapView(QWidget* parent) : QWidget(parent) {
+    setMouseTracking(true);
+    setMinimumSize(320, 240);
+    setAutoFillBackground(false);
+    setFocusPolicy(Qt::ClickFocus);
+}
+
+void MapView::setFrame(FramePtr frame) {
+    const QSize old_size = frame_ ? frame_->map_image.size() : QSize();
+    frame_ = std::move(frame);
+    // Follow the growing map until the user zooms or pans.
+    if (auto_fit_ && frame_ && !frame_->map_image.isNull() && frame_->map_image.size() != old_size)
+        fit();
+    update();
+}
+
+void MapView::setReference(std::vector<TimedPose> reference) {
+    reference_ = std::move(reference);
+    update();
+}
+
+void MapView::setLayers(bool particles, bool best_path, bool odometry, bool reference, bool scan) {
+    show_particles_ = particles;
+    show_best_ = best_path;
+    show_odometry_ = odometry;
+    show_reference_ = reference;
+    show_scan_ = scan;
+    update();
+}
+
+QPointF MapView::worldToScreen(double x, double y) const {
+    return {width() / 2.0 + (x - centre_.x()) * scale_,
+            height() / 2.0 - (y - centre_.y()) * scale_};
+}
+
+QPointF MapView::screenToWorld(const QPointF& p) const {
+    return {centre_.x() + (p.x() - width() / 2.0) / scale_,
+            centre_.y() - (p.y() - height() / 2.0) / scale_};
+}
+
+void MapView::fit() {
+    double x0 = -5, x1 = 5, y0 = -5, y1 = 5;
+    if (frame_ && !frame_->map_image.isNull()) {
+        x0 = frame_->map_x_min;
+        y1 = frame_->map_y_max;
+        x1 = x0 + frame_->map_image.width() * frame_->map_resolution;
+        y0 = y1 - frame_->map_image.height() * frame_->map_resolution;
+    }
+    centre_ = {(x0 + x1) / 2.0, (y0 + y1) / 2.0};
+    const double sx = width() / std::max(1e-6, x1 - x0);
+    const double sy = height() / std::max(1e-6, y1 - y0);
+    scale_ = std::clamp(0.95 * std::min(sx, sy), 0.05, 2000.0);
+    update();
+}
+
+void MapView::zoomBy(double factor) {
+    scale_ = std::clamp(scale_ * factor, 0.05, 2000.0);
+    update();
+}
+
+void MapView::centreOn(double x, double y, double pixels_per_metre) {
+    auto_fit_ = false;
+    centre_ = {x, y};
+    scale_ = std::clamp(pixels_per_metre, 0.05, 2000.0);
+    update();
+}
+
+std::vector<TimedPose> MapView::odometryInMapFrame() const {
+    // Odometry lives in its own frame: anchor its first pose on the best path's first pose
+    // so both start together and drift shows as divergence.
+    std::vector<TimedPose> out;
+    if (!frame_ || !frame_->snapshot) return out;
+    const auto& odo = frame_->snapshot->odometry;
+    const auto& best = frame_->snapshot->best_path;
+    if (odo.empty() || best.empty()) return out;
+    out.reserve(odo.size());
+    for (const auto& p : odo) {
+        out.push_back({p.t, best.front().pose.oplus(p.pose.ominus(odo.front().pose))});
+    }
+    return out;
+}
+
+void MapView::drawPath(QPainter& painter, const std::vector<TimedPose>& path,
+                       const QColor& colour) const {
+    if (path.size() < 2) return;
+    QPainterPath pp;
+    pp.moveTo(worldToScreen(path.front().pose.x, path.front().pose.y));
+    for (std::size_t i = 1; i < path.size(); ++i) {
+        pp.lineTo(worldToScreen(path[i].pose.x, path[i].pose.y));
+    }
+    painter.setPen(QPen(colour, 1.6));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawPath(pp);
+}
+
+void MapView::paintEvent(QPaintEvent*) {
+    ++paints_;
+    QPainter painter(this);
+    painter.fillRect(rect(), QColor(60, 60, 66));
+    if (!frame_) {
+        painter.setPen(Qt::white);
+        painter.drawText(rect(), Qt::AlignCenter, tr("Open a log (File > Open, or drop a file)"));
+        return;
+    }
+    if (!frame_->map_image.isNull()) {
+        // Draw only the part of the image that is on screen: scaling the whole grid into a
+        // huge rectangle at high zoom costs far more than the filter step itself.
+        const QImage& img = frame_->map_image;
+        const double res = frame_->map_resolution;
+        const QPointF tl = worldToScreen(frame_->map_x_min, frame_->map_y_max);
+        const double px = res * scale_;  // screen pixels per cell
+        const double c0 = std::clamp(std::floor(-tl.x() / px), 0.0, double(img.width()));
+        const double r0 = std::clamp(std::floor(-tl.y() / px), 0.0, double(img.height()));
+        const double c1 = std::clamp(std::ceil((width() - tl.x()) / px), 0.0, double(img.width()));
+        const double r1 =
+            std::clamp(std::ceil((height() - tl.y()) / px), 0.0, double(img.height()));
+        if (c1 > c0 && r1 > r0) {
+            const QRectF source(c0, r0, c1 - c0, r1 - r0);
+            const QRectF target(tl.x() + c0 * px, tl.y() + r0 * px, (c1 - c0) * px, (r1 - r0) * px);
+            painter.setRenderHint(QPainter::SmoothPixmapTransform, px < 1.0);
+            painter.drawImage(target, img, source);
+        }
+    }
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    const auto& snap = frame_->snapshot;
+    if (!snap) return;
+    if (show_reference_ && !reference_.empty()) {
+        // Ground truth up to the current scan time, so it reads against the best path.
+        std::vector<TimedPose> upto;
+        for (const auto& p : reference_)
+            if (p.t <= snap->timestamp + 1e-6) upto.push_back(p);
+        drawPath(painter, upto, QColor(20, 160, 20));
+    }
+    if (show_odometry_) drawPath(painter, odometryInMapFrame(), QColor(230, 140, 20));
+    if (show_best_) drawPath(painter, snap->best_path, QColor(30, 90, 230));
+
+    Pose2 best_pose;
+    const bool have_best = snap->best_index < snap->particles.size();
+    if (have_best)
+        best_pose = snap->particles[snap->best_index].pose;
+    else if (!snap->best_path.empty())
+        best_pose = snap->best_path.back().pose;
+
+    if (show_scan_) {
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(QColor(230, 30, 200));
+        for (const QPointF& w : scanPoints())
+            painter.drawEllipse(worldToScreen(w.x(), w.y()), 1.5, 1.5);
+    }
+
+    if (show_particles_) {
+        double w_max = 0.0;
+        for (const auto& p : snap->particles) w_max = std::max(w_max, p.weight);
+        for (std::size_t i = 0; i < snap->particles.size(); ++i) {
+            const auto& p = snap->particles[i];
+            const QPointF c = worldToScreen(p.pose.x, p.pose.y);
+            const QColor colour = weightColour(w_max > 0 ? p.weight / w_max : 0.0);
+            const QPointF tip = c + QPointF(std::cos(p.pose.theta), -std::sin(p.pose.theta)) * 9.0;
+            painter.setPen(QPen(colour, 1.5));
+            painter.drawLine(c, tip);
+            painter.setBrush(colour);
+            painter.setPen(QPen(Qt::black, 0.8));
+            painter.drawEllipse(c, 3.2, 3.2);
+        }
+        if (selected_ && *selected_ < snap->particles.size()) {
+            const auto& p = snap->particles[*selected_];
+            painter.setBrush(Qt::NoBrush);
+            painter.setPen(QPen(Qt::yellow, 2.0));
+            painter.drawEllipse(worldToScreen(p.pose.x, p.pose.y), 8.0, 8.0);
+        }
+    }
+    if (have_best) {
+        painter.setBrush(Qt::NoBrush);
+        painter.setPen(QPen(QColor(30, 90, 230), 2.0));
+        painter.drawEllipse(worldToScreen(best_pose.x, best_pose.y), 6.0, 6.0);
+    }
+}
+
+void MapView::resizeEvent(QResizeEvent*) {
+    if (auto_fit_ && frame_ && !frame_->map_image.isNull()) fit();
+}
+
+std::vector<QPointF> MapView::scanPoints() const {
+    std::vector<QPointF> out;
+    if (!frame_ || !frame_->step || !frame_->snapshot) return out;
+    const auto& snap = *frame_->snapshot;
+    Pose2 robot;
+    if (snap.best_index < snap.particles.size())
+        robot = snap.particles[snap.best_index].pose;
+    else if (!snap.best_path.empty())
+        robot = snap.best_path.back().pose;
+    else
+        return out;
+    const io::Scan& scan = frame_->step->scan;
+    const Pose2 sensor = robot.oplus(scan.sensor_pose);
+    out.reserve(scan.size());
+    for (std::size_t k = 0; k < scan.size(); ++k) {
+        if (!scan.valid[k]) continue;
+        const double a = scan.angle(k), r = scan.ranges[k];
+        const Pose2 hit = sensor.oplus(Pose2{r * std::cos(a), r * std::sin(a), 0.0});
+        out.emplace_back(hit.x, hit.y);
+    }
+    return out;
+}
+
+std::optional<std::size_t> MapView::particleAt(const QPointF& screen) const {
+    if (!frame_ || !frame_->snapshot) return std::nullopt;
+    std::optional<std::size_t> best;
+    double best_d2 = 8.0 * 8.0;
+    const auto& ps = frame_->snapshot->particles;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        const QPointF d = worldToScreen(ps[i].pose.x, ps[i].pose.y) - screen;
+        const double d2 = d.x() * d.x() + d.y() * d.y();
+        if (d2 <= best_d2) {
+            best_d2 = d2;
+            best = i;
+        }
+    }
+    return best;
+}
+
+void MapView::wheelEvent(QWheelEvent* event) {
+    // Zoom about the cursor: the world point under it stays put.
+    const QPointF pos = event->position();
+    const QPointF before = screenToWorld(pos);
+    auto_fit_ = false;
+    zoomBy(std::pow(1.0015, event->angleDelta().y()));
+    const QPointF after = screenToWorld(pos);
+    centre_ += before - after;
+    update();
+    event->accept();
+}
+
+void MapView::mousePressEvent(QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton) return;
+    pressed_ = true;
+    dragging_ = false;
+    press_pos_ = last_pos_ = event->pos();
+}
+
+void MapView::mouseMoveEvent(QMouseEvent* event) {
+    const QPointF w = screenToWorld(event->pos());
+    emit cursorMoved(w.x(), w.y());
+    if (!pressed_) return;
+    if (!dragging_ && (event->pos() - press_pos_).manhattanLength() > 4) dragging_ = true;
+    if (dragging_) {
+        auto_fit_ = false;
+        const QPointF d = QPointF(event->pos()) - last_pos_;
+        centre_ += QPointF(-d.x() / scale_, d.y() / scale_);
+        last_pos_ = event->pos();
+        update();
+    }
+}
+
+void MapView::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton || !pressed_) return;
+    pressed_ = false;
+    if (!dragging_) {
+        selected_ = particleAt(event->pos());
+        if (selected_) emit particleClicked(static_cast<int>(*selected_));
+        update();
+    }
+    dragging_ = false;
+}
+
+}  // namespace rbpf::gui

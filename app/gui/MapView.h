@@ -1,0 +1,83 @@
+#pragma once
+
+// The map view: the best particle's grid, every particle coloured by weight, the best path,
+// the odometry path, a ground-truth path, the current scan. Wheel zooms about the cursor,
+// left-drag pans, a click on a particle selects it. World units are metres (x right, y up).
+
+#include "Frame.h"
+
+#include <rbpf/core/Pose2.h>
+
+#include <QPointF>
+#include <QWidget>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace rbpf::gui {
+
+class MapView : public QWidget {
+    Q_OBJECT
+   public:
+    explicit MapView(QWidget* parent = nullptr);
+
+    void setFrame(FramePtr frame);
+    /// Ground truth already expressed in the map frame (empty: none drawn).
+    void setReference(std::vector<TimedPose> reference);
+    void setLayers(bool particles, bool best_path, bool odometry, bool reference, bool scan);
+
+    /// Fits the map into the widget.
+    void fit();
+    /// Fits now and keeps fitting as the map grows (until the next zoom or pan).
+    void setAutoFit() {
+        auto_fit_ = true;
+        fit();
+    }
+    void zoomBy(double factor);
+    /// Shows world point (x, y) at the centre at `pixels_per_metre`; stops auto-fit.
+    void centreOn(double x, double y, double pixels_per_metre);
+
+    const FramePtr& frame() const { return frame_; }
+    /// Paint events so far (the frame-rate counter).
+    std::uint64_t paintCount() const { return paints_; }
+    double scale() const { return scale_; }
+    QPointF worldToScreen(double x, double y) const;
+    QPointF screenToWorld(const QPointF& p) const;
+    /// The current scan's valid end points in the map frame (metres), at the best pose.
+    std::vector<QPointF> scanPoints() const;
+    /// Index of the particle drawn within 8 px of `screen`, if any.
+    std::optional<std::size_t> particleAt(const QPointF& screen) const;
+    std::optional<std::size_t> selectedParticle() const { return selected_; }
+
+   signals:
+    void cursorMoved(double x, double y);
+    void particleClicked(int index);
+
+   protected:
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+
+   private:
+    void drawPath(class QPainter& painter, const std::vector<TimedPose>& path,
+                  const class QColor& colour) const;
+    std::vector<TimedPose> odometryInMapFrame() const;
+
+    FramePtr frame_;
+    std::vector<TimedPose> reference_;
+    double scale_ = 20.0;   ///< pixels per metre
+    QPointF centre_;        ///< world point shown at the widget centre
+    bool auto_fit_ = true;  ///< refit whenever the map grows, until the user zooms or pans
+    bool show_particles_ = true, show_best_ = true, show_odometry_ = true;
+    bool show_reference_ = true, show_scan_ = true;
+    std::optional<std::size_t> selected_;
+    QPointF press_pos_, last_pos_;
+    bool dragging_ = false, pressed_ = false;
+    std::uint64_t paints_ = 0;
+};
+
+}  // namespace rbpf::gui

@@ -1,0 +1,152 @@
+#include "ParamForm.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSpinBox>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+namespace rbpf::gui {
+
+namespace {
+double clampBound(double v, double fallback) {
+    return std::isfinite(v) && std::abs(v) < 1e12 ? v : fallback;
+}
+
+double asDouble(const ParamValue& v) {
+    if (const auto* d = std::get_if<double>(&v)) return *d;
+    if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+    if (const auto* b = std::get_if<bool>(&v)) return *b ? 1.0 : 0.0;
+    return 0.0;
+}
+
+QString asText(const ParamValue& v) { return QString::fromStdString(toText(v)); }
+
+/// Enough decimals to show the default exactly (up to 6).
+int decimalsFor(double v) {
+    for (int d = 2; d < 6; ++d) {
+        const double scaled = v * std::pow(10.0, d);
+        if (std::abs(scaled - std::round(scaled)) < 1e-9) return d;
+    }
+    return 6;
+}
+}  // namespace
+
+ParamForm::ParamForm(QWidget* parent) : QWidget(parent) {
+    layout_ = new QFormLayout(this);
+    layout_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+}
+
+void ParamForm::setSpecs(const std::vector<ParamSpec>& specs) {
+    while (layout_->rowCount() > 0) layout_->removeRow(0);
+    editors_.clear();
+    specs_ = specs;
+    for (const ParamSpec& s : specs_) {
+        QWidget* editor = nullptr;
+        switch (s.type) {
+            case ParamSpec::Type::Bool: {
+                auto* box = new QCheckBox(this);
+                box->setChecked(asDouble(s.default_value) != 0.0);
+                editor = box;
+                break;
+            }
+            case ParamSpec::Type::Int: {
+                auto* box = new QSpinBox(this);
+                box->setRange(static_cast<int>(std::max<double>(INT_MIN, clampBound(s.min, -1e9))),
+                              static_cast<int>(std::min<double>(INT_MAX, clampBound(s.max, 1e9))));
+                box->setValue(static_cast<int>(asDouble(s.default_value)));
+                editor = box;
+                break;
+            }
+            case ParamSpec::Type::Double: {
+                auto* box = new QDoubleSpinBox(this);
+                const double def = asDouble(s.default_value);
+                box->setDecimals(std::max(decimalsFor(def), decimalsFor(clampBound(s.min, 0.0))));
+                box->setRange(clampBound(s.min, -1e9), clampBound(s.max, 1e9));
+                box->setSingleStep(
+                    def != 0.0 ? std::pow(10.0, std::floor(std::log10(std::abs(def)))) / 10.0
+                               : 0.01);
+                box->setValue(def);
+                editor = box;
+                break;
+            }
+            case ParamSpec::Type::Enum: {
+                auto* box = new QComboBox(this);
+                for (const auto& c : s.choices) box->addItem(QString::fromStdString(c));
+                box->setCurrentText(asText(s.default_value));
+                editor = box;
+                break;
+            }
+            case ParamSpec::Type::String: {
+                editor = new QLineEdit(asText(s.default_value), this);
+                break;
+            }
+        }
+        editor->setObjectName(QString::fromStdString(s.name));
+        const QString tip =
+            QString::fromStdString(s.description + " (default " + toText(s.default_value) + ")");
+        editor->setToolTip(tip);
+        auto* label = new QLabel(QString::fromStdString(s.name), this);
+        label->setToolTip(tip);
+        layout_->addRow(label, editor);
+        editors_.push_back(editor);
+    }
+    layout_->activate();
+    updateGeometry();
+}
+
+ParamSet ParamForm::values() const {
+    ParamSet set(specs_);
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+        const ParamSpec& s = specs_[i];
+        QString text;
+        if (auto* b = qobject_cast<QCheckBox*>(editors_[i]))
+            text = b->isChecked() ? "true" : "false";
+        else if (auto* n = qobject_cast<QSpinBox*>(editors_[i]))
+            text = QString::number(n->value());
+        else if (auto* d = qobject_cast<QDoubleSpinBox*>(editors_[i]))
+            text = QString::number(d->value(), 'g', 12);
+        else if (auto* c = qobject_cast<QComboBox*>(editors_[i]))
+            text = c->currentText();
+        else if (auto* l = qobject_cast<QLineEdit*>(editors_[i]))
+            text = l->text();
+        set.setFromText(s.name, text.toStdString(), "filter.params." + s.name);
+    }
+    return set;
+}
+
+void ParamForm::setValues(const ParamSet& values) {
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+        const auto it = values.values().find(specs_[i].name);
+        if (it == values.values().end()) continue;
+        const ParamValue& v = it->second;
+        if (auto* b = qobject_cast<QCheckBox*>(editors_[i]); b && std::holds_alternative<bool>(v))
+            b->setChecked(std::get<bool>(v));
+        else if (auto* n = qobject_cast<QSpinBox*>(editors_[i]);
+                 n && std::holds_alternative<std::int64_t>(v))
+            n->setValue(static_cast<int>(std::get<std::int64_t>(v)));
+        else if (auto* d = qobject_cast<QDoubleSpinBox*>(editors_[i]);
+                 d && std::holds_alternative<double>(v))
+            d->setValue(std::get<double>(v));
+        else if (auto* c = qobject_cast<QComboBox*>(editors_[i]);
+                 c && std::holds_alternative<std::string>(v))
+            c->setCurrentText(QString::fromStdString(std::get<std::string>(v)));
+        else if (auto* l = qobject_cast<QLineEdit*>(editors_[i]);
+                 l && std::holds_alternative<std::string>(v))
+            l->setText(QString::fromStdString(std::get<std::string>(v)));
+    }
+}
+
+QWidget* ParamForm::editor(const QString& name) const {
+    for (QWidget* e : editors_)
+        if (e->objectName() == name) return e;
+    return nullptr;
+}
+
+}  // namespace rbpf::gui

@@ -1,0 +1,36 @@
+#pragma once
+
+// A form generated from a filter's ParamSpecs: a spin box, check box or combo box per
+// parameter, with its default, range and description (tooltip).
+
+#include <rbpf/core/Params.h>
+
+#include <QWidget>
+
+#include <vector>
+
+class QFormLayout;
+
+namespace rbpf::gui {
+
+class ParamForm : public QWidget {
+    Q_OBJECT
+   public:
+    explicit ParamForm(QWidget* parent = nullptr);
+
+    /// Rebuilds the form for `specs`, every field at its default.
+    void setSpecs(const std::vector<ParamSpec>& specs);
+    /// The values shown, validated against the specs. Throws ConfigError naming the key.
+    ParamSet values() const;
+    /// Shows `values` (names not in the form are ignored).
+    void setValues(const ParamSet& values);
+    /// The editor of parameter `name`, or nullptr (tests use it).
+    QWidget* editor(const QString& name) const;
+
+   private:
+    std::vector<ParamSpec> specs_;
+    std::vector<QWidget*> editors_;
+    QFormLayout* layout_ = nullptr;
+};
+
+}  // namespace rbpf::gui

@@ -1,0 +1,245 @@
+#include "SessionWorker.h"
+
+#include <rbpf/core/Errors.h>
+#include <rbpf/io/LogSummary.h>
+
+#include <algorithm>
+#include <utility>
+
+namespace rbpf::gui {
+
+namespace {
+constexpr qint64 kFrameIntervalMs = 33;  // ~30 frames per second at most
+
+}  // namespace
+
+SessionWorker::SessionWorker(std::shared_ptr<const plugin::FilterRegistry> registry,
+                             std::size_t checkpoint_every)
+    : registry_(std::move(registry)),
+      checkpoint_every_(std::max<std::size_t>(1, checkpoint_every)) {
+    timer_ = new QTimer(this);
+    timer_->setSingleShot(true);
+    connect(timer_, &QTimer::timeout, this, &SessionWorker::tick);
+    since_emit_.start();
+    renderer_ = std::make_unique<FrameRenderer>([this](FramePtr f) { emit frameReady(f); });
+}
+
+SessionWorker::~SessionWorker() = default;
+
+void SessionWorker::fail(const std::exception& e) {
+    stopRunning();
+    emit error(QString::fromStdString(e.what()));
+}
+
+void SessionWorker::openLog(const QString& path, const SessionConfig& config) {
+    try {
+        const std::string p = path.toStdString();
+        const io::LogSummary summary = io::summarizeLog(p);
+        auto cache = std::make_shared<StepCache>(io::openSource(p));
+        emit logOpened(path, QString::fromStdString(io::formatText(summary)),
+                       static_cast<quint64>(summary.scans), cache);
+        openCache(cache, config);
+    } catch (const std::exception& e) {
+        fail(e);
+    }
+}
+
+void SessionWorker::openCache(std::shared_ptr<StepCache> cache, const SessionConfig& config) {
+    stopRunning();
+    cache_ = std::move(cache);
+    restart(config);
+}
+
+void SessionWorker::restart(const SessionConfig& config) {
+    stopRunning();
+    if (!cache_) return;
+    try {
+        config_ = config;
+        checkpoints_.clear();
+        createRunner();
+        emitFrame(true);
+    } catch (const std::exception& e) {
+        runner_.reset();
+        source_ = nullptr;
+        fail(e);
+    }
+}
+
+void SessionWorker::createRunner() {
+    filter::EnginePtr engine = registry_->create(config_.filter, config_.engine);
+    auto source = std::make_unique<CachedSource>(cache_);
+    source_ = source.get();
+    runner_ = std::make_unique<run::Runner>(std::move(source), std::move(engine));
+    stats_.clear();
+    emitted_upto_ = 0;
+    last_step_.reset();
+    at_end_ = false;
+    if (auto state = runner_->engine().saveState()) checkpoints_[0] = std::move(state);
+    checkpoint_count_ = checkpoints_.size();
+}
+
+bool SessionWorker::processOne() {
+    if (!runner_ || at_end_) return false;
+    const std::size_t index = source_->cursor();
+    std::optional<filter::StepStats> stats = runner_->step();
+    if (!stats) {
+        at_end_ = true;
+        return false;
+    }
+    stats_.push_back(*stats);
+    if (std::optional<io::Step> s = cache_->at(index)) {
+        last_step_ = std::make_shared<const io::Step>(std::move(*s));
+    }
+    const std::size_t n = stats_.size();
+    if (n % checkpoint_every_ == 0 && checkpoints_.count(n) == 0) {
+        if (auto state = runner_->engine().saveState()) checkpoints_[n] = std::move(state);
+        checkpoint_count_ = checkpoints_.size();
+    }
+    return true;
+}
+
+void SessionWorker::emitFrame(bool force) {
+    if (!runner_) return;
+    if (!force &&
+        (frame_in_flight_ || renderer_->busy() || since_emit_.elapsed() < kFrameIntervalMs))
+        return;
+    auto frame = std::make_shared<Frame>();
+    frame->snapshot = runner_->engine().snapshot();
+    emitted_upto_ = std::min(emitted_upto_, stats_.size());
+    frame->first_index = emitted_upto_;
+    frame->new_stats.assign(stats_.begin() + static_cast<std::ptrdiff_t>(emitted_upto_),
+                            stats_.end());
+    emitted_upto_ = stats_.size();
+    frame->step = last_step_;
+    frame->processed = stats_.size();
+    frame->at_end = at_end_;
+    frame->playing = running_;
+    frame->memory = runner_->engine().memory();
+    frame->session = config_.session;
+    frame_in_flight_ = true;
+    since_emit_.restart();
+    renderer_->submit(std::move(frame));  // the map image is made on the renderer's thread
+}
+
+void SessionWorker::stopRunning() {
+    timer_->stop();
+    if (running_) {
+        running_ = false;
+        emit playingChanged(false);
+    }
+}
+
+void SessionWorker::play() {
+    if (!runner_ || at_end_) return;
+    target_ = 0;
+    if (!running_) {
+        running_ = true;
+        emit playingChanged(true);
+    }
+    play_clock_.start();
+    play_log_start_ = last_step_ ? last_step_->timestamp : 0.0;
+    timer_->start(0);
+}
+
+void SessionWorker::pause() {
+    stopRunning();
+    emitFrame(true);
+}
+
+void SessionWorker::stepOnce() {
+    stopRunning();
+    try {
+        processOne();
+    } catch (const std::exception& e) {
+        fail(e);
+    }
+    emitFrame(true);
+}
+
+void SessionWorker::runTo(quint64 steps) {
+    if (!runner_) return;
+    if (steps <= stats_.size()) {
+        seek(steps);
+        return;
+    }
+    play();
+    target_ = static_cast<std::size_t>(steps);
+}
+
+void SessionWorker::seek(quint64 steps) {
+    if (!runner_) return;
+    const auto k = static_cast<std::size_t>(steps);
+    if (k > stats_.size()) {
+        runTo(steps);
+        return;
+    }
+    stopRunning();
+    try {
+        auto it = checkpoints_.upper_bound(k);
+        if (it != checkpoints_.begin()) {
+            --it;
+            runner_->engine().restoreState(*it->second);
+            source_->rewind(it->first);
+            stats_.resize(it->first);
+            at_end_ = false;
+        } else {
+            // This engine cannot save states: the only way back is a new engine from step 0.
+            createRunner();
+        }
+        last_step_.reset();
+        if (!stats_.empty()) {
+            if (auto s = cache_->at(stats_.size() - 1))
+                last_step_ = std::make_shared<const io::Step>(std::move(*s));
+        }
+        while (stats_.size() < k && processOne()) {
+        }
+    } catch (const std::exception& e) {
+        fail(e);
+    }
+    emitFrame(true);
+}
+
+void SessionWorker::setSpeed(double factor) {
+    speed_ = factor;
+    if (running_) {
+        play_clock_.start();
+        play_log_start_ = last_step_ ? last_step_->timestamp : 0.0;
+    }
+}
+
+void SessionWorker::shutdown() {
+    stopRunning();
+    runner_.reset();
+    source_ = nullptr;
+    cache_.reset();
+    checkpoints_.clear();
+}
+
+void SessionWorker::tick() {
+    if (!running_) return;
+    bool more = false;
+    try {
+        more = processOne();
+    } catch (const std::exception& e) {
+        fail(e);
+        emitFrame(true);
+        return;
+    }
+    const bool reached = target_ > 0 && stats_.size() >= target_;
+    if (!more || reached) {
+        stopRunning();
+        emitFrame(true);
+        return;
+    }
+    emitFrame(false);
+    int delay_ms = 0;
+    if (speed_ > 0.0 && last_step_) {
+        // Real-time pacing: Step i is due (t_i - t_start) / speed after play started.
+        const double due_s = (last_step_->timestamp - play_log_start_) / speed_;
+        const double now_s = static_cast<double>(play_clock_.elapsed()) / 1000.0;
+        delay_ms = static_cast<int>(std::clamp((due_s - now_s) * 1000.0, 0.0, 10000.0));
+    }
+    timer_->start(delay_ms);
+}
+
+}  // namespace rbpf::gui

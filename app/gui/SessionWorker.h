@@ -1,0 +1,111 @@
+#pragma once
+
+// The worker that owns a Runner (Source -> Engine) and lives in its own QThread. It plays,
+// pauses, steps, runs to a step and seeks back by restoring the nearest checkpoint and
+// replaying cached Steps. Every slot is meant to be invoked queued from the GUI thread;
+// results come back as signals (frames throttled to ~30 per second).
+
+#include "Frame.h"
+#include "FrameRenderer.h"
+#include "StepCache.h"
+
+#include <rbpf/filter/Engine.h>
+#include <rbpf/plugin/FilterRegistry.h>
+#include <rbpf/run/Runner.h>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <atomic>
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rbpf::gui {
+
+/// Which filter a session runs, and how.
+struct SessionConfig {
+    std::string filter = "basic";
+    filter::EngineConfig engine;
+    /// Copied into every Frame of the run, so the GUI can drop frames of a run it replaced.
+    quint64 session = 0;
+};
+
+class SessionWorker : public QObject {
+    Q_OBJECT
+   public:
+    /// Checkpoints are taken every `checkpoint_every` processed Steps (and at step 0).
+    SessionWorker(std::shared_ptr<const plugin::FilterRegistry> registry,
+                  std::size_t checkpoint_every = 50);
+    ~SessionWorker() override;
+
+    /// The GUI calls this (from its thread) once it has drawn a frame; until then no
+    /// throttled frame is sent, so a slow GUI never builds a queue.
+    void acknowledgeFrame() { frame_in_flight_ = false; }
+    std::size_t checkpointCount() const { return checkpoint_count_; }
+
+   public slots:
+    /// Summarises and opens `path`, then creates the engine. Errors: error() signal.
+    void openLog(const QString& path, const rbpf::gui::SessionConfig& config);
+    /// Opens an already-read log again: shares `cache` (used by the compare session).
+    void openCache(std::shared_ptr<rbpf::gui::StepCache> cache,
+                   const rbpf::gui::SessionConfig& config);
+    /// A new engine with `config`, from step 0 of the same log.
+    void restart(const rbpf::gui::SessionConfig& config);
+    void play();
+    void pause();
+    void stepOnce();
+    /// Plays until `steps` Steps are processed (or the log ends), then pauses.
+    void runTo(quint64 steps);
+    /// Goes to `steps` processed Steps: back through the nearest checkpoint, or forward.
+    void seek(quint64 steps);
+    /// Real-time factor (0.1 .. 10); <= 0 means as fast as possible.
+    void setSpeed(double factor);
+    void shutdown();
+
+   signals:
+    void logOpened(const QString& path, const QString& summary, quint64 scans,
+                   std::shared_ptr<rbpf::gui::StepCache> cache);
+    void frameReady(const rbpf::gui::FramePtr& frame);
+    void playingChanged(bool playing);
+    void error(const QString& message);
+
+   private:
+    void tick();
+    bool processOne();
+    void createRunner();
+    void emitFrame(bool force);
+    void stopRunning();
+    void fail(const std::exception& e);
+
+    std::shared_ptr<const plugin::FilterRegistry> registry_;
+    std::size_t checkpoint_every_;
+    SessionConfig config_;
+    std::shared_ptr<StepCache> cache_;
+    std::unique_ptr<run::Runner> runner_;
+    CachedSource* source_ = nullptr;  ///< owned by runner_
+    std::map<std::size_t, std::shared_ptr<const filter::EngineState>> checkpoints_;
+    std::atomic<std::size_t> checkpoint_count_{0};
+    std::vector<filter::StepStats> stats_;
+    std::size_t emitted_upto_ = 0;
+    std::shared_ptr<const io::Step> last_step_;
+    bool running_ = false;
+    bool at_end_ = false;
+    std::size_t target_ = 0;  ///< 0: play to the end
+    double speed_ = 0.0;
+    QTimer* timer_ = nullptr;
+    QElapsedTimer since_emit_;
+    QElapsedTimer play_clock_;
+    double play_log_start_ = 0.0;
+    std::atomic<bool> frame_in_flight_{false};
+    std::unique_ptr<FrameRenderer> renderer_;  ///< last member: its thread stops first
+};
+
+}  // namespace rbpf::gui
+
+Q_DECLARE_METATYPE(rbpf::gui::SessionConfig)
+Q_DECLARE_METATYPE(std::shared_ptr<rbpf::gui::StepCache>)

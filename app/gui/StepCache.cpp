@@ -1,0 +1,44 @@
+#include "StepCache.h"
+
+#include <utility>
+
+namespace rbpf::gui {
+
+StepCache::StepCache(std::unique_ptr<io::Source> source) : source_(std::move(source)) {}
+
+std::optional<io::Step> StepCache::at(std::size_t index) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    while (steps_.size() <= index && !ended_) {
+        std::optional<io::Step> s = source_->next();
+        if (!s) {
+            ended_ = true;
+            break;
+        }
+        steps_.push_back(std::move(*s));
+    }
+    if (index < steps_.size()) return steps_[index];
+    return std::nullopt;
+}
+
+std::size_t StepCache::cached() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return steps_.size();
+}
+
+double StepCache::progress() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return source_->progress();
+}
+
+std::string StepCache::name() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return source_->name();
+}
+
+std::optional<io::Step> CachedSource::next() {
+    std::optional<io::Step> s = cache_->at(cursor_);
+    if (s) ++cursor_;
+    return s;
+}
+
+}  // namespace rbpf::gui

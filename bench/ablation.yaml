@@ -1,0 +1,37 @@
+# Ablation of the annealed-ga filter on the simulated lab world (2 laps), N in {10, 30}, 3 seeds:
+# 5 configurations x 2 N x 3 seeds = 30 runs.
+# Run: rbpf bench bench/ablation.yaml --out /tmp/ablation -j 2
+# Time (2 shared cores, -j 2): about 5-10 min.
+#
+# The plugin has no switch that swaps the GA for plain systematic resampling. What is possible:
+# - "proposal alone": ga_epsilon = 1000 skips every GA round (f_max - f_avg is always below it)
+#   and resample_after_ga = true makes the plugin resample systematically instead (checked on
+#   the lab world at N = 10: ga_rounds 0, resampling_count 10); the report's ga_rounds and
+#   resampling_count columns show it for every run.
+# - "GA alone": the motion-model proposal (alpha = 1, constant) with the GA resampler.
+name: ablation
+description: >-
+  annealed-ga ablation: annealed proposal alone, GA resampler alone, both (mode P and mode S),
+  against the basic filter.
+datasets:
+  - name: lab
+    sim: {world: lab, seed: 1, laps: 2}
+filters:
+  - label: basic
+    filter: basic
+    params: {threads: 1}
+  - label: proposal alone
+    filter: annealed-ga
+    params: {mode: P, ga_epsilon: 1000, resample_after_ga: true, threads: 1}
+  - label: GA alone (alpha=1)
+    filter: annealed-ga
+    params: {mode: P, alpha_schedule: constant, alpha: 1, threads: 1}
+  - label: both (mode P)
+    filter: annealed-ga
+    params: {mode: P, threads: 1}
+  - label: both (mode S)
+    filter: annealed-ga
+    params: {mode: S, threads: 1}
+particles: [10, 30]
+seeds: [1, 2, 3]
+map_args: [--set, output.octomap=false]

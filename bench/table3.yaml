@@ -1,0 +1,30 @@
+# The paper's Table 3: the fewest particles reaching a fixed map quality (map precision >= 0.95
+# within one cell, mean over seeds) and the run time there, on the simulated lab and the larger
+# office world. 2 worlds x 3 filters x 5 N x 3 seeds = 90 runs.
+# Run: rbpf bench bench/table3.yaml --out /tmp/table3 -j 2
+# Time (2 shared cores, -j 2): the office world (about 4000 scans) dominates; budget 30-40 min.
+name: table3
+description: >-
+  Table 3 of the paper: fewest particles to reach map precision >= 0.95 (occupied cells within
+  one cell of a true wall after the ATE alignment) and the time at that N.
+datasets:
+  - name: lab
+    sim: {world: lab, seed: 1, laps: 2}
+  - name: office
+    sim: {world: office, seed: 1}
+filters:
+  - label: basic
+    filter: basic
+    params: {threads: 1}
+  - label: gaussian-resampling
+    filter: gaussian-resampling
+    params: {threads: 1}
+  - label: annealed-ga
+    filter: annealed-ga
+    params: {threads: 1}
+particles: [4, 8, 15, 30, 50]
+seeds: [1, 2, 3]
+map_args: [--set, output.octomap=false]
+target: {metric: map_precision, at_least: 0.95}
+notes: >-
+  Paper, Table 3: 50 / 30 / 8 particles and 413 / 213 / 110 s (basic / [11] / improved).

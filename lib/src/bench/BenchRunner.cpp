@@ -1,0 +1,324 @@
+#include "JsonReader.h"
+
+#include <rbpf/bench/BenchRunner.h>
+#include <rbpf/bench/MapQuality.h>
+#include <rbpf/core/Errors.h>
+#include <rbpf/eval/EvalReport.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <thread>
+
+extern char** environ;
+
+namespace rbpf::bench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string readAll(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw IoError(path + ": cannot open");
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Starts `args` (args[0] is the executable) with stdout and stderr redirected into files.
+pid_t spawn(const std::vector<std::string>& args, const std::string& out_file,
+            const std::string& err_file) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_file.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_file.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    pid_t pid = -1;
+    const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0)
+        throw IoError(args[0] + ": cannot start process: " + std::string(std::strerror(rc)));
+    return pid;
+}
+
+int exitCode(int status) {
+    if (WIFEXITED(status)) return WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+    return -1;
+}
+
+std::string joinCommand(const std::vector<std::string>& args) {
+    std::string out;
+    for (const auto& a : args) {
+        if (!out.empty()) out += ' ';
+        const bool plain = a.find_first_of(" '\"\\$*?;&|<>()") == std::string::npos && !a.empty();
+        if (plain) {
+            out += a;
+        } else {
+            out += '\'';
+            for (char c : a) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+            out += '\'';
+        }
+    }
+    return out;
+}
+
+struct Job {
+    std::size_t index;  ///< into the results
+    const DatasetSpec* dataset;
+    std::vector<std::string> args;
+};
+
+// Generates one simulated dataset, synchronously; returns the failure text or "".
+std::string generate(const DatasetSpec& d, const BenchOptions& options) {
+    const fs::path dir = fs::path(d.log).parent_path();
+    if (fs::exists(dir / "sim.yaml") && fs::exists(d.log) && fs::exists(d.truth_map)) return {};
+    fs::create_directories(dir);
+    std::vector<std::string> args{options.exe, "sim"};
+    args.insert(args.end(), d.sim_args.begin(), d.sim_args.end());
+    args.push_back("--out");
+    args.push_back(dir.string());
+    {
+        std::ofstream cmd(dir / "command.txt");
+        cmd << joinCommand(args) << "\n";
+    }
+    const pid_t pid =
+        spawn(args, (dir / "sim-stdout.txt").string(), (dir / "sim-stderr.txt").string());
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    const int code = exitCode(status);
+    if (code == 0 && fs::exists(d.log)) return {};
+    fs::remove(dir / "sim.yaml");
+    return "rbpf sim failed (exit " + std::to_string(code) +
+           "): " + fileTail((dir / "sim-stderr.txt").string());
+}
+
+}  // namespace
+
+RunResult::RunResult()
+    : ate_rmse(kNaN),
+      local_trans_m(kNaN),
+      local_rot_deg(kNaN),
+      loop_trans_m(kNaN),
+      loop_rot_deg(kNaN),
+      map_precision(kNaN),
+      map_recall(kNaN),
+      map_f1(kNaN),
+      map_false_occupied(kNaN),
+      wall_s(kNaN),
+      cpu_s(kNaN),
+      peak_rss_mb(kNaN),
+      resampling_count(kNaN),
+      ga_rounds(kNaN),
+      distinct_ancestors_mean(kNaN),
+      n_eff_mean(kNaN),
+      alpha_mean(kNaN) {}
+
+std::string fileTail(const std::string& path, std::size_t max_bytes) {
+    std::string text;
+    try {
+        text = readAll(path);
+    } catch (const IoError&) {
+        return {};
+    }
+    if (text.size() > max_bytes) {
+        text = text.substr(text.size() - max_bytes);
+        const auto nl = text.find('\n');
+        if (nl != std::string::npos && nl + 1 < text.size()) text = text.substr(nl + 1);
+    }
+    // Progress lines use '\r'; keep the text after the last one on each line.
+    std::string out;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        const auto cr = line.find_last_of('\r');
+        if (cr != std::string::npos) line = line.substr(cr + 1);
+        if (line.empty()) continue;
+        if (!out.empty()) out += '\n';
+        out += line;
+    }
+    return out;
+}
+
+void scoreRun(RunResult& run, const DatasetSpec& dataset) {
+    try {
+        const std::string report_path = (fs::path(run.dir) / "report.json").string();
+        const JsonValue report = parseJson(readAll(report_path), report_path);
+        const JsonValue& totals = report["totals"];
+        run.wall_s = totals["wall_seconds"].number();
+        run.cpu_s = totals["cpu_seconds"].number();
+        run.peak_rss_mb = totals["peak_rss_bytes"].number() / (1024.0 * 1024.0);
+        run.resampling_count = totals["resampling_count"].number();
+        run.ga_rounds = totals["ga_rounds"].number();
+        double anc = 0, neff = 0, alpha = 0;
+        std::size_t n_anc = 0, n_neff = 0, n_alpha = 0;
+        for (const auto& s : report["steps"].items) {
+            if (std::isfinite(s["distinct_ancestors"].number()))
+                anc += s["distinct_ancestors"].number(), ++n_anc;
+            if (std::isfinite(s["n_eff"].number())) neff += s["n_eff"].number(), ++n_neff;
+            if (std::isfinite(s["alpha_mean"].number()))
+                alpha += s["alpha_mean"].number(), ++n_alpha;
+        }
+        if (n_anc) run.distinct_ancestors_mean = anc / static_cast<double>(n_anc);
+        if (n_neff) run.n_eff_mean = neff / static_cast<double>(n_neff);
+        if (n_alpha) run.alpha_mean = alpha / static_cast<double>(n_alpha);
+
+        if (!dataset.reference.empty()) {
+            std::vector<std::string> rel;
+            if (!dataset.local_relations.empty()) rel.push_back(dataset.local_relations);
+            if (!dataset.loop_relations.empty()) rel.push_back(dataset.loop_relations);
+            const auto ev = eval::evaluateFiles((fs::path(run.dir) / "trajectory.txt").string(),
+                                                dataset.reference, rel);
+            run.ate_rmse = ev.ate.rmse;
+            std::size_t k = 0;
+            if (!dataset.local_relations.empty() && k < ev.relations.size()) {
+                run.local_trans_m = ev.relations[k].error.translation_mean;
+                run.local_rot_deg = ev.relations[k].error.rotation_mean_deg;
+                ++k;
+            }
+            if (!dataset.loop_relations.empty() && k < ev.relations.size()) {
+                run.loop_trans_m = ev.relations[k].error.translation_mean;
+                run.loop_rot_deg = ev.relations[k].error.rotation_mean_deg;
+            }
+            if (!dataset.truth_map.empty()) {
+                const auto q = compareMaps(readMapYaml((fs::path(run.dir) / "map.yaml").string()),
+                                           readMapYaml(dataset.truth_map), ev.ate.alignment, 1);
+                run.map_precision = q.precision;
+                run.map_recall = q.recall;
+                run.map_f1 = q.f1;
+                run.map_false_occupied = q.false_occupied_rate;
+            }
+        }
+        run.ok = true;
+    } catch (const std::exception& e) {
+        run.ok = false;
+        run.error = std::string("scoring failed: ") + e.what();
+    }
+}
+
+std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& options,
+                                    const ProgressFn& progress, const RunFinishedFn& on_finished) {
+    std::error_code ec;
+    fs::create_directories(options.out_dir, ec);
+    if (ec) throw IoError(options.out_dir + ": cannot create: " + ec.message());
+
+    std::vector<std::string> dataset_error(spec.datasets.size());
+    for (std::size_t i = 0; i < spec.datasets.size(); ++i)
+        if (spec.datasets[i].simulated && !options.rescore_only)
+            dataset_error[i] = generate(spec.datasets[i], options);
+
+    std::vector<RunResult> results;
+    std::deque<Job> pending;
+    // Seeds outermost: an interrupted bench has every cell with its first seeds.
+    for (std::uint64_t seed : spec.seeds)
+        for (std::size_t di = 0; di < spec.datasets.size(); ++di) {
+            const auto& d = spec.datasets[di];
+            for (const auto& f : spec.filters)
+                for (std::size_t n : spec.particles) {
+                    RunResult r;
+                    r.dataset = d.name;
+                    r.label = f.label;
+                    r.filter = f.filter;
+                    r.particles = n;
+                    r.seed = seed;
+                    r.dir = (fs::absolute(options.out_dir) / "runs" / d.name / f.label /
+                             ("N" + std::to_string(n)) / ("s" + std::to_string(seed)))
+                                .string();
+                    r.error = "not finished";
+                    if (!dataset_error[di].empty()) {
+                        r.error = dataset_error[di];
+                        results.push_back(r);
+                        continue;
+                    }
+                    Job job{results.size(),
+                            &d,
+                            {options.exe, "map", d.log, "--out", r.dir, "--filter", f.filter,
+                             "--particles", std::to_string(n), "--seed", std::to_string(seed)}};
+                    for (const auto& [k, v] : f.params) {
+                        job.args.push_back("--set");
+                        job.args.push_back(k + "=" + v);
+                    }
+                    job.args.insert(job.args.end(), spec.map_args.begin(), spec.map_args.end());
+                    job.args.push_back("--quiet");
+                    results.push_back(r);
+                    pending.push_back(std::move(job));
+                }
+        }
+
+    if (options.rescore_only) {
+        for (const Job& job : pending) {
+            RunResult& r = results[job.index];
+            if (!fs::exists(fs::path(r.dir) / "report.json")) continue;
+            r.error.clear();
+            r.exit_code = 0;
+            scoreRun(r, *job.dataset);
+        }
+        return results;
+    }
+    const std::size_t total = results.size();
+    std::size_t done = total - pending.size();
+    std::vector<std::pair<pid_t, Job>> running;
+    const std::size_t jobs = std::max<std::size_t>(1, options.jobs);
+    if (progress) progress(done, total, 0);
+    while (!pending.empty() || !running.empty()) {
+        while (!pending.empty() && running.size() < jobs) {
+            Job job = std::move(pending.front());
+            pending.pop_front();
+            RunResult& r = results[job.index];
+            fs::create_directories(r.dir, ec);
+            {
+                std::ofstream cmd(fs::path(r.dir) / "command.txt");
+                cmd << joinCommand(job.args) << "\n";
+            }
+            const pid_t pid = spawn(job.args, (fs::path(r.dir) / "stdout.txt").string(),
+                                    (fs::path(r.dir) / "stderr.txt").string());
+            running.emplace_back(pid, std::move(job));
+        }
+        bool reaped = false;
+        for (std::size_t i = 0; i < running.size();) {
+            int status = 0;
+            const pid_t got = waitpid(running[i].first, &status, WNOHANG);
+            if (got == 0 || (got < 0 && errno == EINTR)) {
+                ++i;
+                continue;
+            }
+            RunResult& r = results[running[i].second.index];
+            r.exit_code = got < 0 ? -1 : exitCode(status);
+            r.error.clear();
+            if (r.exit_code == 0) {
+                scoreRun(r, *running[i].second.dataset);
+            } else {
+                r.ok = false;
+                r.error = fileTail((fs::path(r.dir) / "stderr.txt").string());
+            }
+            running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+            ++done;
+            reaped = true;
+            if (on_finished) on_finished(results);
+        }
+        if (progress) progress(done, total, running.size());
+        if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return results;
+}
+
+}  // namespace rbpf::bench

@@ -1,0 +1,94 @@
+#include <rbpf/core/Errors.h>
+#include <rbpf/live/LiveConfig.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace rbpf::live {
+
+namespace {
+
+// The map sections go through MapConfig::applySet leaf by leaf, so their keys and checks stay
+// exactly those of `rbpf map`.
+void applyMapSection(run::MapConfig& c, const mrpt::containers::yaml& node,
+                     const std::string& prefix) {
+    if (node.isMap()) {
+        for (const auto& kv : node.asMap())
+            applyMapSection(c, kv.second, prefix + "." + kv.first.as<std::string>());
+        return;
+    }
+    if (!node.isScalar()) throw ConfigError("key '" + prefix + "' must be a scalar or a mapping");
+    try {
+        c.applySet(prefix + "=" + node.as<std::string>());
+    } catch (const ConfigError& e) {
+        std::string what = e.what();
+        const std::string set = "--set: ";
+        if (what.rfind(set, 0) == 0) what.erase(0, set.size());
+        throw ConfigError(what);
+    }
+}
+
+double number(const mrpt::containers::yaml& v, const std::string& key) {
+    if (!v.isScalar()) throw ConfigError("key '" + key + "' must be a number");
+    const std::string text = v.as<std::string>();
+    char* end = nullptr;
+    const double d = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0')
+        throw ConfigError("key '" + key + "': '" + text + "' is not a number");
+    return d;
+}
+
+}  // namespace
+
+void LiveConfig::applyYamlFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw IoError(path + ": cannot open config file");
+    std::stringstream text;
+    text << in.rdbuf();
+    mrpt::containers::yaml doc;
+    try {
+        doc = mrpt::containers::yaml::FromText(text.str());
+    } catch (const std::exception& e) {
+        throw ConfigError(path + ": not valid YAML: " + e.what());
+    }
+    if (doc.isNullNode() || (doc.isMap() && doc.asMap().empty())) return;
+    if (!doc.isMap()) throw ConfigError(path + ": the top level must be a mapping");
+    for (const auto& kv : doc.asMap()) {
+        const std::string key = kv.first.as<std::string>();
+        const auto& v = kv.second;
+        try {
+            if (key == "filter" || key == "source" || key == "output")
+                applyMapSection(map, v, key);
+            else if (key == "kobuki")
+                kobuki = KobukiDriverParams::fromYaml(v, "kobuki");
+            else if (key == "lidar")
+                lidar = LidarDeviceParams::fromYaml(v, "lidar");
+            else if (key == "simulation")
+                simulation = SimulatedRobotParams::fromYaml(v, "simulation");
+            else if (key == "simulated") {
+                const std::string b = v.isScalar() ? v.as<std::string>() : "";
+                if (b == "true" || b == "1")
+                    simulated = true;
+                else if (b == "false" || b == "0")
+                    simulated = false;
+                else
+                    throw ConfigError("key 'simulated': '" + b + "' is not a boolean");
+            } else if (key == "duration_s") {
+                duration_s = number(v, key);
+                if (duration_s < 0) throw ConfigError("key 'duration_s': must be >= 0");
+            } else if (key == "connect_timeout_s") {
+                connect_timeout_s = number(v, key);
+                if (!(connect_timeout_s > 0))
+                    throw ConfigError("key 'connect_timeout_s': must be > 0");
+            } else
+                throw ConfigError("key '" + key +
+                                  "': unknown (known: filter, source, output, kobuki, lidar, "
+                                  "simulation, simulated, duration_s, connect_timeout_s)");
+        } catch (const ConfigError& e) {
+            throw ConfigError(path + ": " + e.what());
+        }
+    }
+}
+
+}  // namespace rbpf::live

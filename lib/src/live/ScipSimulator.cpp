@@ -1,0 +1,254 @@
+#include <rbpf/core/Errors.h>
+#include <rbpf/live/ScipSimulator.h>
+
+#include <mrpt/core/Clock.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace rbpf::live {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+bool sendAll(int fd, const std::string& data) {
+    std::size_t done = 0;
+    while (done < data.size()) {
+        const ssize_t n = ::send(fd, data.data() + done, data.size() - done, MSG_NOSIGNAL);
+        if (n <= 0) return false;
+        done += static_cast<std::size_t>(n);
+    }
+    return true;
+}
+}  // namespace
+
+struct ScipSimulator::Impl {
+    ScipSimulatorOptions opt;
+    int listen_fd = -1;
+    std::uint16_t bound_port = 0;
+    std::thread thread;
+    std::atomic<bool> running{false};
+    std::atomic<bool> drop{false};
+    std::atomic<bool> refuse{false};
+    std::atomic<bool> connected{false};
+    mutable std::mutex mutex;
+    ScipSimulatorStats stats;
+    Clock::time_point epoch = Clock::now();
+
+    // Per-connection state (IDLE -> LASER_ON -> STREAMING -> IDLE, HARDWARE.md 3.5).
+    bool laser_on = false;
+    bool streaming = false;
+    std::string stream_echo;
+    std::uint32_t first = 0, last = 0;
+    bool intensity = false;
+    unsigned skip = 0;
+    Clock::time_point next_frame;
+
+    void run();
+    void serve(int fd);
+    std::string handle(const std::string& line);
+    std::string frame();
+};
+
+ScipSimulator::ScipSimulator(ScipSimulatorOptions options) : impl_(std::make_unique<Impl>()) {
+    impl_->opt = std::move(options);
+}
+
+ScipSimulator::~ScipSimulator() { stop(); }
+
+void ScipSimulator::start() {
+    if (impl_->running) return;
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    if (fd < 0) throw IoError("SCIP simulator: socket(): " + std::string(std::strerror(errno)));
+    const int one = 1;
+    ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(impl_->opt.port);
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 1) != 0) {
+        const std::string why = std::strerror(errno);
+        ::close(fd);
+        throw IoError("SCIP simulator: cannot listen on 127.0.0.1:" +
+                      std::to_string(impl_->opt.port) + ": " + why);
+    }
+    socklen_t len = sizeof addr;
+    ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
+    impl_->bound_port = ntohs(addr.sin_port);
+    impl_->listen_fd = fd;
+    impl_->running = true;
+    impl_->thread = std::thread([this] { impl_->run(); });
+}
+
+void ScipSimulator::stop() {
+    if (!impl_->running.exchange(false)) return;
+    if (impl_->thread.joinable()) impl_->thread.join();
+    ::close(impl_->listen_fd);
+    impl_->listen_fd = -1;
+}
+
+std::uint16_t ScipSimulator::port() const { return impl_->bound_port; }
+void ScipSimulator::dropConnection() { impl_->drop = true; }
+void ScipSimulator::setRefuseClients(bool refuse) { impl_->refuse = refuse; }
+bool ScipSimulator::clientConnected() const { return impl_->connected; }
+
+ScipSimulatorStats ScipSimulator::stats() const {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->stats;
+}
+
+std::vector<double> ScipSimulator::mrptBeamAngles(const scip::SensorModel& m, std::uint32_t first,
+                                                  std::uint32_t last) {
+    const std::size_t n = last >= first ? last - first + 1 : 0;
+    std::vector<double> angles(n, 0.0);
+    if (n < 2) return angles;
+    const double aperture = static_cast<double>(n) * 2.0 * M_PI / m.ares;
+    for (std::size_t i = 0; i < n; ++i)
+        angles[i] = -aperture / 2 + static_cast<double>(i) * aperture / static_cast<double>(n - 1);
+    return angles;
+}
+
+void ScipSimulator::Impl::run() {
+    while (running) {
+        pollfd p{listen_fd, POLLIN, 0};
+        if (::poll(&p, 1, 50) <= 0) continue;
+        const int fd = ::accept(listen_fd, nullptr, nullptr);
+        if (fd < 0) continue;
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            ++stats.connections;
+        }
+        if (refuse) {
+            ::close(fd);
+            continue;
+        }
+        const int one = 1;
+        ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+        drop = false;
+        connected = true;
+        serve(fd);
+        connected = false;
+        ::close(fd);
+    }
+}
+
+void ScipSimulator::Impl::serve(int fd) {
+    laser_on = streaming = false;
+    std::string buffer;
+    while (running && !drop) {
+        int wait_ms = 20;
+        if (streaming) {
+            const auto now = Clock::now();
+            if (now >= next_frame) {
+                if (!sendAll(fd, frame())) return;
+                {
+                    std::lock_guard<std::mutex> lock(mutex);
+                    ++stats.frames;
+                    stats.last_frame_time = mrpt::Clock::nowDouble();
+                }
+                const auto period = std::chrono::duration_cast<Clock::duration>(
+                    std::chrono::duration<double>(opt.model.period() * (skip + 1)));
+                next_frame += period;
+                if (next_frame < now) next_frame = now + period;  // fell behind: no burst
+                continue;
+            }
+            wait_ms = static_cast<int>(
+                          std::chrono::duration_cast<std::chrono::milliseconds>(next_frame - now)
+                              .count()) +
+                      1;
+        }
+        pollfd p{fd, POLLIN, 0};
+        const int r = ::poll(&p, 1, std::min(wait_ms, 20));
+        if (r < 0) return;
+        if (r == 0) continue;
+        char buf[512];
+        const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+        if (n <= 0) return;  // client hung up
+        buffer.append(buf, static_cast<std::size_t>(n));
+        std::size_t lf;
+        while ((lf = buffer.find('\n')) != std::string::npos) {
+            std::string line = buffer.substr(0, lf);
+            buffer.erase(0, lf + 1);
+            if (!line.empty() && line.back() == '\r') line.pop_back();
+            if (line.empty()) continue;
+            if (!sendAll(fd, handle(line))) return;
+        }
+    }
+}
+
+// Command dispatch (HARDWARE.md 3.4); every reply is written in one piece, between frames.
+std::string ScipSimulator::Impl::handle(const std::string& line) {
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++stats.commands;
+    }
+    const std::string cmd = line.substr(0, std::min<std::size_t>(2, line.size()));
+    if (cmd == "QT") {
+        streaming = false;
+        laser_on = false;
+        return scip::reply(line, "00");
+    }
+    if (line == "SCIP2.0" || cmd == "SS" || cmd == "HS" || cmd == "CR" || cmd == "RS")
+        return scip::reply(line, "00");
+    if (cmd == "BM") {
+        const bool was_on = laser_on;
+        laser_on = true;
+        return scip::reply(line, was_on ? "02" : "00");
+    }
+    if (cmd == "PP") return scip::ppReply(line, opt.model);
+    if (cmd == "VV" || cmd == "II") return scip::vvReply(line);
+    if (cmd == "MD" || cmd == "ME") {
+        // MD ssss eeee cc i nn: first, last, cluster, interval, number of scans.
+        if (line.size() != 15) return scip::reply(line, "04");
+        const auto num = [&](std::size_t pos, std::size_t n) {
+            return static_cast<std::uint32_t>(
+                std::strtoul(line.substr(pos, n).c_str(), nullptr, 10));
+        };
+        const std::uint32_t f = num(2, 4), l = num(6, 4), cluster = num(10, 2);
+        if (f < opt.model.amin || l > opt.model.amax || f > l) return scip::reply(line, "04");
+        if (cluster > 1) return scip::reply(line, "03");
+        first = f;
+        last = l;
+        skip = num(12, 1);
+        intensity = cmd == "ME";
+        stream_echo = line;
+        laser_on = streaming = true;
+        next_frame = Clock::now() + std::chrono::milliseconds(5);
+        return scip::reply(line, "00");
+    }
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++stats.unknown;
+    }
+    return scip::reply(line, "0E");
+}
+
+std::string ScipSimulator::Impl::frame() {
+    const auto angles = mrptBeamAngles(opt.model, first, last);
+    std::vector<double> metres(angles.size(), 1.0);
+    if (opt.ranges) opt.ranges(angles, metres);
+    std::vector<std::uint32_t> mm;
+    mm.reserve(angles.size() * (intensity ? 2 : 1));
+    for (const double r : metres) {
+        const double v = std::isfinite(r) ? std::round(r * 1000.0) : 0.0;
+        mm.push_back(
+            v < opt.model.dmin_mm || v > opt.model.dmax_mm ? 0u : static_cast<std::uint32_t>(v));
+        if (intensity) mm.push_back(mm.back() ? 1000u : 0u);
+    }
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - epoch);
+    return scip::mdFrame(stream_echo, static_cast<std::uint32_t>(ms.count()), mm);
+}
+
+}  // namespace rbpf::live

@@ -1,0 +1,193 @@
+#include "RunCommand.h"
+
+#include <mrpt/img/CImage.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using rbpf::test::runCommand;
+using rbpf::test::shellQuote;
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);)
+        if (!l.empty()) out.push_back(l);
+    return out;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+    return n;
+}
+
+// A small corridor, basic and annealed-ga at N = 3 and 6, seeds 1 and 2, plus a filter that
+// does not exist: 12 runs, 4 of which must fail without stopping the bench.
+rbpf::test::CommandResult runTinyBench(const fs::path& dir) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream spec(dir / "tiny.yaml");
+    spec << "name: tiny\n"
+            "description: two filters x two particle counts x two seeds on a corridor\n"
+            "datasets:\n"
+            "  - name: corridor\n"
+            "    sim: {world: corridor, seed: 3, waypoints: \"1,1;6,1\"}\n"
+            "filters:\n"
+            "  - basic\n"
+            "  - label: annealed-ga P\n"
+            "    filter: annealed-ga\n"
+            "    params: {mode: P, threads: 1}\n"
+            "  - label: broken\n"
+            "    filter: no-such-filter\n"
+            "particles: [3, 6]\n"
+            "seeds: [1, 2]\n"
+            "target: {metric: map_recall, at_least: 0.0}\n";
+    spec.close();
+    const std::string cmd = rbpf::test::rbpfExe() + " bench " +
+                            shellQuote((dir / "tiny.yaml").string()) + " --out " +
+                            shellQuote((dir / "out").string()) + " -j 2 --commit abc123";
+    return runCommand(cmd);
+}
+
+void checkCompletesDespiteAFailingFilter(const rbpf::test::CommandResult& result) {
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_NE(result.output.find("12 runs, 4 failed"), std::string::npos) << result.output;
+}
+
+void checkResultsCsvHasOneRowPerRun(const fs::path& dir) {
+    const auto rows = lines(readFile(dir / "out" / "results.csv"));
+    ASSERT_EQ(rows.size(), 13u) << "header + 12 runs";
+    EXPECT_EQ(rows[0].rfind("dataset,label,filter,particles,seed,status", 0), 0u) << rows[0];
+    std::size_t ok = 0, failed = 0;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        if (rows[i].find(",ok,") != std::string::npos) ++ok;
+        if (rows[i].find(",failed,") != std::string::npos) {
+            ++failed;
+            EXPECT_NE(rows[i].find("\"broken\""), std::string::npos) << rows[i];
+            EXPECT_NE(rows[i].find("no-such-filter"), std::string::npos)
+                << "stderr tail recorded: " << rows[i];
+        }
+    }
+    EXPECT_EQ(ok, 8u);
+    EXPECT_EQ(failed, 4u);
+}
+
+void checkRunsHaveTheirOwnFoldersWithMetrics(const fs::path& dir) {
+    for (const char* label : {"basic", "annealed-ga P"})
+        for (const char* n : {"N3", "N6"})
+            for (const char* s : {"s1", "s2"}) {
+                const fs::path run = dir / "out" / "runs" / "corridor" / label / n / s;
+                EXPECT_TRUE(fs::exists(run / "report.json")) << run;
+                EXPECT_TRUE(fs::exists(run / "command.txt")) << run;
+            }
+    EXPECT_TRUE(fs::exists(dir / "out" / "datasets" / "corridor" / "groundtruth.txt"));
+    // Every successful row has an ATE, a map recall and a wall time.
+    const auto rows = lines(readFile(dir / "out" / "results.csv"));
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        if (rows[i].find(",ok,") == std::string::npos) continue;
+        EXPECT_EQ(rows[i].find(",ok,0,,"), std::string::npos) << "no ATE: " << rows[i];
+    }
+}
+
+void checkReportHasIntervalsAndProvenance(const fs::path& dir) {
+    const std::string md = readFile(dir / "out" / "report.md");
+    EXPECT_NE(md.find("# Bench `tiny`"), std::string::npos);
+    EXPECT_NE(md.find("abc123"), std::string::npos) << "the commit given";
+    EXPECT_NE(md.find("rbpf bench"), std::string::npos) << "the exact command";
+    EXPECT_NE(md.find("CPUs"), std::string::npos);
+    EXPECT_NE(md.find("## corridor"), std::string::npos);
+    // 2 good filters x 2 N rows in each of the two tables carry "mean ± half width" cells.
+    EXPECT_GE(count(md, "| basic | 3 | 2/2 |"), 2u) << md;
+    EXPECT_GE(count(md, "| annealed-ga P | 6 | 2/2 |"), 2u) << md;
+    EXPECT_GE(count(md, " ± "), 8u) << md;
+    EXPECT_NE(md.find("| broken | 3 | 0/2 |"), std::string::npos) << md;
+    EXPECT_NE(md.find("## Failed runs"), std::string::npos);
+    EXPECT_NE(md.find("Fewest particles reaching map_recall"), std::string::npos);
+    EXPECT_NE(md.find("| basic | 3 |"), std::string::npos);
+}
+
+void checkPlotsDecodeAsPng(const fs::path& dir) {
+    for (const char* name : {"ate", "time", "neff", "alpha"}) {
+        const fs::path p = dir / "out" / "plots" / (std::string("corridor-") + name + ".png");
+        ASSERT_TRUE(fs::exists(p)) << p;
+        EXPECT_EQ(readFile(p).substr(1, 3), "PNG") << p;
+        mrpt::img::CImage img;
+        ASSERT_TRUE(img.loadFromFile(p.string())) << p;
+        EXPECT_EQ(img.getWidth(), 800u);
+        EXPECT_EQ(img.getHeight(), 500u);
+    }
+}
+
+// One bench run (about 15 s) checked from every side.
+TEST(BenchCli, TinySpecProducesEveryFileAndRecordsFailures) {
+    const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_test";
+    const auto result = runTinyBench(dir);
+    {
+        SCOPED_TRACE("CompletesDespiteAFailingFilter");
+        checkCompletesDespiteAFailingFilter(result);
+    }
+    {
+        SCOPED_TRACE("ResultsCsvHasOneRowPerRun");
+        checkResultsCsvHasOneRowPerRun(dir);
+    }
+    {
+        SCOPED_TRACE("RunsHaveTheirOwnFoldersWithMetrics");
+        checkRunsHaveTheirOwnFoldersWithMetrics(dir);
+    }
+    {
+        SCOPED_TRACE("ReportHasIntervalsAndProvenance");
+        checkReportHasIntervalsAndProvenance(dir);
+    }
+    {
+        SCOPED_TRACE("PlotsDecodeAsPng");
+        checkPlotsDecodeAsPng(dir);
+    }
+    {
+        // --rescore runs nothing and rebuilds the same rows from the run folders.
+        SCOPED_TRACE("Rescore");
+        const std::string before = readFile(dir / "out" / "results.csv");
+        fs::remove(dir / "out" / "results.csv");
+        const auto r = runCommand(rbpf::test::rbpfExe() + " bench " +
+                                  shellQuote((dir / "tiny.yaml").string()) + " --out " +
+                                  shellQuote((dir / "out").string()) + " --rescore --quiet");
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        const std::string after = readFile(dir / "out" / "results.csv");
+        EXPECT_EQ(lines(after).size(), 13u);
+        EXPECT_EQ(count(after, ",ok,"), 8u);
+        // The failed runs have no report.json: rescored as not finished, not as ok.
+        EXPECT_EQ(count(after, "not finished"), 4u) << after;
+        EXPECT_EQ(count(before, ",ok,"), count(after, ",ok,"));
+    }
+}
+
+TEST(BenchCli, BadSpecIsAConfigErrorNamingTheKey) {
+    const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_bad_spec_test";
+    fs::create_directories(dir);
+    std::ofstream bad(dir / "bad.yaml");
+    bad << "datasets:\n  - name: x\n    sim: {world: lab}\nfilters: [basic]\nparticles: [3]\n"
+           "colour: blue\n";
+    bad.close();
+    const auto r =
+        runCommand(rbpf::test::rbpfExe() + " bench " + shellQuote((dir / "bad.yaml").string()) +
+                   " --out " + shellQuote((dir / "bad-out").string()));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("colour"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,4 @@
+rbpf_add_test(bench_stats_test Stats_test.cpp)
+rbpf_add_test(bench_map_quality_test MapQuality_test.cpp)
+rbpf_add_test(bench_cli_test BenchCli_test.cpp)
+add_dependencies(bench_cli_test rbpf rbpf_plugin_annealed_ga)

@@ -1,0 +1,37 @@
+# GUI tests: the real MainWindow driven through its public API, under a virtual X server.
+# One CTest entry per test group, each `xvfb-run -a <exe> --gtest_filter=...`.
+add_executable(gui_tests MainWindow_test.cpp ParamForm_test.cpp)
+rbpf_target_defaults(gui_tests)
+set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(gui_tests PRIVATE rbpf_studio_gui Qt5::Test GTest::gtest_main)
+target_compile_definitions(gui_tests PRIVATE
+  RBPF_DATASETS_DIR="${RBPF_DATASETS_DIR}"
+  RBPF_PLUGIN_DIR="${RBPF_PLUGIN_OUTPUT_DIR}"
+  RBPF_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+find_program(RBPF_XVFB_RUN xvfb-run)
+if(RBPF_XVFB_RUN)
+  set(gui_launcher ${RBPF_XVFB_RUN} -a)
+  set(gui_platform xcb)
+else()
+  message(WARNING "xvfb-run not found (packaging/debian-packages.txt lists xvfb): "
+                  "the GUI tests run on Qt's offscreen platform instead")
+  set(gui_launcher)
+  set(gui_platform offscreen)
+endif()
+foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter MainWindowTest.Export
+              MainWindowTest.BadFileShowsDialog MainWindowTest.FrameRateAtFullSpeed
+              MainWindowTest.CompareInLockstep MainWindowTest.ScanDrawnOnTheMapWalls
+              MainWindowTest.IntelMidRunScoresAgainstGroundTruth
+              MainWindowTest.LargestLogKeepsTheWindowResponsive
+              MainWindowTest.RealTimePacingFollowsTheSpeed
+              ParamFormTest.*)
+  add_test(NAME gui.${group} COMMAND ${gui_launcher} $<TARGET_FILE:gui_tests> --gtest_filter=${group})
+  set_tests_properties(gui.${group} PROPERTIES
+    ENVIRONMENT "RBPF_PLUGIN_PATH=;QT_QPA_PLATFORM=${gui_platform}" TIMEOUT 300)
+endforeach()
+# The filter-switch and compare tests load the plugins from the build tree.
+foreach(plugin rbpf_plugin_annealed_ga rbpf_plugin_gaussian_resampling)
+  if(TARGET ${plugin})
+    add_dependencies(gui_tests ${plugin})
+  endif()
+endforeach()

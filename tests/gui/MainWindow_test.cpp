@@ -1,0 +1,412 @@
+// End-to-end tests of the main window on the radish logs: open, step, seek back through a
+// checkpoint, switch filter, export, error dialogs, frame rate, compare.
+#include "MainWindow.h"
+#include "FilterPanel.h"
+#include "GuiTestSupport.h"
+#include "MapView.h"
+#include "PlotPanel.h"
+#include "ScorePanel.h"
+
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
+#include <QAction>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QImage>
+#include <QLabel>
+#include <QMessageBox>
+#include <QTemporaryDir>
+#include <QTimer>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace rbpf;
+using namespace rbpf::gui;
+
+namespace {
+
+MainWindowOptions testOptions() {
+    MainWindowOptions o;
+    o.plugin_paths = {RBPF_PLUGIN_DIR};
+    o.use_settings = false;
+    o.checkpoint_every = 4;  // seeking to 5 restores the checkpoint at 4 and replays one Step
+    return o;
+}
+
+class MainWindowTest : public ::testing::Test {
+   protected:
+    void SetUp() override {
+        test::app();
+        window_ = std::make_unique<MainWindow>(testOptions());
+        window_->resize(1500, 950);
+        window_->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    }
+    void TearDown() override {
+        for (QMessageBox* box : window_->findChildren<QMessageBox*>()) box->close();
+        window_.reset();
+    }
+    /// Opens `path` and waits for the first frame (0 Steps processed).
+    void open(const QString& path) {
+        window_->openLog(path);
+        ASSERT_TRUE(test::waitFor([&] { return window_->lastFrame() != nullptr; }, 60000))
+            << path.toStdString();
+        EXPECT_EQ(window_->processedSteps(), 0u);
+    }
+    void stepTo(std::size_t n) {
+        while (window_->processedSteps() < n) {
+            const std::size_t before = window_->processedSteps();
+            window_->stepOnce();
+            ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == before + 1; }))
+                << "stuck at step " << before;
+        }
+    }
+    std::unique_ptr<MainWindow> window_;
+};
+
+QMessageBox* visibleErrorBox(QWidget* w) {
+    for (QMessageBox* box : w->findChildren<QMessageBox*>())
+        if (box->isVisible()) return box;
+    return nullptr;
+}
+
+}  // namespace
+
+TEST_F(MainWindowTest, OpenStepAndSeekBack) {
+    open(test::dataset("aces.clf.gz"));
+    EXPECT_TRUE(window_->summaryText().contains("scans")) << window_->summaryText().toStdString();
+    EXPECT_TRUE(window_->scorePanel()->hasReference());  // aces.ref.txt next to the log
+    EXPECT_TRUE(window_->windowTitle().contains("aces.clf.gz"));
+    const QStringList recent = window_->recentFiles();
+    ASSERT_FALSE(recent.isEmpty());
+    EXPECT_TRUE(recent.front().endsWith("radish/aces.clf.gz")) << recent.front().toStdString();
+
+    stepTo(5);
+    const FramePtr at5 = window_->lastFrame();
+    ASSERT_TRUE(at5 && at5->snapshot);
+    stepTo(10);
+    EXPECT_EQ(window_->processedSteps(), 10u);
+    EXPECT_EQ(window_->lastFrame()->snapshot->step, 10u);
+    const FramePtr shown = window_->mapView()->frame();
+    ASSERT_TRUE(shown);
+    EXPECT_FALSE(shown->map_image.isNull());
+    EXPECT_GT(shown->map_image.width(), 10);
+    EXPECT_EQ(window_->plotPanel()->stats().size(), 10u);
+    test::screenshot(window_.get(), "main_window_aces_step10");
+
+    window_->seekTo(5);
+    ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == 5; }));
+    const FramePtr back = window_->lastFrame();
+    ASSERT_TRUE(back && back->snapshot);
+    EXPECT_NE(back.get(), at5.get());  // a new frame, rebuilt from the checkpoint at 4
+    EXPECT_EQ(back->snapshot->step, 5u);
+    ASSERT_EQ(back->snapshot->particles.size(), at5->snapshot->particles.size());
+    for (std::size_t i = 0; i < back->snapshot->particles.size(); ++i) {
+        const auto& a = at5->snapshot->particles[i];
+        const auto& b = back->snapshot->particles[i];
+        EXPECT_EQ(a.pose.x, b.pose.x) << "particle " << i;
+        EXPECT_EQ(a.pose.y, b.pose.y) << "particle " << i;
+        EXPECT_EQ(a.pose.theta, b.pose.theta) << "particle " << i;
+        EXPECT_EQ(a.weight, b.weight) << "particle " << i;
+    }
+    ASSERT_EQ(back->snapshot->best_path.size(), at5->snapshot->best_path.size());
+    EXPECT_EQ(back->map_image, at5->map_image);
+    EXPECT_EQ(window_->plotPanel()->stats().size(), 5u);  // plots truncated to the seek
+
+    // Keyboard: Right steps, Left seeks one step back. Xvfb has no window manager to make the
+    // window active, so the actions bound to those keys are triggered directly.
+    const auto triggerKey = [&](int key) {
+        for (QAction* a : window_->findChildren<QAction*>()) {
+            if (a->shortcut() == QKeySequence(key)) {
+                a->trigger();
+                return true;
+            }
+        }
+        return false;
+    };
+    ASSERT_TRUE(triggerKey(Qt::Key_Right));
+    ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == 6; }, 10000));
+    ASSERT_TRUE(triggerKey(Qt::Key_Left));
+    ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == 5; }, 10000));
+    ASSERT_TRUE(triggerKey(Qt::Key_Space));  // play ...
+    ASSERT_TRUE(test::waitFor([&] { return window_->isPlaying(); }, 10000));
+    ASSERT_TRUE(triggerKey(Qt::Key_Space));  // ... and pause
+    ASSERT_TRUE(test::waitFor(
+        [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 10000));
+
+    // Back to 5, then forward to 10 again: replayed Steps give the same map as the first time.
+    window_->seekTo(5);
+    ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == 5; }));
+    window_->runTo(10);
+    ASSERT_TRUE(
+        test::waitFor([&] { return window_->processedSteps() == 10 && !window_->isPlaying(); }));
+    EXPECT_EQ(window_->lastFrame()->map_image, shown->map_image);
+}
+
+TEST_F(MainWindowTest, SwitchFilter) {
+    const auto names = window_->registry().names();
+    // annealed-ga when its plugin is built, otherwise any other registered filter.
+    std::string other = "annealed-ga";
+    if (!window_->registry().contains(other)) {
+        for (const auto& n : names)
+            if (n != "basic") other = n;
+    }
+    ASSERT_TRUE(window_->registry().contains(other)) << "only the basic filter is registered";
+    open(test::dataset("aces.clf.gz"));
+    stepTo(3);
+    ASSERT_TRUE(window_->filterPanel()->selectFilter(QString::fromStdString(other)));
+    for (const auto& spec : window_->registry().filterParams(other))
+        EXPECT_NE(window_->filterPanel()->form()->editor(QString::fromStdString(spec.name)),
+                  nullptr)
+            << spec.name;
+    window_->restartSession();
+    ASSERT_TRUE(
+        test::waitFor([&] { return window_->lastFrame() && window_->processedSteps() == 0; }));
+    stepTo(6);
+    EXPECT_EQ(window_->lastFrame()->snapshot->step, 6u);
+    EXPECT_EQ(window_->filterPanel()->filterName().toStdString(), other);
+    test::screenshot(window_.get(), "main_window_" + QString::fromStdString(other));
+}
+
+TEST_F(MainWindowTest, Export) {
+    open(test::dataset("aces.clf.gz"));
+    stepTo(8);
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString png = dir.filePath("map.png");
+    ASSERT_TRUE(window_->exportMapPng(png));
+    const QImage image(png);
+    ASSERT_FALSE(image.isNull()) << "the PNG does not decode";
+    const auto& grid = *window_->lastFrame()->snapshot->map;
+    EXPECT_EQ(image.width(), static_cast<int>(grid.getSizeX()));
+    EXPECT_EQ(image.height(), static_cast<int>(grid.getSizeY()));
+
+    ASSERT_TRUE(window_->exportMapPgmYaml(dir.filePath("map.pgm")));
+    EXPECT_FALSE(QImage(dir.filePath("map.pgm")).isNull());
+    QFile yaml(dir.filePath("map.yaml"));
+    ASSERT_TRUE(yaml.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(yaml.readAll().contains("image: map.pgm"));
+
+    ASSERT_TRUE(window_->exportTrajectory(dir.filePath("trajectory.txt")));
+    const auto poses = eval::readTrajectory(dir.filePath("trajectory.txt").toStdString());
+    EXPECT_EQ(poses.size(), 8u);
+
+    ASSERT_TRUE(window_->exportScreenshot(dir.filePath("shot.png")));
+    EXPECT_FALSE(QImage(dir.filePath("shot.png")).isNull());
+
+    // A folder that does not exist: a dialog, not a crash, and false.
+    EXPECT_FALSE(window_->exportMapPng(dir.filePath("missing/sub/map.png")));
+    ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) != nullptr; }, 5000));
+    visibleErrorBox(window_.get())->close();
+}
+
+TEST_F(MainWindowTest, BadFileShowsDialog) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString bad = dir.filePath("garbage.clf");
+    {
+        std::ofstream out(bad.toStdString());
+        out << "FLASER this is not a number\nODOM x y z\n";
+    }
+    window_->openLog(bad);
+    ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) != nullptr; }, 30000));
+    QMessageBox* box = visibleErrorBox(window_.get());
+    EXPECT_TRUE(box->text().contains("garbage.clf")) << box->text().toStdString();
+    test::screenshot(window_.get(), "error_dialog_window");
+    test::screenshot(box, "error_dialog");
+    box->close();
+    ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) == nullptr; }, 5000));
+
+    window_->openLog(dir.filePath("does-not-exist.rawlog"));
+    ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) != nullptr; }, 5000));
+    EXPECT_TRUE(visibleErrorBox(window_.get())->text().contains("does-not-exist.rawlog"));
+    visibleErrorBox(window_.get())->close();
+
+    // Still alive: a good log opens and steps.
+    open(test::dataset("aces.clf.gz"));
+    stepTo(2);
+    EXPECT_EQ(window_->processedSteps(), 2u);
+}
+
+TEST_F(MainWindowTest, FrameRateAtFullSpeed) {
+    open(test::dataset("intel.clf.gz"));
+    window_->setSpeed(0.0);
+    // The GUI thread must stay responsive: a 20 ms timer keeps firing while the filter runs.
+    int ticks = 0;
+    QTimer probe;
+    QObject::connect(&probe, &QTimer::timeout, [&] { ++ticks; });
+    probe.start(20);
+    window_->play();
+    ASSERT_TRUE(test::waitFor([&] { return window_->isPlaying(); }, 5000));
+    const std::uint64_t paints0 = window_->mapView()->paintCount();
+    const quint64 frames0 = window_->framesShown();
+    const std::size_t steps0 = window_->processedSteps();
+    QElapsedTimer clock;
+    clock.start();
+    QTest::qWait(4000);
+    const double s = static_cast<double>(clock.elapsed()) / 1000.0;
+    const double fps = static_cast<double>(window_->mapView()->paintCount() - paints0) / s;
+    const double frames_per_s = static_cast<double>(window_->framesShown() - frames0) / s;
+    const double steps_per_s = static_cast<double>(window_->processedSteps() - steps0) / s;
+    std::printf(
+        "map view: %.1f repaints/s, %.1f frames/s received, %.1f steps/s, %d probe ticks in %.1f "
+        "s\n",
+        fps, frames_per_s, steps_per_s, ticks, s);
+    test::screenshot(window_.get(), "main_window_intel_running");
+    test::screenshot(window_->plotPanel(), "plots_intel");
+    EXPECT_GT(window_->processedSteps(), steps0);
+    EXPECT_LE(frames_per_s, 35.0);  // the worker throttles to ~30 frames per second
+    EXPECT_GE(fps, 5.0);
+    EXPECT_GE(ticks, static_cast<int>(s * 50 * 0.5));  // at least half of the 20 ms ticks
+    window_->pause();
+    // The pause is complete when the final (unthrottled) frame of the run has arrived.
+    ASSERT_TRUE(test::waitFor(
+        [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 5000));
+    const std::size_t paused_at = window_->processedSteps();
+    QTest::qWait(300);
+    EXPECT_EQ(window_->processedSteps(), paused_at);
+
+    // A click on the best particle fills the inspector.
+    const auto& snap = *window_->lastFrame()->snapshot;
+    const auto& best = snap.particles[snap.best_index];
+    const QPointF at = window_->mapView()->worldToScreen(best.pose.x, best.pose.y);
+    QTest::mouseClick(window_->mapView(), Qt::LeftButton, Qt::NoModifier, at.toPoint());
+    ASSERT_TRUE(window_->mapView()->selectedParticle().has_value());
+    EXPECT_TRUE(window_->inspectorText().contains("weight"))
+        << window_->inspectorText().toStdString();
+    test::screenshot(window_.get(), "main_window_intel_inspector");
+}
+
+TEST_F(MainWindowTest, CompareInLockstep) {
+    // The headline plugin against the basic filter when it is built, basic against itself if not.
+    window_->filterPanel()->selectCompareFilter("annealed-ga");
+    const std::string right = window_->filterPanel()->compareConfig().filter;
+    open(test::dataset("aces.clf.gz"));
+    stepTo(2);
+    window_->startCompare();
+    ASSERT_TRUE(
+        test::waitFor([&] { return window_->compareView() && window_->lastCompareFrame(); }));
+    stepTo(12);
+    ASSERT_TRUE(test::waitFor([&] {
+        return window_->lastCompareFrame() && window_->lastCompareFrame()->processed == 12;
+    }));
+    EXPECT_FALSE(window_->lastCompareFrame()->map_image.isNull());
+    EXPECT_EQ(window_->lastCompareFrame()->snapshot->step, 12u);
+    // Both runs score against aces.ref.txt at the same step.
+    const QString summary = window_->findChild<QLabel*>("compareLabel")->text();
+    EXPECT_TRUE(summary.contains(QString::fromStdString(right))) << summary.toStdString();
+    EXPECT_TRUE(summary.contains("ATE RMSE")) << summary.toStdString();
+    // Seeking back moves both.
+    window_->seekTo(6);
+    ASSERT_TRUE(test::waitFor([&] { return window_->lastCompareFrame()->processed == 6; }));
+    window_->runTo(60);
+    ASSERT_TRUE(test::waitFor(
+        [&] {
+            return window_->processedSteps() == 60 && window_->lastCompareFrame()->processed == 60;
+        },
+        120000));
+    test::screenshot(window_.get(), "compare_view");
+}
+
+TEST_F(MainWindowTest, ScanDrawnOnTheMapWalls) {
+    open(test::dataset("aces.clf.gz"));
+    window_->runTo(80);
+    ASSERT_TRUE(test::waitFor(
+        [&] { return window_->processedSteps() == 80 && !window_->lastFrame()->playing; }));
+    const auto points = window_->mapView()->scanPoints();
+    ASSERT_GT(points.size(), 50u);
+    // The scan drawn at the best pose must land on the walls the filter mapped: most end
+    // points lie on or next to an occupied cell (a wrong frame or angle puts them in space).
+    const auto& grid = *window_->lastFrame()->snapshot->map;
+    std::size_t on_wall = 0;
+    for (const QPointF& p : points) {
+        const int cx = grid.x2idx(p.x()), cy = grid.y2idx(p.y());
+        bool hit = false;
+        for (int dy = -1; dy <= 1 && !hit; ++dy)
+            for (int dx = -1; dx <= 1 && !hit; ++dx) {
+                const int x = cx + dx, y = cy + dy;
+                if (x < 0 || y < 0 || x >= static_cast<int>(grid.getSizeX()) ||
+                    y >= static_cast<int>(grid.getSizeY()))
+                    continue;
+                hit = grid.getCell(x, y) < 0.35f;  // probability of free < 0.35: occupied
+            }
+        on_wall += hit;
+    }
+    const double fraction = static_cast<double>(on_wall) / static_cast<double>(points.size());
+    std::printf("scan end points on mapped walls: %.2f of %zu\n", fraction, points.size());
+    EXPECT_GT(fraction, 0.6);
+    window_->mapView()->resize(900, 900);
+    test::screenshot(window_->mapView(), "map_view_aces_step80");
+}
+
+TEST_F(MainWindowTest, IntelMidRunScoresAgainstGroundTruth) {
+    window_->resize(1440, 900);
+    open(test::dataset("intel.clf.gz"));
+    ASSERT_TRUE(window_->scorePanel()->hasReference());
+    window_->runTo(450);
+    ASSERT_TRUE(test::waitFor(
+        [&] { return window_->processedSteps() == 450 && !window_->lastFrame()->playing; },
+        240000));
+    const auto& ate = window_->scorePanel()->ate();
+    ASSERT_TRUE(ate.has_value());
+    EXPECT_EQ(ate->matched, 450u);  // intel.ref.txt has a pose at every scan time
+    std::printf("intel, basic, 30 particles, step 450: ATE RMSE %.3f m\n", ate->rmse);
+    EXPECT_LT(ate->rmse, 3.0);  // a sanity bound: a misaligned or mispaired score is far off
+    ASSERT_TRUE(window_->scorePanel()->relative().has_value());
+    EXPECT_GT(window_->scorePanel()->relative()->count, 0u);
+    test::screenshot(window_.get(), "main_window_intel_step450");
+    const auto& snap = *window_->lastFrame()->snapshot;
+    const auto& best = snap.particles[snap.best_index].pose;
+    window_->mapView()->centreOn(best.x, best.y, 60.0);
+    QTest::qWait(50);
+    test::screenshot(window_.get(), "main_window_intel_step450_zoom");
+}
+
+TEST_F(MainWindowTest, LargestLogKeepsTheWindowResponsive) {
+    // freiburg-079 is the largest bundled log: summarising, reading and running it happen on
+    // the worker thread while a 20 ms timer on the GUI thread must keep firing.
+    int ticks = 0;
+    QTimer probe;
+    QObject::connect(&probe, &QTimer::timeout, [&] { ++ticks; });
+    probe.start(20);
+    QElapsedTimer clock;
+    clock.start();
+    open(test::dataset("freiburg-079.clf.gz"));
+    std::printf("freiburg-079: %s\n",
+                window_->summaryText().section('\n', 0, 3).toStdString().c_str());
+    window_->setSpeed(0.0);
+    window_->play();
+    QTest::qWait(3000);
+    window_->pause();
+    ASSERT_TRUE(test::waitFor(
+        [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 10000));
+    const double s = static_cast<double>(clock.elapsed()) / 1000.0;
+    std::printf("%d probe ticks in %.1f s (%.0f%% of 50/s), %zu steps\n", ticks, s, ticks / s * 2.0,
+                window_->processedSteps());
+    EXPECT_GT(window_->processedSteps(), 0u);
+    EXPECT_GE(ticks, static_cast<int>(s * 50 * 0.5));
+}
+
+TEST_F(MainWindowTest, RealTimePacingFollowsTheSpeed) {
+    open(test::dataset("aces.clf.gz"));
+    stepTo(1);
+    const double t0 = window_->lastFrame()->step->timestamp;
+    window_->setSpeed(5.0);
+    window_->play();
+    QElapsedTimer clock;
+    clock.start();
+    QTest::qWait(3000);
+    window_->pause();
+    ASSERT_TRUE(test::waitFor(
+        [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 10000));
+    const double wall = static_cast<double>(clock.elapsed()) / 1000.0;
+    const double logged = window_->lastFrame()->step->timestamp - t0;
+    std::printf("x5: %.1f s of log in %.1f s wall (%zu steps)\n", logged, wall,
+                window_->processedSteps());
+    // Paced to 5x the log's clock: never ahead of it by more than a scan, not far behind.
+    EXPECT_LE(logged, 5.0 * wall + 5.0);
+    EXPECT_GE(logged, 0.5 * 5.0 * 3.0);
+}

@@ -1,0 +1,195 @@
+// The SCIP 2.0 simulator against MRPT's own CHokuyoURG over loopback TCP: the handshake runs,
+// scans arrive with MRPT's geometry, and every range matches the simulated world. Also the
+// LidarDevice wrapper on top: host-stamped scans, and a dropped connection it recovers from.
+// Every wait is a condition with a timeout that fails the test.
+#include <rbpf/core/Errors.h>
+#include <rbpf/live/LidarDevice.h>
+#include <rbpf/live/ScipProtocol.h>
+#include <rbpf/live/ScipSimulator.h>
+#include <rbpf/sim/Lidar.h>
+#include <rbpf/sim/World.h>
+
+#include <mrpt/core/Clock.h>
+#include <mrpt/hwdrivers/CHokuyoURG.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+using namespace rbpf::live;
+
+namespace {
+
+// A 4 x 3 m room with a pillar; the sensor stands at (1.5, 1.2) facing +x.
+rbpf::sim::World room() {
+    rbpf::sim::World w(80, 60, 0.05);
+    w.fillBox(0, 0, 4, 0.1, true);
+    w.fillBox(0, 2.9, 4, 3, true);
+    w.fillBox(0, 0, 0.1, 3, true);
+    w.fillBox(3.9, 0, 4, 3, true);
+    w.fillBox(2.5, 1.5, 2.8, 1.8, true);
+    return w;
+}
+
+constexpr double kSensorX = 1.5, kSensorY = 1.2;
+
+ScipSimulatorOptions roomOptions(const rbpf::sim::World& w) {
+    ScipSimulatorOptions o;
+    o.ranges = [&w](const std::vector<double>& angles, std::vector<double>& ranges) {
+        for (std::size_t i = 0; i < angles.size(); ++i)
+            ranges[i] = rbpf::sim::castRay(w, kSensorX, kSensorY, angles[i], 5.6);
+    };
+    return o;
+}
+
+}  // namespace
+
+TEST(ScipProtocol, ChecksumsAndEncodingsMatchTheSpecExamples) {
+    EXPECT_EQ(scip::checksum("00"), 'P');
+    EXPECT_EQ(scip::checksum("99"), 'b');
+    EXPECT_EQ(scip::checksum("DMIN:20"), '4');
+    EXPECT_EQ(scip::checksum("DMAX:5600"), '_');
+    EXPECT_EQ(scip::checksum("AMAX:725"), 'o');
+    EXPECT_EQ(scip::encode3(5432), "1Dh");
+    EXPECT_EQ(scip::encode3(1234), "0CB");
+    EXPECT_EQ(scip::encode4(1000), "00?X");
+    EXPECT_EQ(scip::decode("1Dh", 0, 3), 5432u);
+    const std::string frame =
+        scip::mdFrame("MD0044072501000", 1000, std::vector<std::uint32_t>(30, 1234));
+    // echo, status, timestamp, 90 data chars in lines of 64 + 26, terminator.
+    EXPECT_EQ(frame.rfind("MD0044072501000\n99b\n00?X", 0), 0u);
+    EXPECT_EQ(frame.substr(frame.size() - 2), "\n\n");
+    EXPECT_EQ(std::count(frame.begin(), frame.end(), '\n'), 6);
+    std::string first_block;
+    for (int i = 0; i < 21; ++i) first_block += "0CB";
+    first_block += "0";  // 64 characters, then its sum
+    EXPECT_NE(frame.find("\n" + first_block + scip::checksum(first_block) + "\n"),
+              std::string::npos);
+}
+
+TEST(ScipSimulator, MrptHokuyoDriverReadsScansMatchingTheWorld) {
+    const auto world = room();
+    ScipSimulator simulator(roomOptions(world));
+    simulator.start();
+
+    mrpt::hwdrivers::CHokuyoURG laser;
+    laser.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+    laser.setIPandPort("127.0.0.1", simulator.port());
+    ASSERT_TRUE(laser.turnOn());
+
+    mrpt::obs::CObservation2DRangeScan scan;
+    bool got = false, hw_error = false;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+    int scans = 0;
+    while (scans < 3 && std::chrono::steady_clock::now() < end) {
+        laser.doProcessSimple(got, scan, hw_error);
+        ASSERT_FALSE(hw_error);
+        if (got) ++scans;
+    }
+    ASSERT_EQ(scans, 3) << "scans did not arrive within 3 s";
+    ASSERT_EQ(scan.getScanSize(), 682u);                      // steps 44..725
+    EXPECT_NEAR(scan.aperture, 682 * 2 * M_PI / 1024, 1e-6);  // a float
+    EXPECT_NEAR(scan.maxRange, 5.6, 1e-6);
+    std::size_t valid = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < scan.getScanSize(); ++i) {
+        const double truth =
+            rbpf::sim::castRay(world, kSensorX, kSensorY, scan.getScanAngle(i), 5.6);
+        if (!scan.getScanRangeValidity(i)) continue;
+        ++valid;
+        worst = std::max(worst, std::fabs(scan.getScanRange(i) - truth));
+    }
+    EXPECT_EQ(valid, 682u);
+    EXPECT_LT(worst, 0.0006) << "largest range error (m)";
+    // Straight ahead passes below the pillar (y 1.5..1.8): the far wall at x = 3.9, 2.4 m away.
+    EXPECT_NEAR(scan.getScanRange(341), 2.4, 0.01);
+    laser.turnOff();
+    const auto st = simulator.stats();
+    EXPECT_GE(st.frames, 3u);
+    EXPECT_EQ(st.unknown, 0u);
+    EXPECT_EQ(st.connections, 1u);
+}
+
+TEST(LidarDevice, StampsScansOnArrivalAndReconnectsAfterADrop) {
+    const auto world = room();
+    ScipSimulator simulator(roomOptions(world));
+    simulator.start();
+
+    LidarDeviceParams p;
+    p.driver = "hokuyo";
+    p.port = "127.0.0.1:" + std::to_string(simulator.port());
+    p.pose = {0.1, 0.0, 0.0};
+    p.lost_timeout_s = 0.4;
+    p.reconnect_period_s = 0.1;
+    LidarDevice lidar(p);
+    lidar.start();
+    ASSERT_TRUE(lidar.waitUntil([](const LidarDeviceStatus& s) { return s.scans >= 5; }, 5.0))
+        << lidar.status().last_error;
+    auto scans = lidar.takeScans();
+    ASSERT_GE(scans.size(), 5u);
+    const double now = mrpt::Clock::nowDouble();
+    for (std::size_t i = 1; i < scans.size(); ++i) {
+        EXPECT_GT(scans[i].t, scans[i - 1].t);
+        EXPECT_NEAR(scans[i].t - scans[i - 1].t, 0.1, 0.05);  // 10 Hz
+    }
+    EXPECT_LT(now - scans.back().t, 0.5);
+    // Stamped on arrival: within a few ms of the frame leaving the simulator.
+    double worst_delay = 0.0;
+    for (int i = 0; i < 10; ++i) {
+        const auto n = lidar.status().scans;
+        ASSERT_TRUE(lidar.waitUntil([&](const LidarDeviceStatus& s) { return s.scans > n; }, 1.0));
+        const double sent = simulator.stats().last_frame_time;
+        const double received = lidar.takeScans().back().t;
+        worst_delay = std::max(worst_delay, received - sent);
+        EXPECT_GE(received, sent);
+    }
+    std::printf("worst frame-sent to scan-stamped delay: %.2f ms\n", 1000.0 * worst_delay);
+    EXPECT_LT(worst_delay, 0.025);  // a 100 ms scan period
+    EXPECT_NEAR(scans.back().obs->sensorPose.x(), 0.1, 1e-6);
+
+    const auto before = lidar.status();
+    simulator.dropConnection();
+    ASSERT_TRUE(lidar.waitUntil(
+        [&](const LidarDeviceStatus& s) {
+            return s.reconnects >= 1 && s.scans >= before.scans + 5;
+        },
+        6.0))
+        << "lost " << lidar.status().lost_count << ", reconnects " << lidar.status().reconnects
+        << ", scans " << lidar.status().scans << ": " << lidar.status().last_error;
+    EXPECT_GE(lidar.status().lost_count, 1u);
+    EXPECT_GE(simulator.stats().connections, 2u);
+    EXPECT_EQ(lidar.status().link, LinkStatus::Connected);
+    lidar.stop();
+}
+
+TEST(LidarDeviceParams, BadKeysAndValuesNameTheKey) {
+    const auto yaml = [](const std::string& text) {
+        return mrpt::containers::yaml::FromText(text);
+    };
+    try {
+        LidarDeviceParams::fromYaml(yaml("driver: hokuyo\nbogus: 1\n"));
+        FAIL() << "no error";
+    } catch (const rbpf::ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("lidar.bogus"), std::string::npos) << e.what();
+    }
+    try {
+        LidarDeviceParams::fromYaml(yaml("driver: velodyne\n"));
+        FAIL() << "no error";
+    } catch (const rbpf::ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("lidar.driver"), std::string::npos) << e.what();
+    }
+    const auto p = LidarDeviceParams::fromYaml(yaml(
+        "driver: hokuyo\nport: 10.0.0.5:10940\npose_yaw_deg: 90\nmrpt:\n  reduced_fov: 180\n"));
+    const std::string ini = p.toIni();
+    EXPECT_NE(ini.find("IP_DIR = 10.0.0.5"), std::string::npos) << ini;
+    EXPECT_NE(ini.find("PORT_DIR = 10940"), std::string::npos) << ini;
+    EXPECT_NE(ini.find("pose_yaw = 90"), std::string::npos) << ini;
+    EXPECT_NE(ini.find("reduced_fov = 180"), std::string::npos) << ini;
+    EXPECT_EQ(
+        LidarDeviceParams::fromYaml(yaml("driver: rplidar\nport: /dev/ttyUSB0\n")).mrptClass(),
+        "CRoboPeakLidar");
+}
