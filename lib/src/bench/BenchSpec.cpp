@@ -1,5 +1,6 @@
 #include <rbpf/bench/BenchSpec.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/YamlFile.h>
 
 #include <mrpt/containers/yaml.h>
 
@@ -74,16 +75,7 @@ fs::path relativeTo(const std::string& base_file, const std::string& p) {
 }  // namespace
 
 BenchSpec loadBenchSpec(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw IoError(path + ": cannot open bench spec");
-    std::stringstream text;
-    text << in.rdbuf();
-    yaml doc;
-    try {
-        doc = yaml::FromText(text.str());
-    } catch (const std::exception& e) {
-        throw ConfigError(path + ": not valid YAML: " + e.what());
-    }
+    const yaml doc = readYamlFile(path, "bench spec");
     const Ctx ctx{path};
     if (!doc.isMap()) throw ConfigError(path + ": the top level must be a mapping");
     ctx.onlyKeys(doc, "",

@@ -1,5 +1,6 @@
 #include <rbpf/bench/MapQuality.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/YamlFile.h>
 
 #include <mrpt/containers/yaml.h>
 #include <opencv2/imgcodecs.hpp>
@@ -45,16 +46,7 @@ std::vector<std::uint8_t> dilate(const std::vector<std::uint8_t>& m, int w, int 
 }  // namespace
 
 TrinaryMap readMapYaml(const std::string& yaml_path) {
-    std::ifstream in(yaml_path);
-    if (!in) throw IoError(yaml_path + ": cannot open map YAML");
-    std::stringstream text;
-    text << in.rdbuf();
-    mrpt::containers::yaml doc;
-    try {
-        doc = mrpt::containers::yaml::FromText(text.str());
-    } catch (const std::exception& e) {
-        throw IoError(yaml_path + ": not valid YAML: " + e.what());
-    }
+    const mrpt::containers::yaml doc = readYamlFile(yaml_path, "map YAML", true);
     if (!doc.isMap() || !doc.has("image")) throw IoError(yaml_path + ": missing key 'image'");
     TrinaryMap map;
     map.resolution = number(doc, "resolution", yaml_path);

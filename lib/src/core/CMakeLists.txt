@@ -1,3 +1,4 @@
 target_sources(rbpf_core PRIVATE
   Params.cpp
+  YamlFile.cpp
 )

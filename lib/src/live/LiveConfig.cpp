@@ -1,4 +1,5 @@
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/YamlFile.h>
 #include <rbpf/live/LiveConfig.h>
 
 #include <cstdlib>
@@ -42,16 +43,7 @@ double number(const mrpt::containers::yaml& v, const std::string& key) {
 }  // namespace
 
 void LiveConfig::applyYamlFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw IoError(path + ": cannot open config file");
-    std::stringstream text;
-    text << in.rdbuf();
-    mrpt::containers::yaml doc;
-    try {
-        doc = mrpt::containers::yaml::FromText(text.str());
-    } catch (const std::exception& e) {
-        throw ConfigError(path + ": not valid YAML: " + e.what());
-    }
+    const mrpt::containers::yaml doc = readYamlFile(path, "config file");
     if (doc.isNullNode() || (doc.isMap() && doc.asMap().empty())) return;
     if (!doc.isMap()) throw ConfigError(path + ": the top level must be a mapping");
     for (const auto& kv : doc.asMap()) {

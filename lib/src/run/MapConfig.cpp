@@ -1,4 +1,5 @@
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/YamlFile.h>
 #include <rbpf/run/MapConfig.h>
 
 #include <mrpt/containers/yaml.h>
@@ -91,16 +92,7 @@ void applyNode(MapConfig& c, const mrpt::containers::yaml& node, const std::stri
 }  // namespace
 
 void MapConfig::applyYamlFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw IoError(path + ": cannot open config file");
-    std::stringstream text;
-    text << in.rdbuf();
-    mrpt::containers::yaml doc;
-    try {
-        doc = mrpt::containers::yaml::FromText(text.str());
-    } catch (const std::exception& e) {
-        throw ConfigError(path + ": not valid YAML: " + e.what());
-    }
+    const mrpt::containers::yaml doc = readYamlFile(path, "config file");
     if (doc.isNullNode() || (doc.isMap() && doc.asMap().empty())) return;
     if (!doc.isMap()) throw ConfigError(path + ": the top level must be a mapping");
     applyNode(*this, doc, "", path);

@@ -1,6 +1,7 @@
 #include <rbpf/sim/SimConfig.h>
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/YamlFile.h>
 
 #include <mrpt/containers/yaml.h>
 
@@ -173,16 +174,7 @@ void SimConfig::makeExact() {
 }
 
 void SimConfig::applyYamlFile(const std::string& file) {
-    std::ifstream in(file);
-    if (!in) throw IoError::at(file, 0, "cannot open sim config");
-    std::stringstream text;
-    text << in.rdbuf();
-    mrpt::containers::yaml doc;
-    try {
-        doc = mrpt::containers::yaml::FromText(text.str());
-    } catch (const std::exception& e) {
-        throw ConfigError(file + ": not valid YAML: " + e.what());
-    }
+    const mrpt::containers::yaml doc = readYamlFile(file, "sim config");
     if (doc.isNullNode()) return;
     if (!doc.isMap()) throw ConfigError(file + ": the top level must be a mapping of keys");
     // "exact" first, so explicit noise values in the same file win over it.
