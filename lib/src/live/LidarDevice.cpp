@@ -1,5 +1,6 @@
 #include <rbpf/core/Errors.h>
 #include <rbpf/live/LidarDevice.h>
+#include "ConfigValues.h"
 
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/Clock.h>
@@ -20,16 +21,10 @@
 namespace rbpf::live {
 
 namespace {
+using detail::toDouble;
 
 using Clock = std::chrono::steady_clock;
 using mrpt::hwdrivers::C2DRangeFinderAbstract;
-
-double toDouble(const std::string& text, const std::string& where) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0') throw ConfigError(where + ": '" + text + "' is not a number");
-    return v;
-}
 
 // "host:port" -> (host, port); port 0 when absent.
 std::pair<std::string, unsigned> splitHostPort(const std::string& s) {

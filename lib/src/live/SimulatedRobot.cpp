@@ -2,6 +2,7 @@
 #include <rbpf/live/SimulatedRobot.h>
 #include <rbpf/sim/Lidar.h>
 #include <rbpf/sim/WorldGenerator.h>
+#include "ConfigValues.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -13,12 +14,8 @@
 namespace rbpf::live {
 
 namespace {
-double toDouble(const std::string& text, const std::string& where) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0') throw ConfigError(where + ": '" + text + "' is not a number");
-    return v;
-}
+using detail::toDouble;
+
 }  // namespace
 
 void SimulatedRobotParams::validate(const std::string& key_path) const {
