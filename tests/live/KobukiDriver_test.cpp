@@ -300,6 +300,69 @@ TEST(KobukiDriver, DeviceVanishesAndComesBack) {
     expectPoseNear(driver.latest()->pose, sim.truePose(), 0.002, 0.002);
 }
 
+// Unplugged while driving: the base runs on under its last command and counts; the driver
+// takes that travel into the pose when the link comes back (before: re-seeded, 0.44 m lost).
+TEST(KobukiDriver, TravelDuringAnOutageIsKept) {
+    TempDir dir;
+    SimulatedKobukiOptions opt;
+    opt.link_path = dir.path() + "/kobuki";
+    SimulatedKobuki sim(opt);
+    sim.start();
+    KobukiDriverParams p = paramsFor(sim);
+    p.use_gyro_heading = true;
+    KobukiDriver driver(p);
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    driver.setVelocity(0.2, 0.3);
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.05; }, 3.0));
+    sim.closeDevice();
+    ASSERT_TRUE(
+        driver.waitUntil([](const KobukiDriverStatus& s) { return s.lost_count == 1; }, 2.0));
+    const double x_at_loss = sim.truePose().x;
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= x_at_loss + 0.15; }, 3.0));
+    sim.openDevice();
+    ASSERT_TRUE(driver.waitUntil(
+        [](const KobukiDriverStatus& s) {
+            return s.link == LinkStatus::Connected && s.reconnects == 1;
+        },
+        3.0))
+        << driver.status().last_error;
+    stopAndSettle(driver, sim);
+    // One increment spans the outage (an arc taken as a chord), so allow a little in x/y; the
+    // gyro keeps the heading exact.
+    expectPoseNear(driver.latest()->pose, sim.truePose(), 0.01, 0.002);
+}
+
+// Power-cycled while away: the counters restart elsewhere; the pose goes on without a jump.
+TEST(KobukiDriver, EncoderResetDuringAnOutageDoesNotJump) {
+    TempDir dir;
+    SimulatedKobukiOptions opt;
+    opt.link_path = dir.path() + "/kobuki";
+    SimulatedKobuki sim(opt);
+    sim.start();
+    KobukiDriver driver(paramsFor(sim));
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    driver.setVelocity(0.2, 0.0);
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.05; }, 3.0));
+    stopAndSettle(driver, sim);
+    const Pose2 before = driver.latest()->pose;
+    sim.closeDevice();
+    ASSERT_TRUE(
+        driver.waitUntil([](const KobukiDriverStatus& s) { return s.lost_count == 1; }, 2.0));
+    sim.withBase([](kobuki::SimulatedBase& b) { b.setEncoders(30000, 50000); });
+    sim.openDevice();
+    ASSERT_TRUE(driver.waitUntil(
+        [](const KobukiDriverStatus& s) {
+            return s.link == LinkStatus::Connected && s.reconnects == 1;
+        },
+        3.0));
+    const auto seen = driver.status().packets;
+    ASSERT_TRUE(
+        driver.waitUntil([&](const KobukiDriverStatus& s) { return s.packets >= seen + 3; }, 2.0));
+    expectPoseNear(driver.latest()->pose, before, 1e-9, 1e-9);
+}
+
 TEST(KobukiDriver, SilentDeviceTimesOutAndRecovers) {
     SimulatedKobuki sim;
     sim.start();

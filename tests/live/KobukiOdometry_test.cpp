@@ -62,6 +62,35 @@ TEST(EncoderOdometry, FirstReadingOnlySeeds) {
     EXPECT_NEAR(odo.v(), 1.0 / 0.02, 0.01);
 }
 
+TEST(EncoderOdometry, ResumeContinuesWithinTheLimitAndSeedsBeyondIt) {
+    EncoderOdometry odo;
+    odo.update(1000, 1000, 0);
+    odo.update(1000 + 1172, 1000 + 1172, 20);  // 0.1 m straight
+    ASSERT_NEAR(odo.pose().x, 0.1, 1e-3);
+
+    // The link was down while both wheels ran 0.5 m: within a 0.6 m limit, the travel counts.
+    odo.resume(0.6);
+    const Pose2 inc = odo.update(1000 + 1172 + 5862, 1000 + 1172 + 5862, 520);
+    EXPECT_TRUE(odo.lastUpdateResumed());
+    EXPECT_NEAR(inc.x, 0.5, 1e-3);
+    EXPECT_NEAR(odo.pose().x, 0.6, 1e-3);
+    odo.update(1000 + 1172 + 5862 + 117, 1000 + 1172 + 5862 + 117, 540);
+    EXPECT_FALSE(odo.lastUpdateResumed());  // only the first reading after resume()
+    EXPECT_NEAR(odo.v(), 0.5, 0.01);        // 1 cm in 20 ms
+
+    // After a power cycle the counters restart near 0: a jump over the limit seeds instead.
+    const Pose2 before = odo.pose();
+    odo.resume(0.6);
+    const Pose2 seeded = odo.update(3, 7, 10);
+    EXPECT_EQ(seeded.x, 0.0);
+    EXPECT_EQ(seeded.theta, 0.0);
+    EXPECT_FALSE(odo.lastUpdateResumed());
+    EXPECT_EQ(odo.pose().x, before.x);
+    EXPECT_EQ(odo.pose().theta, before.theta);
+    odo.update(3 + 1172, 7 + 1172, 30);  // and from there it counts again
+    EXPECT_NEAR(odo.pose().x - before.x, 0.1, 1e-3);
+}
+
 TEST(EncoderOdometry, FollowsTheSimulatedBaseAcrossEncoderWrap) {
     SimulatedBase base;
     base.setEncoders(65000, 65000);

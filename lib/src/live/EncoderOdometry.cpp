@@ -1,5 +1,7 @@
 #include <rbpf/live/EncoderOdometry.h>
 
+#include <cmath>
+
 namespace rbpf::live::kobuki {
 
 EncoderOdometry::EncoderOdometry(double ticks_per_metre, double wheelbase)
@@ -7,9 +9,12 @@ EncoderOdometry::EncoderOdometry(double ticks_per_metre, double wheelbase)
 
 Pose2 EncoderOdometry::update(std::uint16_t left_ticks, std::uint16_t right_ticks,
                               std::uint16_t timestamp_ms) {
+    last_resumed_ = false;
+    if (seeded_ && resume_limit_m_ >= 0.0) return resumeFrom(left_ticks, right_ticks, timestamp_ms);
     if (!seeded_) {
         // Seeding: the first delta is 0, and no state is left uninitialised (HARDWARE.md 1.5).
         seeded_ = true;
+        resume_limit_m_ = -1.0;
         last_left_ = left_ticks;
         last_right_ = right_ticks;
         last_ts_ = timestamp_ms;
@@ -35,6 +40,35 @@ Pose2 EncoderOdometry::update(std::uint16_t left_ticks, std::uint16_t right_tick
         pending_ds_ = pending_dtheta_ = 0.0;
         last_ts_ = timestamp_ms;
     }
+    return inc;
+}
+
+Pose2 EncoderOdometry::resumeFrom(std::uint16_t left_ticks, std::uint16_t right_ticks,
+                                  std::uint16_t timestamp_ms) {
+    const double limit = resume_limit_m_;
+    resume_limit_m_ = -1.0;
+    const double d_left = wrapDelta16(left_ticks, last_left_) / ticks_per_metre_;
+    const double d_right = wrapDelta16(right_ticks, last_right_) / ticks_per_metre_;
+    if (std::abs(d_left) > limit || std::abs(d_right) > limit) {
+        seeded_ = false;  // not the counters we knew: start from this reading
+        return update(left_ticks, right_ticks, timestamp_ms);
+    }
+    last_resumed_ = true;
+    last_left_ = left_ticks;
+    last_right_ = right_ticks;
+    last_ts_ = timestamp_ms;  // velocities restart from this reading
+    pending_ds_ = pending_dtheta_ = 0.0;
+    // The whole outage in one increment: taken as an arc of constant curvature, which a
+    // straight-then-turn (ds, 0, dtheta) would cut short on a long curved stretch.
+    const double ds = (d_left + d_right) / 2.0;
+    const double dtheta = (d_right - d_left) / wheelbase_;
+    Pose2 inc{ds, 0.0, wrapAngle(dtheta)};
+    if (std::abs(dtheta) > 1e-9) {
+        const double r = ds / dtheta;
+        inc.x = r * std::sin(dtheta);
+        inc.y = r * (1.0 - std::cos(dtheta));
+    }
+    pose_ = pose_.oplus(inc);
     return inc;
 }
 

@@ -20,6 +20,18 @@ namespace rbpf::live {
 using namespace kobuki;
 using Clock = std::chrono::steady_clock;
 
+namespace {
+
+// The most a wheel can have travelled during an outage of `down`: a Kobuki wheel does not
+// exceed 0.7 m/s (1 m/s with margin), plus 5 cm; never more than 2.5 m, since 16-bit counters
+// are ambiguous beyond 32768 ticks (2.8 m).
+double resumeLimit(Clock::duration down) {
+    const double s = std::chrono::duration<double>(down).count();
+    return std::min(2.5, 1.0 * s + 0.05);
+}
+
+}  // namespace
+
 const char* toString(LinkStatus s) {
     switch (s) {
         case LinkStatus::Stopped:
@@ -64,6 +76,8 @@ struct KobukiDriver::Impl {
     bool ever_connected = false;
     bool handshake_done = false;
     Clock::time_point last_packet;
+    bool resume_pending = false;        // the first reading after a reconnect is not in yet
+    Clock::time_point link_down_since;  // last valid packet before the link went down
 
     void run();
     bool tryOpen();
@@ -199,9 +213,12 @@ bool KobukiDriver::Impl::tryOpen() {
         return false;
     }
     parser.clear();
-    // Continue the pose across a reconnect: encoders and gyro offset are re-seeded.
-    odometry.reseed();
-    gyro_seeded = false;
+    // Continue the pose across a reconnect: the first reading decides (onPayload) whether the
+    // encoders carry on from the last one or seed again.
+    if (ever_connected && !resume_pending) {
+        resume_pending = true;
+        link_down_since = last_packet;
+    }
     pending_hw.reset();
     pending_fw.reset();
     handshake_done = false;
@@ -300,7 +317,14 @@ void KobukiDriver::Impl::onPayload(const std::uint8_t* payload, std::size_t n) {
         bat.charged = (b.charger & 0x0F) == 2;
         bat.on_adapter = (b.charger & 0x10) != 0;
 
+        const bool resuming = resume_pending;
+        if (resuming) {
+            resume_pending = false;
+            odometry.resume(resumeLimit(Clock::now() - link_down_since));
+        }
         const Pose2 inc = odometry.update(b.left_encoder, b.right_encoder, b.timestamp_ms);
+        // A base that was reset while away has a new gyro origin too.
+        if (resuming && !odometry.lastUpdateResumed()) gyro_seeded = false;
         // Pose composition with the encoder increment (HARDWARE.md 1.5); with the gyro the
         // heading is then overwritten by the gyro's.
         fused = fused.oplus(inc);
