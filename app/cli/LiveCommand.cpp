@@ -1,36 +1,25 @@
-// `rbpf live`: a headless live mapping session. Kobuki + lidar (or the simulated robot) ->
-// LiveSource (recording live.rawlog as Steps arrive) -> the same Runner/Engine path and output
-// folder as `rbpf map`, plus live.json (session figures) and, when simulated, ground-truth.txt.
+// `rbpf live`: a headless live mapping session. live::LiveSession (Kobuki + lidar, or the
+// simulated robot, recording live.rawlog as Steps arrive) -> the same Runner/Engine path as
+// `rbpf map`; live::writeLiveOutputs writes its output folder plus live.json and, when
+// simulated, ground-truth.txt.
 #include "Args.h"
 #include "Commands.h"
 #include "ProgressLine.h"
 
 #include <rbpf/core/Errors.h>
-#include <rbpf/export/JsonWriter.h>
-#include <rbpf/live/KobukiDriver.h>
-#include <rbpf/live/LidarDevice.h>
 #include <rbpf/live/LiveConfig.h>
-#include <rbpf/live/LiveSource.h>
+#include <rbpf/live/LiveOutputs.h>
+#include <rbpf/live/LiveSession.h>
 #include <rbpf/live/SimulatedRobot.h>
-#include <rbpf/live/WaypointPilot.h>
 #include <rbpf/plugin/FilterRegistry.h>
-#include <rbpf/run/MapOutputs.h>
-#include <rbpf/run/Report.h>
-#include <rbpf/run/ResourceUsage.h>
 #include <rbpf/run/Runner.h>
 
-#include <mrpt/core/Clock.h>
-
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <mutex>
-#include <numeric>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -75,22 +64,6 @@ live::LiveConfig buildConfig(const Args& args) {
     return c;
 }
 
-double percentile(std::vector<double> v, double q) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
-
-Pose2 poseAt(const std::vector<TimedPose>& track, double t) {
-    auto it = std::lower_bound(track.begin(), track.end(), t,
-                               [](const TimedPose& p, double x) { return p.t < x; });
-    if (it == track.begin()) return it->pose;
-    if (it == track.end()) return track.back().pose;
-    const auto& a = *(it - 1);
-    const double span = it->t - a.t;
-    return interpolate(a.pose, it->pose, span > 0 ? (t - a.t) / span : 0.0);
-}
-
 }  // namespace
 
 int runLive(const std::vector<std::string>& argv) {
@@ -132,77 +105,24 @@ int runLive(const std::vector<std::string>& argv) {
 
     std::filesystem::create_directories(*out);
     const std::string rawlog = (std::filesystem::path(*out) / "live.rawlog").string();
+    // Ctrl-C while connecting aborts the wait with an error naming the device.
+    const auto session =
+        live::LiveSession::start(config, rawlog, [] { return g_interrupted != 0; });
+    run::Runner runner(session->stepSource(), std::move(engine));
+    if (session->simulator()) session->startTour();
 
-    std::unique_ptr<live::SimulatedRobot> sim;
-    if (config.simulated) {
-        sim = std::make_unique<live::SimulatedRobot>(config.simulation);
-        sim->start();
-        config.kobuki.port = sim->kobukiPort();
-        config.lidar.driver = "hokuyo";
-        config.lidar.port = sim->lidarAddress();
-        config.lidar.pose = config.simulation.lidar_mount;
-    }
-    live::KobukiDriver driver(config.kobuki);
-    live::LidarDevice lidar(config.lidar);
-    driver.start();
-    lidar.start();
-    // Both devices must stream within connect_timeout_s (Ctrl-C aborts the wait).
-    const auto connected = [&](const auto& device, const auto& pred) {
-        const auto end = std::chrono::steady_clock::now() +
-                         std::chrono::duration<double>(config.connect_timeout_s);
-        while (!g_interrupted && std::chrono::steady_clock::now() < end)
-            if (device.waitUntil(pred, 0.05)) return true;
-        return false;
-    };
-    std::ostringstream timeout_stream;
-    timeout_stream << config.connect_timeout_s;
-    const std::string timeout_text = timeout_stream.str();
-    if (!connected(driver, [](const live::KobukiDriverStatus& s) {
-            return s.link == live::LinkStatus::Connected;
-        }))
-        throw IoError("kobuki: cannot open " + config.kobuki.port + " (no handshake within " +
-                      timeout_text + " s): " + driver.status().last_error);
-    if (!connected(lidar, [](const live::LidarDeviceStatus& s) { return s.scans > 0; }))
-        throw IoError("lidar: cannot open " + config.lidar.port + " (" + config.lidar.driver +
-                      ", no scan within " + timeout_text + " s): " + lidar.status().last_error);
-    lidar.takeScans();  // the session starts now
-
-    live::LiveSourceOptions source_options;
-    source_options.source = config.map.source;
-    source_options.rawlog_path = rawlog;
-    auto source_owner = std::make_unique<live::LiveSource>(driver, lidar, source_options);
-    live::LiveSource& source = *source_owner;
-    source.start();
-    run::Runner runner(std::move(source_owner), std::move(engine));
-
-    std::unique_ptr<live::WaypointPilot> pilot;
-    if (sim) {
-        live::WaypointPilotParams pp;
-        pp.speed = config.simulation.speed;
-        pp.turn_rate = config.simulation.turn_rate;
-        pp.laps = config.simulation.laps;
-        pilot =
-            std::make_unique<live::WaypointPilot>(driver, sim->waypoints(), sim->truePose(), pp);
-        pilot->start();
-    }
-
-    // The watcher ends the session (Ctrl-C, duration, end of tour), pulls the cables for
-    // --drop-at, and samples the simulated ground truth.
+    // The watcher ends the session (Ctrl-C, duration, end of tour) and pulls the cables for
+    // --drop-at.
     std::atomic<bool> done{false};
     std::string stop_reason = "source ended";
-    std::mutex truth_mutex;
-    std::vector<TimedPose> truth;
     const auto t0 = std::chrono::steady_clock::now();
     std::thread watcher([&] {
+        live::SimulatedRobot* sim = session->simulator();
         bool dropped = false, replugged = false;
         while (!done) {
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
             const double el =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            if (sim) {
-                std::lock_guard<std::mutex> lock(truth_mutex);
-                truth.push_back({mrpt::Clock::nowDouble(), sim->truePose()});
-            }
             if (sim && drop_at > 0 && !dropped && el >= drop_at) {
                 sim->lidar().dropConnection();
                 sim->kobuki().closeDevice();
@@ -212,28 +132,26 @@ int runLive(const std::vector<std::string>& argv) {
                 sim->kobuki().openDevice();
                 replugged = true;
             }
-            if (source.stopRequested()) continue;
+            if (session->stopRequested()) continue;
             if (g_interrupted)
                 stop_reason = "interrupted";
             else if (config.duration_s > 0 && el >= config.duration_s)
                 stop_reason = "duration";
-            else if (pilot && pilot->finished())
+            else if (session->tourFinished())
                 stop_reason = "tour complete";
             else
                 continue;
-            source.requestStop();
+            session->requestStop();
         }
     });
 
     ProgressLine progress(!quiet);
-    std::vector<double> latency, update_latency;  // scan arrival -> engine done (s)
+    live::LiveTimings timings;
     std::size_t steps = 0;
     try {
         while (const auto stats = runner.step()) {
             ++steps;
-            latency.push_back(mrpt::Clock::nowDouble() - runner.record().online.back().t);
-            if (!(stats->flags & filter::StepStats::kSkipped))
-                update_latency.push_back(latency.back());
+            timings.onStep(runner.record(), *stats);
             progress.update(steps, -1.0, stats->n_eff, stats->particles);
         }
     } catch (...) {
@@ -246,123 +164,40 @@ int runLive(const std::vector<std::string>& argv) {
     watcher.join();
     sigaction(SIGINT, &old_int, nullptr);
     sigaction(SIGTERM, &old_term, nullptr);
-    const double session_s =
+    live::LiveRunResult result;
+    result.session_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (pilot) pilot->stop();
-    lidar.stop();
-    driver.stop();
-    if (sim) sim->stop();
-    if (steps == 0) throw IoError("live: no laser scans were received");
+    session->shutdown();
 
-    const auto& rec = runner.record();
     const auto final_state = runner.engine().snapshot();
-    run::writeMapOutputs(*out, *final_state, rec, config.map);
-    run::ReportInputs report;
-    report.input = rawlog;
-    report.config = &config.map;
-    report.params = &params;
-    report.record = &rec;
-    report.memory = runner.engine().memory();
-    report.usage = run::currentResourceUsage();
-    report.wall_seconds = session_s;
-    run::writeTextFile((std::filesystem::path(*out) / "report.json").string(),
-                       run::buildReportJson(report));
+    result.record = &runner.record();
+    result.final_state = final_state.get();
+    result.memory = runner.engine().memory();
+    result.config = &config.map;
+    result.params = &params;
+    result.timings = &timings;
+    result.stop_reason = stop_reason;
+    result.drop_at = drop_at;
+    const live::LiveFigures f = live::writeLiveOutputs(*out, *session, result);
 
-    double engine_s = 0.0;
-    for (const auto& s : rec.steps) engine_s += s.ms / 1000.0;
-    const double data_s = rec.online.back().t - rec.online.front().t;
-    const double rtf = engine_s > 0 ? data_s / engine_s : 0.0;
-    const double lat_mean =
-        std::accumulate(latency.begin(), latency.end(), 0.0) / static_cast<double>(latency.size());
-    const auto ss = source.stats();
-    const auto ls = lidar.status();
-    const auto ks = driver.status();
-
-    exporter::JsonWriter j;
-    j.beginObject();
-    j.key("mode").value(config.simulated ? "simulated" : "hardware");
-    j.key("stop_reason").value(stop_reason);
-    j.key("filter").value(config.map.filter);
-    j.key("particles").value(config.map.particles);
-    j.key("session_seconds").value(session_s);
-    j.key("data_seconds").value(data_s);
-    j.key("engine_seconds").value(engine_s);
-    j.key("real_time_factor").value(rtf);
-    j.key("scans_received").value(ss.scans_received);
-    j.key("steps_produced").value(ss.steps_produced);
-    j.key("steps_recorded").value(ss.steps_recorded);
-    j.key("steps_processed").value(steps);
-    j.key("steps_without_odometry").value(ss.steps_without_odometry);
-    j.key("odometry_samples").value(ss.odometry_samples);
-    j.key("latency_ms").beginObject();
-    j.key("mean").value(1000.0 * lat_mean);
-    j.key("p50").value(1000.0 * percentile(latency, 0.5));
-    j.key("p95").value(1000.0 * percentile(latency, 0.95));
-    j.key("max").value(1000.0 * percentile(latency, 1.0));
-    j.endObject();
-    j.key("map_update_latency_ms").beginObject();
-    j.key("updates").value(update_latency.size());
-    j.key("p50").value(1000.0 * percentile(update_latency, 0.5));
-    j.key("p95").value(1000.0 * percentile(update_latency, 0.95));
-    j.key("max").value(1000.0 * percentile(update_latency, 1.0));
-    j.endObject();
-    j.key("lidar").beginObject();
-    j.key("driver").value(config.lidar.mrptClass());
-    j.key("port").value(config.lidar.port);
-    j.key("lost").value(ls.lost_count);
-    j.key("reconnects").value(ls.reconnects);
-    j.key("last_error").value(ls.last_error);
-    j.endObject();
-    j.key("kobuki").beginObject();
-    j.key("port").value(config.kobuki.port);
-    j.key("packets").value(ks.packets);
-    j.key("lost").value(ks.lost_count);
-    j.key("reconnects").value(ks.reconnects);
-    j.key("last_error").value(ks.last_error);
-    j.endObject();
-    if (sim) {
-        const Pose2 s0 = sim->startPose();
-        j.key("simulation").beginObject();
-        j.key("world").value(config.simulation.world);
-        j.key("world_seed").value(config.simulation.world_seed);
-        j.key("start_pose").beginArray().value(s0.x).value(s0.y).value(s0.theta).endArray();
-        j.key("waypoints_reached").value(pilot ? pilot->reached() : 0);
-        j.key("tour_complete").value(pilot && pilot->finished());
-        j.key("drop_at").value(drop_at);
-        j.endObject();
-    }
-    j.endObject();
-    run::writeTextFile((std::filesystem::path(*out) / "live.json").string(), j.str() + "\n");
-
-    if (sim) {
-        // Ground truth in the odometry frame (the start pose is its origin), at each step time.
-        std::ostringstream gt;
-        gt << std::fixed;
-        gt.precision(6);
-        const Pose2 origin = sim->startPose();
-        std::lock_guard<std::mutex> lock(truth_mutex);
-        for (const auto& p : rec.online) {
-            const Pose2 g = poseAt(truth, p.t).ominus(origin);
-            gt << p.t << ' ' << g.x << ' ' << g.y << ' ' << g.theta << '\n';
-        }
-        run::writeTextFile((std::filesystem::path(*out) / "ground-truth.txt").string(), gt.str());
-    }
-
-    if (!quiet)
+    if (!quiet) {
+        const auto ss = session->sourceStats();
+        const auto ls = session->lidar().status();
+        const auto ks = session->base().status();
         std::fprintf(stderr,
                      "rbpf live: %s; %zu scans received, %zu recorded, %zu mapped in %.1f s with "
                      "%s, %zu particles; real-time factor %.2f; latency mean %.1f ms, p95 %.1f "
                      "ms (map updates: %zu, p95 %.1f ms); lidar lost %llu reconnected %llu, kobuki "
                      "lost %llu reconnected %llu\n",
                      stop_reason.c_str(), static_cast<std::size_t>(ss.scans_received),
-                     static_cast<std::size_t>(ss.steps_recorded), steps, session_s,
-                     config.map.filter.c_str(), config.map.particles, rtf, 1000.0 * lat_mean,
-                     1000.0 * percentile(latency, 0.95), update_latency.size(),
-                     1000.0 * percentile(update_latency, 0.95),
+                     static_cast<std::size_t>(ss.steps_recorded), f.steps, result.session_seconds,
+                     config.map.filter.c_str(), config.map.particles, f.real_time_factor,
+                     f.latency_mean_ms, f.latency_p95_ms, f.map_updates, f.update_p95_ms,
                      static_cast<unsigned long long>(ls.lost_count),
                      static_cast<unsigned long long>(ls.reconnects),
                      static_cast<unsigned long long>(ks.lost_count),
                      static_cast<unsigned long long>(ks.reconnects));
+    }
     std::printf("%s\n", (std::filesystem::path(*out) / "map.png").string().c_str());
     return 0;
 }

@@ -15,4 +15,6 @@ target_sources(rbpf_core PRIVATE
   WaypointPilot.cpp
   SimulatedRobot.cpp
   LiveConfig.cpp
+  LiveSession.cpp
+  LiveOutputs.cpp
 )

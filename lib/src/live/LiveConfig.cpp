@@ -40,6 +40,24 @@ double number(const mrpt::containers::yaml& v, const std::string& key) {
     return d;
 }
 
+TeleopLimits teleopFromYaml(const mrpt::containers::yaml& node) {
+    if (!node.isMap()) throw ConfigError("key 'teleop' must be a mapping");
+    TeleopLimits t;
+    for (const auto& kv : node.asMap()) {
+        const std::string key = "teleop." + kv.first.as<std::string>();
+        double* field = key == "teleop.max_linear"    ? &t.max_linear
+                        : key == "teleop.max_angular" ? &t.max_angular
+                        : key == "teleop.deadman_s"   ? &t.deadman_s
+                                                      : nullptr;
+        if (!field)
+            throw ConfigError("key '" + key +
+                              "': unknown (known: max_linear, max_angular, deadman_s)");
+        *field = number(kv.second, key);
+        if (!(*field > 0)) throw ConfigError("key '" + key + "': must be > 0");
+    }
+    return t;
+}
+
 }  // namespace
 
 void LiveConfig::applyYamlFile(const std::string& path) {
@@ -56,6 +74,8 @@ void LiveConfig::applyYamlFile(const std::string& path) {
                 kobuki = KobukiDriverParams::fromYaml(v, "kobuki");
             else if (key == "lidar")
                 lidar = LidarDeviceParams::fromYaml(v, "lidar");
+            else if (key == "teleop")
+                teleop = teleopFromYaml(v);
             else if (key == "simulation")
                 simulation = SimulatedRobotParams::fromYaml(v, "simulation");
             else if (key == "simulated") {
@@ -76,7 +96,8 @@ void LiveConfig::applyYamlFile(const std::string& path) {
             } else
                 throw ConfigError("key '" + key +
                                   "': unknown (known: filter, source, output, kobuki, lidar, "
-                                  "simulation, simulated, duration_s, connect_timeout_s)");
+                                  "simulation, teleop, simulated, duration_s, "
+                                  "connect_timeout_s)");
         } catch (const ConfigError& e) {
             throw ConfigError(path + ": " + e.what());
         }

@@ -11,6 +11,7 @@
 //     mrpt: {HOKUYO_HS_mode: false}   # extra MRPT ini keys, passed through
 //   filter: {name: annealed-ga, particles: 30, seed: 1}
 //   duration_s: 0               # 0: until Ctrl-C
+//   teleop: {max_linear: 0.3, max_angular: 1.0, deadman_s: 0.5}   # m/s, rad/s, s
 //
 // With `simulated: true` (or `rbpf live --simulated`) the kobuki/lidar ports are replaced by
 // the simulated robot's pty and SCIP port; `simulation:` shapes it (SimulatedRobotParams).
@@ -24,6 +25,13 @@
 
 namespace rbpf::live {
 
+/// The `teleop:` section: what the GUI's keys and pad may command.
+struct TeleopLimits {
+    double max_linear = 0.3;   ///< m/s
+    double max_angular = 1.0;  ///< rad/s
+    double deadman_s = 0.5;    ///< the base stops this long after the last command (s)
+};
+
 struct LiveConfig {
     run::MapConfig map;
     bool simulated = false;
@@ -32,6 +40,7 @@ struct LiveConfig {
     KobukiDriverParams kobuki;
     LidarDeviceParams lidar;
     SimulatedRobotParams simulation;
+    TeleopLimits teleop;
 
     /// Applies a live YAML file. ConfigError naming the file and key path for unknown keys or
     /// bad values; IoError when it cannot be read.
