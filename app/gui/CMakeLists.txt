@@ -10,7 +10,9 @@ add_library(rbpf_studio_gui STATIC
   FilterPanel.cpp
   ScorePanel.cpp
   MainWindow.cpp
-  MainWindowLayout.cpp)
+  MainWindowLayout.cpp
+  MainWindowLive.cpp
+  TeleopPad.cpp)
 rbpf_target_defaults(rbpf_studio_gui)
 set_target_properties(rbpf_studio_gui PROPERTIES AUTOMOC ON)
 target_include_directories(rbpf_studio_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

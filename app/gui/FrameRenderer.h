@@ -28,8 +28,9 @@ class FrameRenderer {
     /// True while a frame is queued or being rendered (throttled frames are skipped then).
     bool busy() const;
 
-    /// Fills frame.map_image (rasterizeMap, cropped to the known cells plus a margin) and its
-    /// georeference. Throws what rasterizeMap throws.
+    /// Fills frame.map_image (rasterizeMap's grey levels at its default thresholds, cropped to
+    /// the known cells plus a 10-cell margin) and its georeference. Reads the raw cells with
+    /// a precomputed classification, ~5x faster than rasterizeMap on a large grid.
     static void render(Frame& frame);
 
    private:

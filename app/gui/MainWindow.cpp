@@ -30,6 +30,8 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QThread>
+#include <QTimer>
+#include <QUrl>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -147,16 +149,19 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
         updateStatus();
     });
     thread_ = startWorker(worker_, this);
+    buildLive();
 
     resize(1400, 900);
     if (options_.use_settings) {
         QSettings s;
         restoreGeometry(s.value("window/geometry").toByteArray());
         restoreState(s.value("window/state").toByteArray());
-        recent_ = s.value("recent").toStringList();
+        recent_ = s.value("recent").toStringList().mid(0, kMaxRecent);
         filter_panel_->selectFilter(s.value("filter/name", "basic").toString());
         filter_panel_->setParticles(s.value("filter/particles", 30).toInt());
         filter_panel_->setSeed(s.value("filter/seed", 1).toInt());
+        const int speed = speed_->findData(s.value("run/speed", 0.0).toDouble());
+        if (speed >= 0) speed_->setCurrentIndex(speed);  // also tells the worker
     }
     updateRecentMenu();
     updateThreshold();
@@ -165,16 +170,23 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
+    endLiveForShutdown();
     stopWorker(compare_worker_, compare_thread_);
     stopWorker(worker_, thread_);
 }
 
 QString MainWindow::askSavePath(const QString& title, const QString& filter,
                                 const QString& suffix) {
+    // Exports go where the last export went (a log's folder may be read-only), else next to
+    // the last log. Qt's own dialog, not the platform's: the same on every desktop, and tests
+    // can drive it.
     QSettings s;
-    const QString dir = options_.use_settings ? s.value("lastDir").toString() : QString();
-    QString p = QFileDialog::getSaveFileName(this, title, dir, filter);
+    const QString dir =
+        options_.use_settings ? s.value("exportDir", s.value("lastDir")).toString() : QString();
+    QString p = QFileDialog::getSaveFileName(this, title, dir, filter, nullptr,
+                                             QFileDialog::DontUseNativeDialog);
     if (!p.isEmpty() && QFileInfo(p).suffix().isEmpty()) p += "." + suffix;
+    if (!p.isEmpty() && options_.use_settings) s.setValue("exportDir", QFileInfo(p).path());
     return p;
 }
 
@@ -188,6 +200,14 @@ void MainWindow::showError(const QString& message) {
     statusBar()->showMessage(message, 10000);
     if (!last_frame_) step_label_->setText(tr("no log"));
     emit errorShown(message);
+}
+
+void MainWindow::stopCompare() {
+    stopWorker(compare_worker_, compare_thread_);
+    if (compare_view_) {
+        delete compare_view_;
+        compare_view_ = nullptr;
+    }
 }
 
 void MainWindow::openLog(const QString& path) {
@@ -283,11 +303,13 @@ void MainWindow::onFrame(const FramePtr& frame) {
         rate_window_steps_ = frame->processed;
     }
     slider_->blockSignals(true);
+    if (live_)
+        slider_->setMaximum(std::max(slider_->maximum(), static_cast<int>(frame->processed)));
     slider_->setValue(static_cast<int>(frame->processed));
     slider_->blockSignals(false);
     step_label_->setText(tr("step %1 / %2   t = %3 s")
                              .arg(frame->processed)
-                             .arg(total_scans_)
+                             .arg(live_ ? tr("live") : QString::number(total_scans_))
                              .arg(frame->step
                                       ? frame->step->timestamp -
                                             (frame->snapshot && !frame->snapshot->odometry.empty()
@@ -398,8 +420,20 @@ void MainWindow::addRecent(const QString& path) {
 
 void MainWindow::updateRecentMenu() {
     recent_menu_->clear();
-    for (const QString& p : recent_) recent_menu_->addAction(p, this, [this, p] { openLog(p); });
+    for (const QString& p : recent_) recent_menu_->addAction(p, this, [this, p] { openRecent(p); });
     recent_menu_->setEnabled(!recent_.isEmpty());
+}
+
+void MainWindow::openRecent(const QString& path) {
+    if (QFileInfo(path).isFile()) {
+        openLog(path);
+        return;
+    }
+    recent_.removeAll(path);
+    if (options_.use_settings) QSettings().setValue("recent", recent_);
+    // Rebuilt later: this runs inside the triggered() of an action that clear() deletes.
+    QTimer::singleShot(0, this, [this] { updateRecentMenu(); });
+    showError(tr("%1 no longer exists. It has been removed from the recent files.").arg(path));
 }
 
 void MainWindow::play() {
@@ -536,13 +570,27 @@ bool MainWindow::exportScreenshot(const QString& path) {
     return true;
 }
 
+namespace {
+/// The first URL of `mime` that names a local file (not a folder), or an empty string: what a
+/// drop opens. Remote URLs, folders and plain text are refused at drag-enter already.
+QString droppedFile(const QMimeData* mime) {
+    if (!mime || !mime->hasUrls()) return {};
+    for (const QUrl& url : mime->urls()) {
+        if (url.isLocalFile() && !QFileInfo(url.toLocalFile()).isDir()) return url.toLocalFile();
+    }
+    return {};
+}
+}  // namespace
+
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
-    if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+    if (!droppedFile(event->mimeData()).isEmpty()) event->acceptProposedAction();
 }
 
 void MainWindow::dropEvent(QDropEvent* event) {
-    const auto urls = event->mimeData()->urls();
-    if (!urls.isEmpty() && urls.front().isLocalFile()) openLog(urls.front().toLocalFile());
+    const QString path = droppedFile(event->mimeData());
+    if (path.isEmpty()) return;
+    event->acceptProposedAction();
+    openLog(path);  // a file that is not a log ends in the error dialog, like File > Open
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -551,6 +599,13 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         s.setValue("window/geometry", saveGeometry());
         s.setValue("window/state", saveState());
         s.setValue("filter/name", filter_panel_->filterName());
+        // compareConfig() carries the panel's particles and seed without parsing the form,
+        // so a half-typed parameter cannot stop the rest from being saved.
+        const SessionConfig shown = filter_panel_->compareConfig();
+        s.setValue("filter/particles", static_cast<int>(shown.engine.particles));
+        s.setValue("filter/seed", static_cast<qulonglong>(shown.engine.seed));
+        s.setValue("run/speed", speed_->currentData().toDouble());
+        s.setValue("recent", recent_);
     }
     QMainWindow::closeEvent(event);
 }

@@ -27,7 +27,13 @@ class QPlainTextEdit;
 class QSlider;
 class QSplitter;
 class QThread;
+class QTimer;
 class QToolButton;
+
+namespace rbpf::live {
+struct LiveConfig;
+class LiveSession;
+}  // namespace rbpf::live
 
 namespace rbpf::gui {
 
@@ -35,11 +41,15 @@ class FilterPanel;
 class MapView;
 class PlotPanel;
 class ScorePanel;
+class TeleopPad;
 
 struct MainWindowOptions {
     std::vector<std::string> plugin_paths;  ///< searched before RBPF_PLUGIN_PATH and the default
     bool use_settings = true;               ///< read and write QSettings (tests turn it off)
     std::size_t checkpoint_every = 50;      ///< Steps between engine checkpoints
+    /// Where live sessions are saved (a new timestamped folder each); empty: the setting
+    /// live/outputRoot, else ~/rbpf-live.
+    QString live_output_root;
 };
 
 class MainWindow : public QMainWindow {
@@ -72,6 +82,20 @@ class MainWindow : public QMainWindow {
     void loadReference(const QString& path);
     void loadRelations(const QString& path);
 
+    /// Live (MainWindowLive.cpp): starts a session in the worker (errors in a dialog), the
+    /// filter panel's filter mapping it; teleoperation is on while it runs.
+    void startLive(const live::LiveConfig& config);
+    void startSimulatedRobot();
+    /// Reads a live YAML config (the `rbpf live` format) and starts it.
+    void connectRobot(const QString& config_path);
+    void driveTour();
+    /// Ends the session: what was received is mapped, then the folder is written.
+    void stopLive();
+    const std::shared_ptr<live::LiveSession>& liveSession() const { return live_; }
+    bool liveStarting() const { return live_starting_; }
+    QString lastLiveFolder() const { return last_live_dir_; }
+    TeleopPad* teleopPad() const { return teleop_; }
+
     // Read access for tests and the status bar.
     const FramePtr& lastFrame() const { return last_frame_; }
     std::size_t processedSteps() const { return last_frame_ ? last_frame_->processed : 0; }
@@ -93,6 +117,7 @@ class MainWindow : public QMainWindow {
     /// A frame was shown (tests wait on it).
     void frameShown();
     void errorShown(const QString& message);
+    void liveFinished(const QString& dir, const QString& message);
 
    protected:
     void dragEnterEvent(class QDragEnterEvent* event) override;
@@ -103,6 +128,15 @@ class MainWindow : public QMainWindow {
     void buildActions();
     void buildDocks();
     void buildTransport();
+    void buildLive();
+    void updateLiveActions();
+    void updateLiveStatus();
+    QString newLiveFolder() const;
+    void onLiveStarted(std::shared_ptr<live::LiveSession> session);
+    void onLiveFinished(const QString& dir, const QString& message);
+    void onLiveFailed();
+    void stopCompare();
+    void endLiveForShutdown();
     void onFrame(const FramePtr& frame);
     void onCompareFrame(const FramePtr& frame);
     void onLogOpened(const QString& path, const QString& summary, quint64 scans,
@@ -112,6 +146,8 @@ class MainWindow : public QMainWindow {
     void updateStatus();
     void updateRecentMenu();
     void addRecent(const QString& path);
+    /// Opens a recent entry; one whose file is gone gets a dialog and leaves the list.
+    void openRecent(const QString& path);
     void updateThreshold();
     QString askSavePath(const QString& title, const QString& filter, const QString& suffix);
 
@@ -139,6 +175,15 @@ class MainWindow : public QMainWindow {
     QMenu* recent_menu_ = nullptr;
     QLabel* status_cursor_ = nullptr;
     QLabel* status_run_ = nullptr;
+    TeleopPad* teleop_ = nullptr;
+    QAction* start_sim_action_ = nullptr;
+    QAction* connect_action_ = nullptr;
+    QAction* tour_action_ = nullptr;
+    QAction* stop_live_action_ = nullptr;
+    QTimer* live_status_ = nullptr;
+    std::shared_ptr<live::LiveSession> live_;
+    bool live_starting_ = false;
+    QString live_dir_, last_live_dir_;
 
     QString log_path_;
     quint64 total_scans_ = 0;

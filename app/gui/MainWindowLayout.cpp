@@ -103,25 +103,27 @@ void MainWindow::buildActions() {
         [this] {
             QSettings s;
             const QString dir = options_.use_settings ? s.value("lastDir").toString() : QString();
-            const QString path =
-                QFileDialog::getOpenFileName(this, tr("Open log"), dir,
-                                             tr("Logs (*.rawlog *.rawlog.gz *.log *.clf *.clf.gz "
-                                                "*.log.gz *.gz);;All files (*)"));
+            const QString path = QFileDialog::getOpenFileName(
+                this, tr("Open log"), dir,
+                tr("Logs (*.rawlog *.rawlog.gz *.log *.clf *.clf.gz *.log.gz *.gz);;All files (*)"),
+                nullptr, QFileDialog::DontUseNativeDialog);
             if (!path.isEmpty()) openLog(path);
         },
         QKeySequence::Open);
     recent_menu_ = file->addMenu(tr("Open &recent"));
+    recent_menu_->setObjectName("recentMenu");
     file->addSeparator();
     file->addAction(tr("Load reference trajectory..."), this, [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Reference trajectory"),
-                                                       QFileInfo(log_path_).path(),
-                                                       tr("Trajectories (*.txt);;All files (*)"));
+        const QString p = QFileDialog::getOpenFileName(
+            this, tr("Reference trajectory"), QFileInfo(log_path_).path(),
+            tr("Trajectories (*.txt);;All files (*)"), nullptr, QFileDialog::DontUseNativeDialog);
         if (!p.isEmpty()) loadReference(p);
     });
     file->addAction(tr("Load relations..."), this, [this] {
         const QString p =
             QFileDialog::getOpenFileName(this, tr("Relations"), QFileInfo(log_path_).path(),
-                                         tr("Relations (*.relations);;All files (*)"));
+                                         tr("Relations (*.relations);;All files (*)"), nullptr,
+                                         QFileDialog::DontUseNativeDialog);
         if (!p.isEmpty()) loadRelations(p);
     });
     file->addSeparator();

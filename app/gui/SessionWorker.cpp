@@ -2,8 +2,13 @@
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/io/LogSummary.h>
+#include <rbpf/live/LiveConfig.h>
+#include <rbpf/live/LiveOutputs.h>
+#include <rbpf/live/LiveSession.h>
+#include <rbpf/live/SimulatedRobot.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <utility>
 
 namespace rbpf::gui {
@@ -29,9 +34,12 @@ SessionWorker::~SessionWorker() = default;
 void SessionWorker::fail(const std::exception& e) {
     stopRunning();
     emit error(QString::fromStdString(e.what()));
+    // A failing live source (e.g. the recording cannot be written) ends the session.
+    if (live_ && !live_finishing_) finishLive(std::string("error: ") + e.what());
 }
 
 void SessionWorker::openLog(const QString& path, const SessionConfig& config) {
+    if (live_) finishLive("another log was opened");
     try {
         const std::string p = path.toStdString();
         const io::LogSummary summary = io::summarizeLog(p);
@@ -84,9 +92,15 @@ bool SessionWorker::processOne() {
     std::optional<filter::StepStats> stats = runner_->step();
     if (!stats) {
         at_end_ = true;
+        if (live_ && !live_finishing_) finishLive(live_->tourFinished() ? "tour complete" : "");
         return false;
     }
     stats_.push_back(*stats);
+    if (live_ && stats_.size() > live_timed_) {  // a new Step, not a replay after a seek
+        live_timings_->onStep(runner_->record(), *stats);
+        live_timed_ = stats_.size();
+        if (live_->tourFinished()) live_->requestStop();
+    }
     if (std::optional<io::Step> s = cache_->at(index)) {
         last_step_ = std::make_shared<const io::Step>(std::move(*s));
     }
@@ -179,6 +193,7 @@ void SessionWorker::seek(quint64 steps) {
         if (it != checkpoints_.begin()) {
             --it;
             runner_->engine().restoreState(*it->second);
+            runner_->rewindRecord(it->first);
             source_->rewind(it->first);
             stats_.resize(it->first);
             at_end_ = false;
@@ -209,6 +224,7 @@ void SessionWorker::setSpeed(double factor) {
 
 void SessionWorker::shutdown() {
     stopRunning();
+    if (live_) finishLive("window closed");
     runner_.reset();
     source_ = nullptr;
     cache_.reset();
@@ -240,6 +256,113 @@ void SessionWorker::tick() {
         delay_ms = static_cast<int>(std::clamp((due_s - now_s) * 1000.0, 0.0, 10000.0));
     }
     timer_->start(delay_ms);
+}
+
+void SessionWorker::openLive(std::shared_ptr<const live::LiveConfig> live, const QString& out_dir,
+                             const SessionConfig& config) {
+    if (live_) finishLive("a new live session was started");
+    stopRunning();
+    live_cancel_ = false;
+    setLiveStopReason("");
+    try {
+        std::filesystem::create_directories(out_dir.toStdString());
+        const std::string rawlog =
+            (std::filesystem::path(out_dir.toStdString()) / "live.rawlog").string();
+        auto session =
+            live::LiveSession::start(*live, rawlog, [this] { return live_cancel_.load(); });
+        live_config_ = std::move(live);
+        live_dir_ = out_dir;
+        live_timings_ = std::make_unique<live::LiveTimings>();
+        live_timed_ = 0;
+        live_clock_.start();
+        live_ = session;
+        emit liveStarted(session);
+        auto cache = std::make_shared<StepCache>(session->stepSource());
+        const live::LiveConfig& c = session->config();
+        const QString summary =
+            tr("Live session: %1\nkobuki: %2\nlidar: %3 %4\nrecording: %5")
+                .arg(c.simulated ? tr("simulated robot (world %1)")
+                                       .arg(QString::fromStdString(c.simulation.world))
+                                 : tr("hardware"))
+                .arg(QString::fromStdString(c.kobuki.port))
+                .arg(QString::fromStdString(c.lidar.driver))
+                .arg(QString::fromStdString(c.lidar.port))
+                .arg(QString::fromStdString(rawlog));
+        emit logOpened(QString::fromStdString(rawlog), summary, 0, cache);
+        speed_ = 0.0;  // Steps come at the sensor's pace: process each as soon as it arrives
+        openCache(cache, config);
+        play();
+    } catch (const std::exception& e) {
+        live_.reset();
+        fail(e);
+    }
+}
+
+void SessionWorker::endLive() {
+    if (live_) finishLive("");
+}
+
+void SessionWorker::setLiveStopReason(const std::string& reason) {
+    std::lock_guard<std::mutex> lock(live_reason_mutex_);
+    live_reason_ = reason;
+}
+
+void SessionWorker::finishLive(std::string reason) {
+    if (live_finishing_) return;
+    live_finishing_ = true;
+    {
+        // The GUI said why (stop action, window closed); else the caller's reason.
+        std::lock_guard<std::mutex> lock(live_reason_mutex_);
+        if (!live_reason_.empty()) reason = live_reason_;
+        live_reason_.clear();
+    }
+    if (reason.empty()) reason = "source ended";
+    const std::shared_ptr<live::LiveSession> session = live_;
+    const QString dir = live_dir_;
+    try {
+        session->requestStop();
+        // Everything received is still mapped: the source ends after the last queued Step.
+        while (runner_ && !at_end_ && processOne()) {
+        }
+        live_.reset();
+        session->shutdown();
+        if (!runner_) throw IoError("live: the session ended before the filter started");
+        const auto final_state = runner_->engine().snapshot();
+        live::LiveRunResult result;
+        result.record = &runner_->record();
+        result.final_state = final_state.get();
+        result.memory = runner_->engine().memory();
+        live::LiveConfig c = *live_config_;
+        c.map.filter = config_.filter;
+        c.map.particles = config_.engine.particles;
+        c.map.seed = config_.engine.seed;
+        result.config = &c.map;
+        result.params = &config_.engine.params;
+        result.timings = live_timings_.get();
+        result.stop_reason = reason;
+        result.session_seconds = static_cast<double>(live_clock_.elapsed()) / 1000.0;
+        const live::LiveFigures f = live::writeLiveOutputs(dir.toStdString(), *session, result);
+        const auto ss = session->sourceStats();
+        emit liveFinished(dir, tr("Live session %1: %2 scans received, %3 recorded, %4 mapped; "
+                                  "real-time factor %5; latency p95 %6 ms. Saved in %7")
+                                   .arg(QString::fromStdString(reason))
+                                   .arg(ss.scans_received)
+                                   .arg(ss.steps_recorded)
+                                   .arg(f.steps)
+                                   .arg(f.real_time_factor, 0, 'f', 1)
+                                   .arg(f.latency_p95_ms, 0, 'f', 1)
+                                   .arg(dir));
+    } catch (const std::exception& e) {
+        live_.reset();
+        session->shutdown();
+        emit liveFinished(dir, tr("Live session %1: %2 (the recording %3/live.rawlog is kept)")
+                                   .arg(QString::fromStdString(reason))
+                                   .arg(QString::fromStdString(e.what()))
+                                   .arg(dir));
+        emit error(QString::fromStdString(e.what()));
+    }
+    live_finishing_ = false;
+    emitFrame(true);
 }
 
 }  // namespace rbpf::gui

@@ -22,8 +22,15 @@
 #include <cstddef>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
+
+namespace rbpf::live {
+struct LiveConfig;
+class LiveSession;
+class LiveTimings;
+}  // namespace rbpf::live
 
 namespace rbpf::gui {
 
@@ -47,6 +54,10 @@ class SessionWorker : public QObject {
     /// throttled frame is sent, so a slow GUI never builds a queue.
     void acknowledgeFrame() { frame_in_flight_ = false; }
     std::size_t checkpointCount() const { return checkpoint_count_; }
+    /// Aborts openLive() while it waits for the devices (thread-safe).
+    void cancelLive() { live_cancel_ = true; }
+    /// Why the live session ends, for live.json (thread-safe; call before requestStop()).
+    void setLiveStopReason(const std::string& reason);
 
    public slots:
     /// Summarises and opens `path`, then creates the engine. Errors: error() signal.
@@ -54,6 +65,15 @@ class SessionWorker : public QObject {
     /// Opens an already-read log again: shares `cache` (used by the compare session).
     void openCache(std::shared_ptr<rbpf::gui::StepCache> cache,
                    const rbpf::gui::SessionConfig& config);
+    /// Starts a live session (LiveSession: this thread waits while the devices connect; see
+    /// cancelLive()), records into `out_dir`/live.rawlog and plays Steps as they arrive. When
+    /// the session ends (LiveSession::requestStop(), the simulated tour done, a recording
+    /// error, shutdown or another log opened) the rest is processed and the output folder is
+    /// written (live::writeLiveOutputs), then liveFinished().
+    void openLive(std::shared_ptr<const rbpf::live::LiveConfig> live, const QString& out_dir,
+                  const rbpf::gui::SessionConfig& config);
+    /// Ends the live session now, playing or paused (what was received is mapped first).
+    void endLive();
     /// A new engine with `config`, from step 0 of the same log.
     void restart(const rbpf::gui::SessionConfig& config);
     void play();
@@ -73,6 +93,9 @@ class SessionWorker : public QObject {
     void frameReady(const rbpf::gui::FramePtr& frame);
     void playingChanged(bool playing);
     void error(const QString& message);
+    void liveStarted(std::shared_ptr<rbpf::live::LiveSession> session);
+    /// `dir` is the output folder; `message` the session's headline figures (or what failed).
+    void liveFinished(const QString& dir, const QString& message);
 
    private:
     void tick();
@@ -81,6 +104,7 @@ class SessionWorker : public QObject {
     void emitFrame(bool force);
     void stopRunning();
     void fail(const std::exception& e);
+    void finishLive(std::string reason);
 
     std::shared_ptr<const plugin::FilterRegistry> registry_;
     std::size_t checkpoint_every_;
@@ -102,6 +126,18 @@ class SessionWorker : public QObject {
     QElapsedTimer play_clock_;
     double play_log_start_ = 0.0;
     std::atomic<bool> frame_in_flight_{false};
+
+    // Live session (empty otherwise).
+    std::shared_ptr<live::LiveSession> live_;
+    std::shared_ptr<const live::LiveConfig> live_config_;
+    QString live_dir_;
+    std::unique_ptr<live::LiveTimings> live_timings_;
+    std::size_t live_timed_ = 0;  ///< Steps timed so far (replays after a seek are not)
+    QElapsedTimer live_clock_;
+    std::atomic<bool> live_cancel_{false};
+    bool live_finishing_ = false;
+    std::mutex live_reason_mutex_;
+    std::string live_reason_;                  ///< under live_reason_mutex_
     std::unique_ptr<FrameRenderer> renderer_;  ///< last member: its thread stops first
 };
 
@@ -109,3 +145,4 @@ class SessionWorker : public QObject {
 
 Q_DECLARE_METATYPE(rbpf::gui::SessionConfig)
 Q_DECLARE_METATYPE(std::shared_ptr<rbpf::gui::StepCache>)
+Q_DECLARE_METATYPE(std::shared_ptr<rbpf::live::LiveSession>)

@@ -18,3 +18,4 @@ target_sources(rbpf_core PRIVATE
   LiveSession.cpp
   LiveOutputs.cpp
 )
+target_sources(rbpf_core PRIVATE ColaProtocol.cpp SickLmsSimulator.cpp)

@@ -268,9 +268,11 @@ void LidarDevice::Impl::run() {
         // as CHokuyoURG does), and silence beyond lost + open timeouts reopens it here.
         auto last_scan = Clock::now();
         bool streamed = false, reported_lost = false;
+        const bool lms100 = params.mrptClass() == "CLMS100Eth";
         std::string why;
         while (running) {
             mrpt::hwdrivers::CGenericSensor::TListObservations obs;
+            const auto call = Clock::now();
             try {
                 sensor->doProcess();
                 sensor->getObservations(obs);
@@ -278,11 +280,21 @@ void LidarDevice::Impl::run() {
                 why = params.port + ": " + e.what();
                 break;
             }
+            // CLMS100Eth (MRPT 2.5.8) never notices its socket closing: it decodes its stale
+            // receive buffer again, so the last scan repeats at once, forever. A real reply
+            // takes >= 40 ms (its read waits out 40 ms of silence), so a faster one is a ghost.
+            if (lms100 && !obs.empty() && Clock::now() - call < std::chrono::milliseconds(20)) {
+                why = params.port + ": connection closed (the driver repeated its last scan)";
+                break;
+            }
             bool got = false;
             for (auto& entry : obs) {
                 auto scan =
                     std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(entry.second);
                 if (!scan) continue;
+                // A 0 range is no return (CLMS100Eth keeps it valid: its only test is <= 20 m).
+                for (std::size_t i = 0; i < scan->getScanSize(); ++i)
+                    if (!(scan->getScanRange(i) > 0.0f)) scan->setScanRangeValidity(i, false);
                 // Host receive time for every device: one clock for lidar and odometry.
                 scan->timestamp = mrpt::Clock::now();
                 std::lock_guard<std::mutex> lock(mutex);

@@ -90,6 +90,9 @@ std::string liveJson(LiveSession& session, const LiveRunResult& run, const LiveF
         j.key("waypoints_reached").value(session.waypointsReached());
         j.key("tour_complete").value(session.tourFinished());
         j.key("drop_at").value(run.drop_at);
+        // Includes the frames before the session started and any in flight at a cable pull.
+        j.key("lidar_frames_sent").value(sim->lidar().stats().frames);
+        j.key("lidar_connections").value(sim->lidar().stats().connections);
         j.endObject();
     }
     j.endObject();

@@ -17,4 +17,11 @@ std::optional<filter::StepStats> Runner::step() {
     return stats;
 }
 
+void Runner::rewindRecord(std::size_t steps) {
+    if (steps >= record_.steps.size()) return;
+    record_.steps.resize(steps);
+    record_.online.resize(steps);
+    record_.odometry.resize(steps);
+}
+
 }  // namespace rbpf::run

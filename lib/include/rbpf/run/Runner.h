@@ -27,6 +27,8 @@ class Runner {
     std::optional<filter::StepStats> step();
 
     const RunRecord& record() const { return record_; }
+    /// Forgets the record past `steps` entries (after the engine was restored to that step).
+    void rewindRecord(std::size_t steps);
     filter::Engine& engine() { return *engine_; }
     const io::Source& source() const { return *source_; }
 

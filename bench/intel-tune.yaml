@@ -1,0 +1,44 @@
+# Issue 3: can annealed-ga with N = 8 reach GMapping-30's ATE 0.131 m / loop 0.070 m on intel?
+# The default against the settings ALGORITHM.md leaves open that came closest in the hand sweep
+# of 2026-12-13 (/tmp/tune, one job at a time, niced). 10 seeds x 6 configurations = 60 runs.
+# Run: rbpf bench bench/intel-tune.yaml --out /tmp/intel-tune -j 1 --quiet
+# Time (shared machine, -j 1): about 5 s CPU per run, so about 5-6 min.
+# Results of the sweep (intel, N = 8; mean / median ATE and loop error in m; runs with ATE > 1 m):
+#   seeds 1-20: default 0.499 / 0.209 ATE, 0.521 / 0.101 loop (1 of 20);
+#   alpha = 0 0.490 / 0.190, 0.511 / 0.102 (1); alpha = 0.2 0.637 / 0.209, 0.598 / 0.108 (2);
+#   max_usable_range 15 0.365 / 0.164, 0.321 / 0.088 (1), but on aces (seeds 1-3) 3.01 m against
+#   0.27 m. seeds 1-10: lf_std_hit 0.10 0.318 / 0.201 (1); lf_std_hit 0.05 1.750 / 0.171 (3).
+# Of 250 intel runs (28 settings, N = 8 and 30) only 2 single seeds reached both 0.131 m and 0.070 m
+# (occ_log_odds_miss -0.2 seed 7, lf_std_hit 0.05 seed 6); no setting did on average, so no
+# default was changed.
+name: intel-tune
+description: >-
+  annealed-ga (mode P) on intel at N = 8 over 10 seeds: the default against the tuning candidates
+  (GMapping's proposal alpha = 0, a constant alpha of 0.2, lf_std_hit at both ends of ALGORITHM.md's
+  0.05-0.10 m range, a shorter usable range).
+datasets_dir: ../../shared/datasets
+datasets:
+  - radish: intel
+filters:
+  - label: annealed-ga P
+    filter: annealed-ga
+    params: {mode: P, threads: 1}
+  - label: alpha=0
+    filter: annealed-ga
+    params: {mode: P, alpha_schedule: constant, alpha: 0, threads: 1}
+  - label: alpha=0.2
+    filter: annealed-ga
+    params: {mode: P, alpha_schedule: constant, alpha: 0.2, threads: 1}
+  - label: lf_std_hit=0.10
+    filter: annealed-ga
+    params: {mode: P, lf_std_hit: 0.10, threads: 1}
+  - label: lf_std_hit=0.05
+    filter: annealed-ga
+    params: {mode: P, lf_std_hit: 0.05, threads: 1}
+  - label: max_usable_range=15
+    filter: annealed-ga
+    params: {mode: P, max_usable_range: 15, threads: 1}
+particles: [8]
+seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+map_args: [--set, output.octomap=false]
+target: {metric: ate_rmse_m, at_most: 0.131}

@@ -1,0 +1,211 @@
+// The Live menu of the real main window against the simulated robot (a pty Kobuki and a
+// loopback SCIP lidar, the hardware code path): teleoperation by keys and pad with the
+// dead-man release, the scripted tour, the saved session folder, and devices that do not
+// answer.
+#include "GuiTestSupport.h"
+#include "MainWindow.h"
+#include "TeleopPad.h"
+
+#include <rbpf/live/LiveSession.h>
+#include <rbpf/live/SimulatedRobot.h>
+
+#include <QAction>
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QMessageBox>
+#include <QTemporaryDir>
+#include <QToolButton>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+using namespace rbpf;
+using namespace rbpf::gui;
+
+namespace {
+
+class LiveWindowTest : public ::testing::Test {
+   protected:
+    void SetUp() override {
+        test::app();
+        ASSERT_TRUE(root_.isValid());
+        MainWindowOptions o;
+        o.plugin_paths = {RBPF_PLUGIN_DIR};
+        o.use_settings = false;
+        o.live_output_root = root_.path();
+        window_ = std::make_unique<MainWindow>(o);
+        window_->resize(1500, 950);
+        window_->show();
+        window_->activateWindow();
+        ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get()));
+    }
+    void TearDown() override {
+        for (QMessageBox* box : window_->findChildren<QMessageBox*>()) box->close();
+        window_.reset();
+    }
+    QAction* action(const char* name) { return window_->findChild<QAction*>(name); }
+    /// Starts the simulated robot from the menu and waits for `steps` mapped Steps.
+    void startSimulated(std::size_t steps) {
+        ASSERT_NE(action("startSimulatedRobot"), nullptr);
+        action("startSimulatedRobot")->trigger();
+        ASSERT_TRUE(test::waitFor([&] { return window_->liveSession() != nullptr; }, 20000));
+        ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() >= steps; }, 20000));
+    }
+    live::SimulatedKobuki& kobuki() { return window_->liveSession()->simulator()->kobuki(); }
+    /// Stops the session from the menu and returns the folder it was saved in.
+    QString stopAndWaitForFolder() {
+        action("stopLive")->trigger();
+        if (!test::waitFor([&] { return !window_->lastLiveFolder().isEmpty(); }, 30000)) return {};
+        return window_->lastLiveFolder();
+    }
+    QTemporaryDir root_;
+    std::unique_ptr<MainWindow> window_;
+};
+
+QMessageBox* visibleErrorBox(QWidget* w) {
+    for (QMessageBox* box : w->findChildren<QMessageBox*>())
+        if (box->isVisible()) return box;
+    return nullptr;
+}
+
+double distance(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+}  // namespace
+
+TEST_F(LiveWindowTest, SimulatedRobotDrivenByKeysAndPadStopsOnRelease) {
+    startSimulated(3);
+    TeleopPad* pad = window_->teleopPad();
+    ASSERT_TRUE(pad->active());
+    pad->setSpeeds(0.2, 0.6);
+    EXPECT_FALSE(action("startSimulatedRobot")->isEnabled());  // one session at a time
+
+    // Up held for 0.8 s: forward at the pad's 0.2 m/s, renewed past the 0.5 s dead-man.
+    const Pose2 start = kobuki().truePose();
+    QTest::keyPress(window_.get(), Qt::Key_Up);
+    ASSERT_TRUE(test::waitFor([&] { return kobuki().lastCommand().speed_mm_s == 200; }, 2000));
+    QTest::qWait(800);
+    EXPECT_EQ(kobuki().lastCommand().speed_mm_s, 200);
+    EXPECT_EQ(kobuki().lastCommand().radius_mm, 0);
+    EXPECT_GT(distance(kobuki().truePose(), start), 0.12);
+    test::screenshot(window_.get(), "live_teleop_window");
+    QTest::keyRelease(window_.get(), Qt::Key_Up);
+    // Released: stopped at once (not after the dead-man timeout).
+    ASSERT_TRUE(
+        test::waitFor([&] { return kobuki().lastCommand() == live::kobuki::BaseControl{}; }, 150));
+
+    // The Right arrow turns the robot; it does not step the log.
+    QTest::keyPress(window_.get(), Qt::Key_D);
+    ASSERT_TRUE(test::waitFor([&] { return kobuki().lastCommand().radius_mm == 1; }, 2000));
+    EXPECT_LT(kobuki().lastCommand().speed_mm_s, 0);  // clockwise: right wheel backwards
+    QTest::keyRelease(window_.get(), Qt::Key_D);
+    ASSERT_TRUE(
+        test::waitFor([&] { return kobuki().lastCommand() == live::kobuki::BaseControl{}; }, 150));
+
+    // The on-screen pad: press and hold "left", release.
+    auto* left = pad->findChild<QToolButton*>("teleopLeft");
+    ASSERT_NE(left, nullptr);
+    QTest::mousePress(left, Qt::LeftButton);
+    ASSERT_TRUE(test::waitFor([&] { return kobuki().lastCommand().radius_mm == 1; }, 2000));
+    EXPECT_GT(kobuki().lastCommand().speed_mm_s, 0);  // anticlockwise
+    QTest::qWait(700);
+    EXPECT_EQ(kobuki().lastCommand().radius_mm, 1);  // still held: still renewed
+    QTest::mouseRelease(left, Qt::LeftButton);
+    ASSERT_TRUE(
+        test::waitFor([&] { return kobuki().lastCommand() == live::kobuki::BaseControl{}; }, 150));
+    EXPECT_TRUE(pad->statusText().contains("kobuki connected")) << pad->statusText().toStdString();
+    test::screenshot(pad, "live_teleop_pad");
+
+    // Paused, the recording goes on; stopping maps what was received and saves the folder.
+    window_->pause();
+    ASSERT_TRUE(test::waitFor([&] { return !window_->isPlaying(); }, 5000));
+    QTest::qWait(500);
+    const QString folder = stopAndWaitForFolder();
+    ASSERT_FALSE(folder.isEmpty());
+    EXPECT_FALSE(pad->active());
+    for (const char* f : {"live.rawlog", "map.png", "map.pgm", "map.yaml", "report.json",
+                          "live.json", "trajectory.txt", "ground-truth.txt"})
+        EXPECT_TRUE(QFile::exists(QDir(folder).filePath(f))) << f;
+    QImage map(QDir(folder).filePath("map.png"));
+    EXPECT_FALSE(map.isNull());
+    QFile json(QDir(folder).filePath("live.json"));
+    ASSERT_TRUE(json.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(json.readAll());
+    // Every Step recorded was mapped.
+    const auto field = [&](const QString& key) {
+        const int at = text.indexOf("\"" + key + "\": ");
+        return at < 0 ? -1 : text.mid(at + key.size() + 4).section(',', 0, 0).toInt();
+    };
+    EXPECT_TRUE(text.contains("\"stop_reason\": \"stopped by the user\"")) << text.toStdString();
+    EXPECT_GT(field("steps_recorded"), 3);
+    EXPECT_EQ(field("steps_recorded"), field("steps_processed"));
+    EXPECT_TRUE(action("startSimulatedRobot")->isEnabled());
+}
+
+TEST_F(LiveWindowTest, TourFromTheMenuEndsTheSessionAndSavesTheMap) {
+    startSimulated(2);
+    action("driveTour")->trigger();
+    // The lab tour takes ~30 s; the session ends by itself when it is done.
+    ASSERT_TRUE(test::waitFor([&] { return !window_->lastLiveFolder().isEmpty(); }, 90000));
+    const QString folder = window_->lastLiveFolder();
+    QFile json(QDir(folder).filePath("live.json"));
+    ASSERT_TRUE(json.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(json.readAll());
+    EXPECT_TRUE(text.contains("\"stop_reason\": \"tour complete\"")) << text.toStdString();
+    EXPECT_TRUE(text.contains("\"tour_complete\": true"));
+    QImage map(QDir(folder).filePath("map.png"));
+    ASSERT_FALSE(map.isNull());
+    test::screenshot(window_.get(), "live_tour_done");
+    // The recording is a log like any other: it opens and steps.
+    window_->openLog(QDir(folder).filePath("live.rawlog"));
+    ASSERT_TRUE(test::waitFor([&] { return window_->lastFrame() != nullptr; }, 20000));
+    window_->stepOnce();
+    ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == 1; }, 20000));
+}
+
+TEST_F(LiveWindowTest, ClosingTheWindowMidSessionSavesEverything) {
+    startSimulated(5);
+    window_.reset();  // mid-session: the worker maps what was queued and writes the folder
+    const QStringList sessions = QDir(root_.path()).entryList(QDir::Dirs | QDir::NoDotAndDotDot);
+    ASSERT_EQ(sessions.size(), 1);
+    const QDir folder(QDir(root_.path()).filePath(sessions.front()));
+    EXPECT_TRUE(folder.exists("live.rawlog"));
+    EXPECT_TRUE(folder.exists("map.png"));
+    QFile json(folder.filePath("live.json"));
+    ASSERT_TRUE(json.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(QString::fromUtf8(json.readAll()).contains("window closed"));
+    window_ = std::make_unique<MainWindow>();  // for TearDown
+}
+
+TEST_F(LiveWindowTest, DevicesThatDoNotAnswerGiveADialog) {
+    QTemporaryDir dir;
+    const QString config = dir.filePath("hw.yaml");
+    {
+        std::ofstream out(config.toStdString());
+        out << "connect_timeout_s: 0.5\nkobuki: {port: /nonexistent/kobuki}\n"
+               "lidar: {driver: hokuyo, port: /nonexistent/ttyACM0}\n";
+    }
+    window_->connectRobot(config);
+    ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) != nullptr; }, 20000));
+    EXPECT_TRUE(
+        visibleErrorBox(window_.get())->text().contains("kobuki: cannot open /nonexistent/kobuki"))
+        << visibleErrorBox(window_.get())->text().toStdString();
+    test::screenshot(window_.get(), "live_device_error");
+    visibleErrorBox(window_.get())->close();
+    ASSERT_TRUE(test::waitFor([&] { return action("startSimulatedRobot")->isEnabled(); }, 5000));
+    EXPECT_EQ(window_->liveSession(), nullptr);
+
+    const QString bad = dir.filePath("bad.yaml");
+    {
+        std::ofstream out(bad.toStdString());
+        out << "teleop: {max_linear: fast}\n";
+    }
+    window_->connectRobot(bad);
+    ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) != nullptr; }, 5000));
+    EXPECT_TRUE(visibleErrorBox(window_.get())->text().contains("teleop.max_linear"));
+    visibleErrorBox(window_.get())->close();
+    // Still alive: the simulated robot starts.
+    startSimulated(2);
+}

@@ -1,0 +1,1 @@
+rbpf_add_test(run_runner_test Runner_test.cpp)
