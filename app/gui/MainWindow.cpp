@@ -104,6 +104,33 @@ void stopWorker(SessionWorker*& worker, QThread*& thread) {
     thread = nullptr;
     worker = nullptr;
 }
+// The selected particle's proposal at its last update (ALGORITHM.md E5-E9), for the inspector.
+QString proposalText(const filter::ProposalView& q) {
+    QString t;
+    if (std::isfinite(q.alpha))
+        t += QObject::tr("\nalpha (motion share) %1").arg(q.alpha, 0, 'f', 3);
+    if (std::isfinite(q.match_quality))
+        t += QObject::tr("\nmatch quality %1%2")
+                 .arg(q.match_quality, 0, 'f', 3)
+                 .arg(q.match_failed ? QObject::tr(" (failed: motion model used)") : QString());
+    if (q.has_match)
+        t += QObject::tr("\nmatch x_hat (%1, %2) m, %3 deg; K grid +-%4 m, +-%5 deg (cyan)")
+                 .arg(q.match.x, 0, 'f', 3)
+                 .arg(q.match.y, 0, 'f', 3)
+                 .arg(q.match.theta * 180.0 / M_PI, 0, 'f', 1)
+                 .arg(q.region_linear, 0, 'f', 3)
+                 .arg(q.region_angular * 180.0 / M_PI, 0, 'f', 1);
+    if (q.has_gaussian)
+        t += QObject::tr("\nGaussian mu (%1, %2) m, %3 deg; sigma %4 m, %5 m, %6 deg (orange)")
+                 .arg(q.mean.x, 0, 'f', 3)
+                 .arg(q.mean.y, 0, 'f', 3)
+                 .arg(q.mean.theta * 180.0 / M_PI, 0, 'f', 1)
+                 .arg(std::sqrt(std::max(0.0, q.cov[0])), 0, 'f', 4)
+                 .arg(std::sqrt(std::max(0.0, q.cov[4])), 0, 'f', 4)
+                 .arg(std::sqrt(std::max(0.0, q.cov[8])) * 180.0 / M_PI, 0, 'f', 2);
+    return t;
+}
+
 }  // namespace
 
 MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
@@ -379,7 +406,8 @@ void MainWindow::onParticleClicked(int index) {
             .arg(p.weight, 0, 'g', 4)
             .arg(p.ancestor)
             .arg(originName(p.origin))
-            .arg(className(p.weight_class)));
+            .arg(className(p.weight_class)) +
+        proposalText(p.proposal));
 }
 
 QString MainWindow::inspectorText() const { return inspector_->text(); }

@@ -114,6 +114,44 @@ void MapView::drawPath(QPainter& painter, const std::vector<TimedPose>& path,
     painter.drawPath(pp);
 }
 
+void MapView::drawProposal(QPainter& painter, const filter::ProposalView& q) const {
+    painter.setBrush(Qt::NoBrush);
+    const auto heading = [&](const Pose2& at, double angle, double length_px) {
+        const QPointF c = worldToScreen(at.x, at.y);
+        painter.drawLine(c, c + QPointF(std::cos(angle), -std::sin(angle)) * length_px);
+    };
+    if (q.has_match) {
+        // The K grid of E6 around the match x_hat: +-R_l in x and y, +-R_a in heading.
+        painter.setPen(QPen(kMatchRegionColour, 1.5, Qt::DashLine));
+        const double r = q.region_linear;
+        painter.drawRect(QRectF(worldToScreen(q.match.x - r, q.match.y + r),
+                                worldToScreen(q.match.x + r, q.match.y - r)));
+        const double len = std::max(12.0, 2.0 * r * scale_);
+        heading(q.match, q.match.theta - q.region_angular, len);
+        heading(q.match, q.match.theta + q.region_angular, len);
+    }
+    if (q.has_gaussian) {
+        // E7: the 2-sigma ellipse of Sigma's (x, y) block at mu, and mu's heading +- 2 sigma.
+        const double a = q.cov[0], b = q.cov[1], d = q.cov[4];
+        const double mid = 0.5 * (a + d), half = std::hypot(0.5 * (a - d), b);
+        const double major = 2.0 * std::sqrt(std::max(0.0, mid + half)) * scale_;
+        const double minor = 2.0 * std::sqrt(std::max(0.0, mid - half)) * scale_;
+        const double angle = 0.5 * std::atan2(2.0 * b, a - d);
+        painter.setPen(QPen(kGaussianColour, 1.8));
+        painter.save();
+        painter.translate(worldToScreen(q.mean.x, q.mean.y));
+        painter.rotate(-angle * 180.0 / M_PI);  // screen y points down
+        painter.drawEllipse(QPointF(0.0, 0.0), std::max(major, 1.5), std::max(minor, 1.5));
+        painter.restore();
+        const double st = 2.0 * std::sqrt(std::max(0.0, q.cov[8]));
+        const double len = std::max(16.0, 2.5 * major);
+        heading(q.mean, q.mean.theta, len);
+        painter.setPen(QPen(kGaussianColour, 1.0, Qt::DotLine));
+        heading(q.mean, q.mean.theta - st, len);
+        heading(q.mean, q.mean.theta + st, len);
+    }
+}
+
 void MapView::paintEvent(QPaintEvent*) {
     ++paints_;
     QPainter painter(this);
@@ -188,6 +226,7 @@ void MapView::paintEvent(QPaintEvent*) {
             painter.setBrush(Qt::NoBrush);
             painter.setPen(QPen(Qt::yellow, 2.0));
             painter.drawEllipse(worldToScreen(p.pose.x, p.pose.y), 8.0, 8.0);
+            drawProposal(painter, p.proposal);
         }
     }
     if (have_best) {
@@ -195,6 +234,12 @@ void MapView::paintEvent(QPaintEvent*) {
         painter.setPen(QPen(QColor(30, 90, 230), 2.0));
         painter.drawEllipse(worldToScreen(best_pose.x, best_pose.y), 6.0, 6.0);
     }
+}
+
+void MapView::selectParticle(std::size_t index) {
+    selected_ = index;
+    emit particleClicked(static_cast<int>(index));
+    update();
 }
 
 void MapView::resizeEvent(QResizeEvent*) {

@@ -1,13 +1,15 @@
 #pragma once
 
 // The map view: the best particle's grid, every particle coloured by weight, the best path,
-// the odometry path, a ground-truth path, the current scan. Wheel zooms about the cursor,
-// left-drag pans, a click on a particle selects it. World units are metres (x right, y up).
+// the odometry path, a ground-truth path, the current scan, and for the selected particle the
+// scan-match region (E6, dashed cyan) and the proposal Gaussian (E7, orange). Wheel zooms about the
+// cursor, left-drag pans, a click on a particle selects it. World units are metres (x right, y up).
 
 #include "Frame.h"
 
 #include <rbpf/core/Pose2.h>
 
+#include <QColor>
 #include <QPointF>
 #include <QWidget>
 
@@ -49,6 +51,11 @@ class MapView : public QWidget {
     /// Index of the particle drawn within 8 px of `screen`, if any.
     std::optional<std::size_t> particleAt(const QPointF& screen) const;
     std::optional<std::size_t> selectedParticle() const { return selected_; }
+    /// Selects particle `index` of the current frame (as a click on it does).
+    void selectParticle(std::size_t index);
+
+    static inline const QColor kMatchRegionColour{0, 200, 220};
+    static inline const QColor kGaussianColour{255, 110, 0};
 
    signals:
     void cursorMoved(double x, double y);
@@ -66,6 +73,7 @@ class MapView : public QWidget {
     void drawPath(class QPainter& painter, const std::vector<TimedPose>& path,
                   const class QColor& colour) const;
     std::vector<TimedPose> odometryInMapFrame() const;
+    void drawProposal(class QPainter& painter, const filter::ProposalView& proposal) const;
 
     FramePtr frame_;
     std::vector<TimedPose> reference_;

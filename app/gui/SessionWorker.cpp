@@ -117,6 +117,7 @@ void SessionWorker::emitFrame(bool force) {
     if (!force &&
         (frame_in_flight_ || renderer_->busy() || since_emit_.elapsed() < kFrameIntervalMs))
         return;
+    since_emit_.restart();  // frames 33 ms apart from start to start, whatever a snapshot costs
     auto frame = std::make_shared<Frame>();
     frame->snapshot = runner_->engine().snapshot();
     emitted_upto_ = std::min(emitted_upto_, stats_.size());
@@ -131,7 +132,6 @@ void SessionWorker::emitFrame(bool force) {
     frame->memory = runner_->engine().memory();
     frame->session = config_.session;
     frame_in_flight_ = true;
-    since_emit_.restart();
     renderer_->submit(std::move(frame));  // the map image is made on the renderer's thread
 }
 

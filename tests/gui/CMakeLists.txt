@@ -25,6 +25,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowTest.IntelMidRunScoresAgainstGroundTruth
               MainWindowTest.LargestLogKeepsTheWindowResponsive
               MainWindowTest.RealTimePacingFollowsTheSpeed
+              MainWindowTest.SelectedParticleShowsItsMatchRegionAndGaussian
               LiveWindowTest.SimulatedRobotDrivenByKeysAndPadStopsOnRelease
               LiveWindowTest.TourFromTheMenuEndsTheSessionAndSavesTheMap
               LiveWindowTest.ClosingTheWindowMidSessionSavesEverything

@@ -410,3 +410,62 @@ TEST_F(MainWindowTest, RealTimePacingFollowsTheSpeed) {
     EXPECT_LE(logged, 5.0 * wall + 5.0);
     EXPECT_GE(logged, 0.5 * 5.0 * 3.0);
 }
+
+// Counts the pixels of `image` within 40 (sum of channel differences) of `colour`.
+static int pixelsNear(const QImage& image, const QColor& colour) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
+                    std::abs(c.blue() - colour.blue()) <
+                40)
+                ++n;
+        }
+    return n;
+}
+
+TEST_F(MainWindowTest, SelectedParticleShowsItsMatchRegionAndGaussian) {
+    ASSERT_TRUE(window_->registry().contains("annealed-ga")) << "the plugin is not built";
+    open(test::dataset("aces.clf.gz"));
+    ASSERT_TRUE(window_->filterPanel()->selectFilter("annealed-ga"));
+    window_->filterPanel()->setParticles(8);
+    window_->restartSession();
+    ASSERT_TRUE(
+        test::waitFor([&] { return window_->lastFrame() && window_->processedSteps() == 0; }));
+    // Step until the proposal has built its Gaussian (E7) for the best particle.
+    const auto bestProposal = [&]() -> const filter::ProposalView* {
+        const auto& snap = window_->lastFrame()->snapshot;
+        if (!snap || snap->best_index >= snap->particles.size()) return nullptr;
+        return &snap->particles[snap->best_index].proposal;
+    };
+    for (std::size_t n = 1; n <= 60; ++n) {
+        stepTo(n);
+        const auto* q = bestProposal();
+        if (q && q->has_gaussian && q->has_match) break;
+    }
+    const auto* q = bestProposal();
+    ASSERT_TRUE(q && q->has_gaussian && q->has_match) << "no match in 60 steps";
+    EXPECT_GT(q->cov[0], 0.0);
+    EXPECT_GT(q->cov[8], 0.0);
+    EXPECT_NEAR(q->region_linear, 0.05, 1e-12);  // ALGORITHM.md section 12's R_l
+
+    // Zoomed in on the match: nothing cyan or orange until the particle is selected.
+    MapView* view = window_->mapView();
+    view->centreOn(q->mean.x, q->mean.y, 3000.0);  // 3 px per mm
+    QTest::qWait(100);
+    const QImage before = view->grab().toImage();
+    const int cyan0 = pixelsNear(before, MapView::kMatchRegionColour);
+    const int orange0 = pixelsNear(before, MapView::kGaussianColour);
+    view->selectParticle(window_->lastFrame()->snapshot->best_index);
+    QTest::qWait(100);
+    const QImage after = view->grab().toImage();
+    EXPECT_GT(pixelsNear(after, MapView::kMatchRegionColour), cyan0 + 100);
+    EXPECT_GT(pixelsNear(after, MapView::kGaussianColour), orange0 + 100);
+    const QString text = window_->inspectorText();
+    EXPECT_TRUE(text.contains("match quality")) << text.toStdString();
+    EXPECT_TRUE(text.contains("K grid")) << text.toStdString();
+    EXPECT_TRUE(text.contains("Gaussian mu")) << text.toStdString();
+    after.save(QString(RBPF_GUI_SCREENSHOT_DIR) + "/selected_particle_proposal.png");
+    test::screenshot(window_.get(), "main_window_selected_particle");
+}

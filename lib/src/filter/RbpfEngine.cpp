@@ -255,7 +255,26 @@ std::shared_ptr<const Snapshot> RbpfEngine::snapshot() const {
     s->particles.reserve(n_);
     for (std::size_t i = 0; i < n_; ++i) {
         const Particle& p = particles_[i];
-        s->particles.push_back({displayPose(i), w[i], p.ancestor, p.origin, p.weight_class});
+        ParticleView v;
+        v.pose = displayPose(i);
+        v.weight = w[i];
+        v.ancestor = p.ancestor;
+        v.origin = p.origin;
+        v.weight_class = p.weight_class;
+        ProposalView& q = v.proposal;
+        q.alpha = p.info.alpha;
+        q.match_quality = p.info.match_quality;
+        q.match_failed = p.info.match_failed;
+        q.has_match = p.info.has_match;
+        q.match = p.info.match;
+        q.region_linear = p.info.region_linear;
+        q.region_angular = p.info.region_angular;
+        q.has_gaussian = p.info.has_gaussian;
+        q.mean = p.info.mean;
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                q.cov[static_cast<std::size_t>(3 * r + c)] = p.info.cov(r, c);
+        s->particles.push_back(v);
     }
     s->odometry = odometry_path_;
     return s;

@@ -118,6 +118,10 @@ void AnnealedProposal::propose(const filter::StepContext& ctx, filter::Particle&
     const MatchResult m = matcher_.match(*ctx.observation, p.map, *ctx.points, x_pred);
     info.match_quality = m.quality;
     info.match_failed = !(m.quality >= p_.min_quality) || !std::isfinite(m.log_l);
+    info.has_match = !info.match_failed;
+    info.match = m.pose;
+    info.region_linear = p_.grid_lrange;
+    info.region_angular = p_.grid_arange;
     const double alpha = info.match_failed ? 1.0 : scheduleAlpha(m.quality, ctx.k);
     if (alpha >= 1.0) {
         motionStep();

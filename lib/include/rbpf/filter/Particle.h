@@ -43,6 +43,9 @@ struct ProposalInfo {
     double alpha = kNaN;          ///< motion-model share used (E9); NaN: not a mixture
     double match_quality = kNaN;  ///< scan-match quality in [0, 1]; NaN: no matching
     bool match_failed = false;
+    bool has_match = false;  ///< x_hat found (E5); the K grid spans x_hat +- the ranges (E6)
+    Pose2 match;
+    double region_linear = 0.0, region_angular = 0.0;  ///< R_l (m), R_a (rad)
     bool has_gaussian = false;
     Pose2 mean;                                     ///< mu of E7 (world frame)
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();  ///< Sigma of E7 (x, y, theta)

@@ -2,8 +2,10 @@
 
 #include <rbpf/core/Pose2.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -19,12 +21,27 @@ enum class ParticleOrigin : std::uint8_t { Proposal, Copy, Crossover, Mutation, 
 /// Weight class of E18, when the resampler classified the particles this step.
 enum class WeightClass : std::uint8_t { None, High, Medium, Low };
 
+/// What the proposal did for a particle at its last update (empty for a motion-only filter).
+struct ProposalView {
+    static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    double alpha = kNaN;          ///< motion-model share (E9)
+    double match_quality = kNaN;  ///< in [0, 1]
+    bool match_failed = false;
+    bool has_match = false;  ///< x_hat (E5) and the K-grid half-widths around it (E6)
+    Pose2 match;
+    double region_linear = 0.0, region_angular = 0.0;
+    bool has_gaussian = false;  ///< mu, Sigma of E7
+    Pose2 mean;
+    std::array<double, 9> cov{};  ///< row-major, (x, y, theta)
+};
+
 struct ParticleView {
     Pose2 pose;
     double weight = 0.0;       ///< normalised
     std::size_t ancestor = 0;  ///< index of its parent at the previous step
     ParticleOrigin origin = ParticleOrigin::Proposal;
     WeightClass weight_class = WeightClass::None;
+    ProposalView proposal;
 };
 
 /// An immutable picture of an engine after a step; safe to hand to another thread.
