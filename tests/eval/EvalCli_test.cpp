@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-using rbpf::eval_test::TempDir;
+using rbpf::test::TempDir;
 
 namespace {
 

@@ -9,7 +9,7 @@
 
 using rbpf::eval::EvalReport;
 using rbpf::eval::evaluateFiles;
-using rbpf::eval_test::TempDir;
+using rbpf::test::TempDir;
 
 TEST(EvalReport, JsonHasTheAgreedShape) {
     EvalReport report;

@@ -10,7 +10,7 @@
 using rbpf::IoError;
 using rbpf::eval::readRelations;
 using rbpf::eval::readTrajectory;
-using rbpf::eval_test::TempDir;
+using rbpf::test::TempDir;
 
 namespace {
 

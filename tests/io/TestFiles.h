@@ -2,6 +2,8 @@
 
 // Helpers for io tests: a private temporary folder, text and gzip files written on the fly.
 
+#include "TempDir.h"  // tests/support
+
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -13,25 +15,7 @@
 
 namespace rbpf::io::test {
 
-/// A fresh folder under the system temp dir, removed with its contents at scope exit.
-class TempDir {
-   public:
-    TempDir() {
-        std::string tmpl = (std::filesystem::temp_directory_path() / "rbpf-io-XXXXXX").string();
-        if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-        path_ = tmpl;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-   private:
-    std::filesystem::path path_;
-};
+using rbpf::test::TempDir;
 
 inline void writeText(const std::string& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;

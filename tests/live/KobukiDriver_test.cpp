@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TempDir.h"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -61,21 +63,7 @@ void expectPoseNear(const Pose2& actual, const Pose2& expected, double tol_xy, d
     EXPECT_NEAR(rbpf::wrapAngle(actual.theta - expected.theta), 0.0, tol_theta);
 }
 
-class TempDir {
-   public:
-    TempDir() {
-        char tmpl[] = "/tmp/rbpf-live-XXXXXX";
-        path_ = ::mkdtemp(tmpl);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    std::string path() const { return path_; }
-
-   private:
-    std::string path_;
-};
+using rbpf::test::TempDir;
 
 }  // namespace
 

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TempDir.h"
+
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -32,21 +34,7 @@ using rbpf::test::shellQuote;
 
 namespace {
 
-class TempDir {
-   public:
-    TempDir() {
-        char tmpl[] = "/tmp/rbpf-livecli-XXXXXX";
-        path_ = ::mkdtemp(tmpl);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    std::string file(const std::string& name) const { return path_ + "/" + name; }
-
-   private:
-    std::string path_;
-};
+using rbpf::test::TempDir;
 
 std::string readFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TempDir.h"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -28,21 +30,7 @@ bool eventually(const std::function<bool()>& cond, double timeout_s) {
     return cond();
 }
 
-class TempDir {
-   public:
-    TempDir() {
-        char tmpl[] = "/tmp/rbpf-live-session-XXXXXX";
-        path_ = ::mkdtemp(tmpl);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    std::string file(const std::string& name) const { return path_ + "/" + name; }
-
-   private:
-    std::string path_;
-};
+using rbpf::test::TempDir;
 
 LiveConfig simulatedConfig() {
     LiveConfig c;

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TempDir.h"
+
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -27,21 +29,7 @@ using namespace rbpf::live;
 
 namespace {
 
-class TempDir {
-   public:
-    TempDir() {
-        char tmpl[] = "/tmp/rbpf-livesrc-XXXXXX";
-        path_ = ::mkdtemp(tmpl);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    std::string file(const std::string& name) const { return path_ + "/" + name; }
-
-   private:
-    std::string path_;
-};
+using rbpf::test::TempDir;
 
 // The robot, its two device drivers, connected; the caller adds the source.
 struct Rig {

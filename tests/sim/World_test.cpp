@@ -135,6 +135,24 @@ TEST(RobotPath, ExplorationIsAClosedClearTourOfTheLab) {
     EXPECT_GT(max_y, 2.0);
 }
 
+// The corridor preset is one out-and-back line: the tour must still reach both ends (it used
+// to collapse to its start, and `rbpf sim --world corridor` failed).
+TEST(RobotPath, ExplorationOfTheCorridorReachesBothEnds) {
+    const World w = generateWorld(worldPreset("corridor"), 1);
+    PathParams p;
+    const auto tour = exploreWaypoints(w, p);
+    ASSERT_GE(tour.size(), 3u);
+    EXPECT_NO_THROW(checkWaypoints(w, tour, "tour"));
+    double min_x = 1e9, max_x = -1e9;
+    for (const auto& wp : tour) {
+        min_x = std::min(min_x, wp.x);
+        max_x = std::max(max_x, wp.x);
+    }
+    EXPECT_LT(min_x, 1.5);  // 12 m long: within 1.5 m of either end wall
+    EXPECT_GT(max_x, 10.0);
+    EXPECT_NEAR(tour.front().x, tour.back().x, 1e-9);  // and back to the start
+}
+
 TEST(RobotPath, SamplesFollowTheWaypointsAtSpeedAndRate) {
     PathParams p;
     p.speed = 0.5;

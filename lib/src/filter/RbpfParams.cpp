@@ -7,6 +7,7 @@ namespace {
 
 constexpr auto real = &ParamSpec::real;
 constexpr auto integer = &ParamSpec::integer;
+constexpr auto flag = &ParamSpec::flag;
 
 }  // namespace
 
@@ -31,6 +32,9 @@ std::vector<ParamSpec> rbpfCommonParams() {
              "likelihood field: nearest-obstacle search radius (m)"),
         integer("lf_decimation", d.likelihood.decimation, 1, 1000,
                 "likelihood field: use every n-th valid beam"),
+        flag("lf_subcell", d.likelihood.subcell,
+             "likelihood field: distance from the point itself (not its cell centre) to the "
+             "nearest occupied cell centre, so the likelihood is continuous in the pose (E2)"),
         real("lambda", d.likelihood.lambda, 1e-6, 1.0,
              "tempering exponent of the likelihood, the same everywhere"),
         real("beta", d.beta, 0.0, 1.0, "resample when N_eff < beta N (E16)"),
@@ -64,6 +68,7 @@ RbpfParams fromParamSet(const ParamSet& ps) {
     p.likelihood.z_max = ps.getDouble("lf_z_max");
     p.likelihood.max_corr_dist = ps.getDouble("lf_max_corr_dist");
     p.likelihood.decimation = static_cast<int>(ps.getInt("lf_decimation"));
+    p.likelihood.subcell = ps.getBool("lf_subcell");
     p.likelihood.lambda = ps.getDouble("lambda");
     p.beta = ps.getDouble("beta");
     p.linear_update = ps.getDouble("linear_update");

@@ -10,6 +10,7 @@ target_sources(rbpf_core PRIVATE
   SimulatedKobuki.cpp
   ScipProtocol.cpp
   ScipSimulator.cpp
+  LoopbackListener.cpp
   LidarDevice.cpp
   LiveSource.cpp
   WaypointPilot.cpp

@@ -1,3 +1,5 @@
+#include "LoopbackListener.h"
+
 #include <rbpf/core/Errors.h>
 #include <rbpf/live/SickLmsSimulator.h>
 
@@ -75,23 +77,7 @@ SickLmsSimulator::~SickLmsSimulator() { stop(); }
 
 void SickLmsSimulator::start() {
     if (impl_->running) return;
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    if (fd < 0) throw IoError("SICK simulator: socket(): " + std::string(std::strerror(errno)));
-    const int one = 1;
-    ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_port = htons(impl_->opt.port);
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 1) != 0) {
-        const std::string why = std::strerror(errno);
-        ::close(fd);
-        throw IoError("SICK simulator: cannot listen on 127.0.0.1:" +
-                      std::to_string(impl_->opt.port) + ": " + why);
-    }
-    socklen_t len = sizeof addr;
-    ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-    impl_->bound_port = ntohs(addr.sin_port);
+    const int fd = detail::listenOnLoopback(impl_->opt.port, "SICK simulator", impl_->bound_port);
     impl_->listen_fd = fd;
     impl_->running = true;
     impl_->thread = std::thread([this] { impl_->run(); });

@@ -276,31 +276,53 @@ std::vector<Waypoint> exploreWaypoints(const World& world, const PathParams& p) 
     const auto pt = [&](std::size_t k) {
         return Waypoint{world.centreX(cells[k].first), world.centreY(cells[k].second)};
     };
-    const auto clearTo = [&](std::size_t i, std::size_t j) {
+    // A jump i -> j must be open; with `follow`, every cell it skips must also lie within the
+    // clearance of the segment, so an out-and-back stretch is not collapsed into a segment that
+    // never reaches the far end.
+    const auto clearTo = [&](std::size_t i, std::size_t j, bool follow) {
         const Waypoint a = pt(i), b = pt(j);
-        return segmentClear(world, a.x, a.y, b.x, b.y, open);
+        if (!segmentClear(world, a.x, a.y, b.x, b.y, open)) return false;
+        if (!follow) return true;
+        const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+        for (std::size_t k = i + 1; k < j; ++k) {
+            const Waypoint c = pt(k);
+            const double u =
+                len2 > 0 ? std::clamp(((c.x - a.x) * dx + (c.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+            if (std::hypot(c.x - a.x - u * dx, c.y - a.y - u * dy) > p.clearance) return false;
+        }
+        return true;
     };
-    std::vector<Waypoint> out{pt(0)};
-    for (std::size_t i = 0; i + 1 < cells.size();) {
-        const std::size_t last = cells.size() - 1;
-        std::size_t good = i + 1, step = 1;
-        while (good < last) {
-            const std::size_t probe = std::min(last, good + step);
-            if (!clearTo(i, probe)) break;
-            good = probe;
-            step *= 2;
+    const auto shorten = [&](bool follow) {
+        std::vector<Waypoint> out{pt(0)};
+        for (std::size_t i = 0; i + 1 < cells.size();) {
+            const std::size_t last = cells.size() - 1;
+            std::size_t good = i + 1, step = 1;
+            while (good < last) {
+                const std::size_t probe = std::min(last, good + step);
+                if (!clearTo(i, probe, follow)) break;
+                good = probe;
+                step *= 2;
+            }
+            std::size_t bad = std::min(last, good + step);
+            while (bad > good + 1 && good < last) {
+                const std::size_t mid = good + (bad - good) / 2;
+                if (clearTo(i, mid, follow))
+                    good = mid;
+                else
+                    bad = mid;
+            }
+            out.push_back(pt(good));
+            i = good;
         }
-        std::size_t bad = std::min(last, good + step);
-        while (bad > good + 1 && good < last) {
-            const std::size_t mid = good + (bad - good) / 2;
-            if (clearTo(i, mid))
-                good = mid;
-            else
-                bad = mid;
-        }
-        out.push_back(pt(good));
-        i = good;
-    }
+        return out;
+    };
+    std::vector<Waypoint> out = shorten(false);
+    // A tour that is one out-and-back line (a corridor) collapses to its start that way: then
+    // keep to the tour.
+    const bool collapsed = std::all_of(out.begin(), out.end(), [&](const Waypoint& w) {
+        return std::hypot(w.x - out[0].x, w.y - out[0].y) <= p.clearance;
+    });
+    if (collapsed && cells.size() > 1) out = shorten(true);
     if (out.size() < 2) out.push_back(out.front());  // a single open node: stand still
     return out;
 }

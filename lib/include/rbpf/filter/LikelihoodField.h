@@ -4,6 +4,9 @@
 #include <rbpf/io/Scan.h>
 #include <rbpf/map/TiledGrid.h>
 
+#include <array>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace rbpf::filter {
@@ -17,6 +20,9 @@ struct LikelihoodParams {
     double max_corr_dist = 0.3;  ///< nearest-obstacle search radius, m
     int decimation = 3;          ///< use every n-th valid beam
     double lambda = 1.0;         ///< tempering exponent, one value everywhere (E2)
+    /// false: d between cell centres (MRPT; L piecewise constant at the resolution). true: d from
+    /// the point's exact position to the nearest occupied cell's centre (continuous in the pose).
+    bool subcell = false;
 };
 
 /// Scan endpoints in the robot frame (sensor pose applied), decimated: built once per scan.
@@ -26,9 +32,13 @@ struct ScanPoints {
 };
 
 /// E2 evaluated on a TiledGrid: for each point placed with the pose, the distance d to the
-/// nearest occupied cell (p > 0.5) within max_corr_dist, measured between cell centres as MRPT
-/// does (so L is piecewise constant at the grid resolution), then
+/// nearest occupied cell (p > 0.5) within max_corr_dist, then
 /// lambda * sum log(z_hit exp(-d^2 / (2 sigma^2)) + z_random / z_max).
+/// subcell = false: d is measured between cell centres (the point's cell centre to the
+/// obstacle's) as MRPT does, so L is piecewise constant at the grid resolution.
+/// subcell = true: d is measured from the point itself to the obstacle cell's centre, so L is
+/// continuous in the pose; the term then comes from a table in d^2 (linear interpolation,
+/// error < 5e-7 in log units). The grid must have the field's resolution.
 /// Immutable after construction; thread-safe; no allocation per evaluation.
 class LikelihoodField {
    public:
@@ -52,10 +62,29 @@ class LikelihoodField {
         int dx, dy;
         double term;
     };
+    /// A cell offset for the sub-cell search: `lower2` bounds from below the squared distance
+    /// (cells^2) from any point of one sub-cell bin to the offset cell's centre.
+    struct SubOffset {  // 8 bytes, so the 16 lists stay in L1
+        float lower2;
+        std::int16_t dx, dy;
+    };
+    void buildSubcell();
+    double pointTermSubcell(const map::TiledGrid& grid, double wx, double wy) const;
+    /// The term at squared distance `d2` (m^2) from the table; >= max_corr_dist^2: the miss value.
+    double termAtSquaredDistance(double d2) const;
+
     LikelihoodParams p_;
     double resolution_;
+    double inv_resolution_;
     std::vector<Offset> offsets_;  ///< within max_corr_dist, nearest first
     double miss_term_;
+    static constexpr int kMaxSubBins = 4;  ///< sub-cell search: bins per cell side, at most
+    int sub_bins_ = 1;                     ///< bins per cell side (1 for huge search radii)
+    std::vector<SubOffset> sub_offsets_;   ///< per bin: lower2 < (max_corr_dist/res)^2, ascending
+    std::array<std::size_t, kMaxSubBins * kMaxSubBins> bin_end_{};  ///< end of each bin's list
+    double limit2_cells_ = 0.0;       ///< (max_corr_dist / resolution)^2
+    std::vector<double> term_table_;  ///< subcell: term at d^2 = k * table_step_, k = 0..n
+    double inv_table_step_ = 0.0;     ///< 1 / table_step_ (m^-2); 0 when max_corr_dist = 0
 };
 
 }  // namespace rbpf::filter
