@@ -1,8 +1,13 @@
-// rbpf-studio: the desktop application. Usage: rbpf-studio [LOG]
+// rbpf-studio: the desktop application. Usage: rbpf-studio [LOG] [--run-steps N]
+// [--screenshot FILE]; with --screenshot it maps N steps (default 0), saves the window as FILE
+// and exits (0; 2 when the log cannot be opened, with the message on stderr).
 #include "MainWindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QTimer>
+
+#include <cstdio>
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -14,15 +19,61 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     parser.addPositionalArgument("log", "An MRPT rawlog or CARMEN log to open");
     QCommandLineOption plugin_path("plugin-path", "An extra folder of filter plugins", "dir");
+    QCommandLineOption run_steps("run-steps", "Play until N steps are mapped, then pause", "N");
+    QCommandLineOption screenshot(
+        "screenshot", "After --run-steps, save the window as FILE (PNG) and quit", "file");
     parser.addOption(plugin_path);
+    parser.addOption(run_steps);
+    parser.addOption(screenshot);
     parser.process(app);
+
+    bool ok = true;
+    const std::size_t steps =
+        parser.isSet(run_steps) ? parser.value(run_steps).toULongLong(&ok) : 0;
+    if (!ok) {
+        std::fprintf(stderr, "rbpf-studio: option --run-steps: '%s' is not a count\n",
+                     qPrintable(parser.value(run_steps)));
+        return 1;
+    }
+    const QString shot = parser.value(screenshot);
+    if (!shot.isEmpty() && parser.positionalArguments().isEmpty()) {
+        std::fputs("rbpf-studio: --screenshot needs a LOG\n", stderr);
+        return 1;
+    }
 
     rbpf::gui::MainWindowOptions options;
     for (const QString& p : parser.values(plugin_path))
         options.plugin_paths.push_back(p.toStdString());
     rbpf::gui::MainWindow window(options);
     window.show();
-    if (!parser.positionalArguments().isEmpty())
-        window.openLog(parser.positionalArguments().front());
+    if (!shot.isEmpty()) {
+        QObject::connect(&window, &rbpf::gui::MainWindow::errorShown, &app,
+                         [](const QString& message) {
+                             std::fprintf(stderr, "rbpf-studio: %s\n", qPrintable(message));
+                             QApplication::exit(2);
+                         });
+        QObject::connect(&window, &rbpf::gui::MainWindow::frameShown, &app, [&] {
+            const auto& f = window.lastFrame();
+            if (!f || (f->processed < steps && !f->at_end) || f->playing) return;
+            // The last frame is drawn: let the view repaint, then grab.
+            QTimer::singleShot(100, &app, [&] {
+                if (!window.grab().save(shot, "PNG")) {
+                    std::fprintf(stderr, "rbpf-studio: cannot write %s\n", qPrintable(shot));
+                    QApplication::exit(3);
+                    return;
+                }
+                std::printf("%s\n", qPrintable(shot));
+                QApplication::exit(0);
+            });
+        });
+    }
+    if (!parser.positionalArguments().isEmpty()) {
+        // From inside the event loop, so an error can end it (QApplication::exit).
+        const QString log = parser.positionalArguments().front();
+        QTimer::singleShot(0, &window, [&window, log, steps] {
+            window.openLog(log);
+            if (steps > 0) window.runTo(steps);
+        });
+    }
     return app.exec();
 }

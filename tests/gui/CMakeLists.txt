@@ -1,14 +1,16 @@
 # GUI tests: the real MainWindow driven through its public API, under a virtual X server.
 # One CTest entry per test group, each `xvfb-run -a <exe> --gtest_filter=...`.
 add_executable(gui_tests MainWindow_test.cpp MainWindowFiles_test.cpp MainWindowLive_test.cpp
-                         ParamForm_test.cpp)
+                         ParamForm_test.cpp StudioCommandLine_test.cpp)
 rbpf_target_defaults(gui_tests)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(gui_tests PRIVATE rbpf_studio_gui Qt5::Test GTest::gtest_main)
 target_compile_definitions(gui_tests PRIVATE
   RBPF_DATASETS_DIR="${RBPF_DATASETS_DIR}"
   RBPF_PLUGIN_DIR="${RBPF_PLUGIN_OUTPUT_DIR}"
-  RBPF_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+  RBPF_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots"
+  RBPF_STUDIO_EXE="$<TARGET_FILE:rbpf-studio>")
+add_dependencies(gui_tests rbpf-studio)
 find_program(RBPF_XVFB_RUN xvfb-run)
 if(RBPF_XVFB_RUN)
   set(gui_launcher ${RBPF_XVFB_RUN} -a)
@@ -37,7 +39,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowFilesTest.SettingsComeBackInTheNextWindow
               MainWindowFilesTest.RecentFilesMostRecentFirstAtMostEight
               MainWindowFilesTest.MapImageShowsTheExportedGrid
-              ParamFormTest.*)
+              ParamFormTest.* StudioCommandLine.*)
   add_test(NAME gui.${group} COMMAND ${gui_launcher} $<TARGET_FILE:gui_tests> --gtest_filter=${group})
   set_tests_properties(gui.${group} PROPERTIES
     ENVIRONMENT "RBPF_PLUGIN_PATH=;QT_QPA_PLATFORM=${gui_platform}" TIMEOUT 300)

@@ -1,0 +1,68 @@
+// The rbpf-studio executable itself: `rbpf-studio LOG` opens the log (checked through
+// --run-steps/--screenshot), a bad log exits non-zero naming the file, bad options are refused.
+#include "GuiTestSupport.h"
+
+#include <QImage>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct StudioRun {
+    int exit_code = -1;
+    QString out, err;
+};
+
+// Runs rbpf-studio with its settings in `config_home` (so no earlier run's speed applies).
+StudioRun studio(const QStringList& args, const QString& config_home) {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_CONFIG_HOME", config_home);
+    env.insert("RBPF_PLUGIN_PATH", "");
+    p.setProcessEnvironment(env);
+    p.start(RBPF_STUDIO_EXE, args);
+    StudioRun r;
+    if (!p.waitForFinished(120000)) {
+        p.kill();
+        p.waitForFinished();
+        r.err = "timed out";
+        return r;
+    }
+    r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+}  // namespace
+
+TEST(StudioCommandLine, OpensTheLogGivenOnTheCommandLine) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString shot = dir.filePath("studio.png");
+    const StudioRun r =
+        studio({rbpf::gui::test::dataset("aces.clf.gz"), "--run-steps", "5", "--screenshot", shot},
+               dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+    EXPECT_EQ(r.out.trimmed(), shot);
+    const QImage image(shot);
+    ASSERT_FALSE(image.isNull());
+    EXPECT_GT(image.width(), 400);
+    EXPECT_GT(image.height(), 300);
+}
+
+TEST(StudioCommandLine, BadLogAndBadOptionsExitNonZero) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString missing = dir.filePath("no-such-log.clf");
+    const StudioRun r = studio({missing, "--screenshot", dir.filePath("x.png")}, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("no-such-log.clf")) << r.err.toStdString();
+    const StudioRun bad =
+        studio({missing, "--run-steps", "many", "--screenshot", "x.png"}, dir.path());
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_TRUE(bad.err.contains("--run-steps")) << bad.err.toStdString();
+}
