@@ -1,8 +1,8 @@
 # Issue 3: can annealed-ga with N = 8 reach GMapping-30's ATE 0.131 m / loop 0.070 m on intel?
 # The default against the settings ALGORITHM.md leaves open that came closest in the hand sweep
-# of 2026-12-13 (/tmp/tune, one job at a time, niced). 10 seeds x 6 configurations = 60 runs.
+# of 2026-12-13 (/tmp/tune, one job at a time, niced). 10 seeds x 7 configurations = 70 runs.
 # Run: rbpf bench bench/intel-tune.yaml --out /tmp/intel-tune -j 1 --quiet
-# Time (shared machine, -j 1): about 5 s CPU per run, so about 5-6 min.
+# Time (shared machine, -j 1): about 5 s CPU per run (lf_subcell about 9 s), so about 7-8 min.
 # Results of the sweep (intel, N = 8; mean / median ATE and loop error in m; runs with ATE > 1 m):
 #   seeds 1-20: default 0.499 / 0.209 ATE, 0.521 / 0.101 loop (1 of 20);
 #   alpha = 0 0.490 / 0.190, 0.511 / 0.102 (1); alpha = 0.2 0.637 / 0.209, 0.598 / 0.108 (2);
@@ -11,11 +11,23 @@
 # Of 250 intel runs (28 settings, N = 8 and 30) only 2 single seeds reached both 0.131 m and 0.070 m
 # (occ_log_odds_miss -0.2 seed 7, lf_std_hit 0.05 seed 6); no setting did on average, so no
 # default was changed.
+# lf_subcell (distance from the point itself, not its cell centre, to the nearest occupied cell
+# centre: L continuous in the pose), 2026-12-13, /tmp/s2/subcell, same protocol, seeds 1-10:
+#   default 0.218 / 0.236 ATE, 0.117 / 0.115 loop (0 of 10), 4.9 s CPU per run;
+#   lf_subcell 1.683 / 0.222, 2.078 / 0.138 (1: seed 9, 14.4 m), 9.0 s;
+#   lf_subcell + lf_std_hit 0.05 2.266 / 0.289, 2.826 / 0.156 (2), 8.3 s;
+#   lf_subcell + lf_std_hit 0.10 0.934 / 0.196, 1.018 / 0.106 (1: seed 9, 7.6 m), 9.8 s;
+#   lf_subcell + lambda 0.5 0.243 / 0.193, 0.157 / 0.111 (0), 9.0 s, but aces 1.018 / 0.934 ATE;
+#   (a bilinear interpolation of the centre distances over the 4 surrounding cells, tried and
+#   dropped: 2.903 / 0.514, 3.372 / 0.374 (3), 17.5 s).
+#   Seeds 1-3: aces default 0.267 / 0.229 ATE, 0.241 / 0.094 loop, lf_subcell 0.931 / 1.011,
+#   1.296 / 1.412 (2 of 3 over 1 m); freiburg-101 default 0.088 / 0.086, 0.093 / 0.095,
+#   lf_subcell 0.083 / 0.083, 0.088 / 0.084. Not better on intel or aces, so it stays off.
 name: intel-tune
 description: >-
   annealed-ga (mode P) on intel at N = 8 over 10 seeds: the default against the tuning candidates
   (GMapping's proposal alpha = 0, a constant alpha of 0.2, lf_std_hit at both ends of ALGORITHM.md's
-  0.05-0.10 m range, a shorter usable range).
+  0.05-0.10 m range, a shorter usable range, the sub-cell likelihood field).
 datasets_dir: ../../shared/datasets
 datasets:
   - radish: intel
@@ -38,6 +50,9 @@ filters:
   - label: max_usable_range=15
     filter: annealed-ga
     params: {mode: P, max_usable_range: 15, threads: 1}
+  - label: lf_subcell
+    filter: annealed-ga
+    params: {mode: P, lf_subcell: true, threads: 1}
 particles: [8]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 map_args: [--set, output.octomap=false]

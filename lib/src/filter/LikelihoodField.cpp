@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <tuple>
 
 namespace rbpf::filter {
@@ -30,15 +29,13 @@ LikelihoodField::LikelihoodField(const LikelihoodParams& params, double resoluti
     for (int dy = -k; dy <= k; ++dy)
         for (int dx = -k; dx <= k; ++dx) {
             const double d = std::sqrt(static_cast<double>(dx * dx + dy * dy)) * resolution_;
-            if (d <= p_.max_corr_dist + 1e-9)
-                offsets_.push_back({dx, dy, termAtDistance(d), std::min(d, p_.max_corr_dist)});
+            if (d <= p_.max_corr_dist + 1e-9) offsets_.push_back({dx, dy, termAtDistance(d)});
         }
     std::stable_sort(offsets_.begin(), offsets_.end(), [](const Offset& a, const Offset& b) {
         return std::make_tuple(a.dx * a.dx + a.dy * a.dy, a.dy, a.dx) <
                std::make_tuple(b.dx * b.dx + b.dy * b.dy, b.dy, b.dx);
     });
     if (p_.subcell) buildSubcell();
-    tmp_bilinear_ = std::getenv("RBPF_TMP_BILINEAR") != nullptr;
 }
 
 void LikelihoodField::buildSubcell() {
@@ -161,31 +158,8 @@ double LikelihoodField::pointTermSubcell(const map::TiledGrid& grid, double wx, 
     return termAtSquaredDistance(best2 * resolution_ * resolution_);
 }
 
-double LikelihoodField::cellDistance(const map::TiledGrid& grid, int cx, int cy) const {
-    for (const Offset& o : offsets_) {
-        const int x = cx + o.dx, y = cy + o.dy;
-        const map::TiledGrid::Tile* t = grid.tileOf(x, y);
-        if (t && t->cells[map::TiledGrid::index(x, y)] > 0) return o.dist;
-    }
-    return p_.max_corr_dist;
-}
-
-double LikelihoodField::pointTermBilinear(const map::TiledGrid& grid, double wx,
-                                          double wy) const {
-    // E2 with d_k interpolated bilinearly between the centre distances of the 4 cells whose
-    // centres surround the point.
-    const double gx = wx * inv_resolution_ - 0.5, gy = wy * inv_resolution_ - 0.5;
-    const double fx0 = std::floor(gx), fy0 = std::floor(gy);
-    const int x0 = static_cast<int>(fx0), y0 = static_cast<int>(fy0);
-    const double tx = gx - fx0, ty = gy - fy0;
-    const double d00 = cellDistance(grid, x0, y0), d10 = cellDistance(grid, x0 + 1, y0);
-    const double d01 = cellDistance(grid, x0, y0 + 1), d11 = cellDistance(grid, x0 + 1, y0 + 1);
-    const double d = (1 - ty) * ((1 - tx) * d00 + tx * d10) + ty * ((1 - tx) * d01 + tx * d11);
-    return termAtSquaredDistance(d * d);
-}
-
 double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double wy) const {
-    if (p_.subcell) return tmp_bilinear_ ? pointTermBilinear(grid, wx, wy) : pointTermSubcell(grid, wx, wy);
+    if (p_.subcell) return pointTermSubcell(grid, wx, wy);
     const int cx = grid.cellX(wx), cy = grid.cellY(wy);
     for (const Offset& o : offsets_) {
         const int x = cx + o.dx, y = cy + o.dy;

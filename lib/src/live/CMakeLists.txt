@@ -20,3 +20,4 @@ target_sources(rbpf_core PRIVATE
   LiveOutputs.cpp
 )
 target_sources(rbpf_core PRIVATE ColaProtocol.cpp SickLmsSimulator.cpp)
+target_sources(rbpf_core PRIVATE Lms2xxProtocol.cpp SickSerialSimulator.cpp)

@@ -269,6 +269,13 @@ void LidarDevice::Impl::run() {
         auto last_scan = Clock::now();
         bool streamed = false, reported_lost = false;
         const bool lms100 = params.mrptClass() == "CLMS100Eth";
+        // CSickLaserSerial (MRPT 2.5.8) always reports a 180 deg aperture; with FOV = 100 its
+        // beams really span 100 deg, so the aperture is set from the configured FOV.
+        const bool lms2xx = params.mrptClass() == "CSickLaserSerial";
+        const auto fov_key = params.mrpt.find("FOV");
+        const double lms2xx_fov_rad =
+            (fov_key == params.mrpt.end() ? 180.0 : std::atof(fov_key->second.c_str())) * M_PI /
+            180.0;
         std::string why;
         while (running) {
             mrpt::hwdrivers::CGenericSensor::TListObservations obs;
@@ -295,6 +302,7 @@ void LidarDevice::Impl::run() {
                 // A 0 range is no return (CLMS100Eth keeps it valid: its only test is <= 20 m).
                 for (std::size_t i = 0; i < scan->getScanSize(); ++i)
                     if (!(scan->getScanRange(i) > 0.0f)) scan->setScanRangeValidity(i, false);
+                if (lms2xx) scan->aperture = static_cast<float>(lms2xx_fov_rad);
                 // Host receive time for every device: one clock for lidar and odometry.
                 scan->timestamp = mrpt::Clock::now();
                 std::lock_guard<std::mutex> lock(mutex);

@@ -61,7 +61,6 @@ class LikelihoodField {
     struct Offset {
         int dx, dy;
         double term;
-        double dist;  ///< centre-to-centre distance, m
     };
     /// A cell offset for the sub-cell search: `lower2` bounds from below the squared distance
     /// (cells^2) from any point of one sub-cell bin to the offset cell's centre.
@@ -71,11 +70,6 @@ class LikelihoodField {
     };
     void buildSubcell();
     double pointTermSubcell(const map::TiledGrid& grid, double wx, double wy) const;
-    double pointTermBilinear(const map::TiledGrid& grid, double wx, double wy) const;
-    /// Centre-to-centre distance (m) from cell (cx, cy) to the nearest occupied cell, capped at
-    /// max_corr_dist.
-    double cellDistance(const map::TiledGrid& grid, int cx, int cy) const;
-    bool tmp_bilinear_ = false;
     /// The term at squared distance `d2` (m^2) from the table; >= max_corr_dist^2: the miss value.
     double termAtSquaredDistance(double d2) const;
 
