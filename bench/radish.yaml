@@ -1,9 +1,9 @@
 # The foundation/paper issue's real-data table: three radish logs x six filter configurations x
 # N in {8, 15, 30} x 3 seeds = 162 `rbpf map` runs.
 # Run: rbpf bench bench/radish.yaml --out /tmp/radish -j 2
-# Time on the team machine (2 shared cores, -j 2): seeds 1-2 without MRPT on intel took 29 min;
-# MRPT's RBPF alone needs ~6 min per intel run at N = 8 (~25 min at N = 30), so a full run is
-# about 60-80 min: over the 40-min budget; drop mrpt-rbpf or intel N = 30 for a quick one.
+# Time on the team machine (2 shared cores): seeds 1-2 without MRPT on intel took 29 min at -j 2;
+# MRPT's RBPF is the slow part (an intel run took 23-370 s at N = 8 and 140-270 s at N = 30,
+# depending on the load); docs/results/radish/report.md says how the published table was run.
 name: radish
 description: >-
   Radish logs (intel, aces, freiburg-101): ATE against the GMapping-corrected reference, local
