@@ -1,6 +1,7 @@
-// The SCIP 2.0 simulator against MRPT's own CHokuyoURG over loopback TCP: the handshake runs,
-// scans arrive with MRPT's geometry, and every range matches the simulated world. Also the
-// LidarDevice wrapper on top: host-stamped scans, and a dropped connection it recovers from.
+// The SCIP 2.0 simulator against MRPT's own CHokuyoURG over loopback TCP and over a pty (a URG
+// on USB): the handshake runs, scans arrive with MRPT's geometry, and every range matches the
+// simulated world. Also the LidarDevice wrapper on top: host-stamped scans, and a dropped
+// connection or an unplugged tty it recovers from.
 // Every wait is a condition with a timeout that fails the test.
 #include <rbpf/core/Errors.h>
 #include <rbpf/live/LidarDevice.h>
@@ -18,7 +19,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+
+#include <unistd.h>
 
 using namespace rbpf::live;
 
@@ -164,6 +168,74 @@ TEST(LidarDevice, StampsScansOnArrivalAndReconnectsAfterADrop) {
     EXPECT_GE(simulator.stats().connections, 2u);
     EXPECT_EQ(lidar.status().link, LinkStatus::Connected);
     lidar.stop();
+}
+
+TEST(LidarDevice, HokuyoOnASerialPtyMatchesTheWorldAndSurvivesAnUnplug) {
+    namespace fs = std::filesystem;
+    const fs::path dir =
+        fs::temp_directory_path() / ("rbpf_scip_pty_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const auto world = room();
+    auto options = roomOptions(world);
+    options.serial_link = (dir / "ttyACM0").string();
+    ScipSimulator simulator(options);
+    simulator.start();
+    ASSERT_TRUE(fs::is_symlink(simulator.devicePath()));
+    EXPECT_EQ(simulator.port(), 0u);
+
+    LidarDeviceParams p;
+    p.driver = "hokuyo";
+    p.port = simulator.devicePath();
+    EXPECT_NE(p.toIni().find("COM_port_LIN = " + p.port), std::string::npos);
+    p.lost_timeout_s = 0.4;
+    p.open_timeout_s = 1.0;
+    p.reconnect_period_s = 0.1;
+    LidarDevice lidar(p);
+    lidar.start();
+    ASSERT_TRUE(lidar.waitUntil([](const LidarDeviceStatus& s) { return s.scans >= 3; }, 4.0))
+        << lidar.status().last_error;
+    EXPECT_TRUE(simulator.clientConnected());
+    const auto scans = lidar.takeScans();
+    ASSERT_FALSE(scans.empty());
+    const auto& scan = *scans.back().obs;
+    ASSERT_EQ(scan.getScanSize(), 682u);
+    std::size_t valid = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < scan.getScanSize(); ++i) {
+        if (!scan.getScanRangeValidity(i)) continue;
+        ++valid;
+        const double truth =
+            rbpf::sim::castRay(world, kSensorX, kSensorY, scan.getScanAngle(i), 5.6);
+        worst = std::max(worst, std::fabs(scan.getScanRange(i) - truth));
+    }
+    EXPECT_EQ(valid, 682u);
+    EXPECT_LT(worst, 0.0006) << "largest range error (m)";
+    EXPECT_NEAR(scan.getScanRange(341), 2.4, 0.01);
+    EXPECT_EQ(simulator.stats().unknown, 0u);  // SS115200 and the rest all understood
+
+    // Unplug: the link vanishes, the driver's reads fail; the loss is reported.
+    simulator.closeDevice();
+    EXPECT_FALSE(simulator.deviceOpen());
+    EXPECT_FALSE(fs::exists(fs::symlink_status(simulator.devicePath())));
+    ASSERT_TRUE(lidar.waitUntil([](const LidarDeviceStatus& s) { return s.lost_count >= 1; }, 3.0))
+        << lidar.status().last_error;
+    const auto lost = lidar.status();
+    EXPECT_NE(lost.link, LinkStatus::Connected);
+    EXPECT_EQ(lost.reconnects, 0u);
+    // Plug back in (a new pty behind the same path): scans resume.
+    simulator.openDevice();
+    ASSERT_TRUE(lidar.waitUntil(
+        [&](const LidarDeviceStatus& s) { return s.reconnects >= 1 && s.scans >= lost.scans + 3; },
+        5.0))
+        << "lost " << lidar.status().lost_count << ", reconnects " << lidar.status().reconnects
+        << ", scans " << lidar.status().scans << ": " << lidar.status().last_error;
+    EXPECT_EQ(lidar.status().link, LinkStatus::Connected);
+    EXPECT_EQ(simulator.stats().opens, 2u);
+    EXPECT_GE(simulator.stats().connections, 2u);
+    lidar.stop();
+    simulator.stop();
+    EXPECT_FALSE(fs::exists(fs::symlink_status(options.serial_link)));
+    fs::remove_all(dir);
 }
 
 TEST(LidarDeviceParams, BadKeysAndValuesNameTheKey) {

@@ -11,6 +11,7 @@ target_sources(rbpf_core PRIVATE
   ScipProtocol.cpp
   ScipSimulator.cpp
   LoopbackListener.cpp
+  PseudoTerminal.cpp
   LidarDevice.cpp
   LiveSource.cpp
   WaypointPilot.cpp

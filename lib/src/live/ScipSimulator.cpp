@@ -2,20 +2,26 @@
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/live/ScipSimulator.h>
+#include "PseudoTerminal.h"
 
 #include <mrpt/core/Clock.h>
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
+#include <filesystem>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -25,19 +31,40 @@ namespace rbpf::live {
 namespace {
 using Clock = std::chrono::steady_clock;
 
-bool sendAll(int fd, const std::string& data) {
+bool retryable() { return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR; }
+
+// Writes `data` to a blocking socket or a non-blocking pty master; false once the peer is gone.
+// A pty nobody reads for 200 ms (its ~64 kB queue full) loses the rest, as a UART would.
+bool sendAll(int fd, const std::string& data, bool socket) {
+    const auto give_up = Clock::now() + std::chrono::milliseconds(200);
     std::size_t done = 0;
     while (done < data.size()) {
-        const ssize_t n = ::send(fd, data.data() + done, data.size() - done, MSG_NOSIGNAL);
-        if (n <= 0) return false;
-        done += static_cast<std::size_t>(n);
+        const char* p = data.data() + done;
+        const std::size_t left = data.size() - done;
+        const ssize_t n = socket ? ::send(fd, p, left, MSG_NOSIGNAL) : ::write(fd, p, left);
+        if (n > 0) {
+            done += static_cast<std::size_t>(n);
+            continue;
+        }
+        if (n < 0 && retryable() && !socket) {
+            if (Clock::now() > give_up) return true;
+            pollfd w{fd, POLLOUT, 0};
+            ::poll(&w, 1, 20);
+            continue;
+        }
+        return false;
     }
     return true;
+}
+
+ssize_t receive(int fd, char* buf, std::size_t n, bool socket) {
+    return socket ? ::recv(fd, buf, n, 0) : ::read(fd, buf, n);
 }
 }  // namespace
 
 struct ScipSimulator::Impl {
     ScipSimulatorOptions opt;
+    bool serial = false;  // opt.serial_link set
     int listen_fd = -1;
     std::uint16_t bound_port = 0;
     std::thread thread;
@@ -49,6 +76,12 @@ struct ScipSimulator::Impl {
     ScipSimulatorStats stats;
     Clock::time_point epoch = Clock::now();
 
+    // Serial link: the pty master is created by start()/openDevice() and closed only by the
+    // server thread while it runs (closeDevice() asks through `unplug` and waits on `closed`).
+    int master = -1;  // under mutex
+    std::atomic<bool> unplug{false};
+    std::condition_variable closed;
+
     // Per-connection state (IDLE -> LASER_ON -> STREAMING -> IDLE, HARDWARE.md 3.5).
     bool laser_on = false;
     bool streaming = false;
@@ -59,6 +92,9 @@ struct ScipSimulator::Impl {
     Clock::time_point next_frame;
 
     void run();
+    void runSerial();
+    void openPty();   // under mutex
+    void closePty();  // under mutex
     void serve(int fd);
     std::string handle(const std::string& line);
     std::string frame();
@@ -68,12 +104,26 @@ ScipSimulator::ScipSimulator(ScipSimulatorOptions options) : impl_(std::make_uni
     impl_->opt = std::move(options);
 }
 
-ScipSimulator::~ScipSimulator() { stop(); }
+ScipSimulator::~ScipSimulator() {
+    stop();
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->closePty();
+}
 
 void ScipSimulator::start() {
     if (impl_->running) return;
-    const int fd = detail::listenOnLoopback(impl_->opt.port, "SCIP simulator", impl_->bound_port);
-    impl_->listen_fd = fd;
+    impl_->serial = !impl_->opt.serial_link.empty();
+    if (impl_->serial) {
+        if (impl_->opt.serial_link.front() != '/')
+            throw ConfigError("scip_simulator.serial_link: must be an absolute path, got '" +
+                              impl_->opt.serial_link + "'");
+        std::lock_guard<std::mutex> lock(impl_->mutex);
+        if (impl_->master < 0) impl_->openPty();
+    } else {
+        const int fd =
+            detail::listenOnLoopback(impl_->opt.port, "SCIP simulator", impl_->bound_port);
+        impl_->listen_fd = fd;
+    }
     impl_->running = true;
     impl_->thread = std::thread([this] { impl_->run(); });
 }
@@ -81,11 +131,40 @@ void ScipSimulator::start() {
 void ScipSimulator::stop() {
     if (!impl_->running.exchange(false)) return;
     if (impl_->thread.joinable()) impl_->thread.join();
-    ::close(impl_->listen_fd);
-    impl_->listen_fd = -1;
+    if (impl_->serial) {
+        std::lock_guard<std::mutex> lock(impl_->mutex);
+        impl_->closePty();
+        impl_->unplug = false;
+        impl_->closed.notify_all();
+    } else {
+        ::close(impl_->listen_fd);
+        impl_->listen_fd = -1;
+    }
 }
 
 std::uint16_t ScipSimulator::port() const { return impl_->bound_port; }
+std::string ScipSimulator::devicePath() const { return impl_->opt.serial_link; }
+
+void ScipSimulator::closeDevice() {
+    std::unique_lock<std::mutex> lock(impl_->mutex);
+    if (impl_->master < 0) return;
+    if (!impl_->running) {
+        impl_->closePty();
+        return;
+    }
+    impl_->unplug = true;
+    impl_->closed.wait(lock, [this] { return impl_->master < 0 || !impl_->running; });
+}
+
+void ScipSimulator::openDevice() {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (impl_->serial && impl_->master < 0) impl_->openPty();
+}
+
+bool ScipSimulator::deviceOpen() const {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->master >= 0;
+}
 void ScipSimulator::dropConnection() { impl_->drop = true; }
 void ScipSimulator::setRefuseClients(bool refuse) { impl_->refuse = refuse; }
 bool ScipSimulator::clientConnected() const { return impl_->connected; }
@@ -106,7 +185,31 @@ std::vector<double> ScipSimulator::mrptBeamAngles(const scip::SensorModel& m, st
     return angles;
 }
 
+void ScipSimulator::Impl::openPty() {
+    std::string slave;
+    const int fd = detail::openRawPty("SCIP simulator", slave);
+    const std::string error = detail::replaceSymlink(opt.serial_link, slave);
+    if (!error.empty()) {
+        ::close(fd);
+        throw IoError::at(opt.serial_link, 0, "SCIP simulator: cannot create link: " + error);
+    }
+    master = fd;
+    ++stats.opens;
+}
+
+void ScipSimulator::Impl::closePty() {
+    if (master < 0) return;
+    std::error_code ec;
+    std::filesystem::remove(opt.serial_link, ec);
+    ::close(master);
+    master = -1;
+}
+
 void ScipSimulator::Impl::run() {
+    if (serial) {
+        runSerial();
+        return;
+    }
     while (running) {
         pollfd p{listen_fd, POLLIN, 0};
         if (::poll(&p, 1, 50) <= 0) continue;
@@ -130,15 +233,53 @@ void ScipSimulator::Impl::run() {
     }
 }
 
+// The tty counts as connected while a slave is open (the master polls POLLHUP otherwise).
+void ScipSimulator::Impl::runSerial() {
+    while (running) {
+        int fd = -1;
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (unplug) {
+                closePty();
+                unplug = false;
+                closed.notify_all();
+            }
+            fd = master;
+        }
+        pollfd p{fd, POLLIN, 0};
+        if (fd < 0 || ::poll(&p, 1, 10) < 0 || (p.revents & (POLLHUP | POLLERR | POLLNVAL))) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            continue;
+        }
+        if (refuse) {
+            char buf[512];
+            while (::read(fd, buf, sizeof buf) > 0) {
+            }
+            continue;
+        }
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            ++stats.connections;
+        }
+        drop = false;
+        connected = true;
+        serve(fd);
+        connected = false;
+    }
+}
+
+// One client session over a socket or the pty master; returns when the peer hangs up, the
+// connection is dropped or the device unplugged.
 void ScipSimulator::Impl::serve(int fd) {
+    const bool socket = !serial;
     laser_on = streaming = false;
     std::string buffer;
-    while (running && !drop) {
+    while (running && !drop && !unplug) {
         int wait_ms = 20;
         if (streaming) {
             const auto now = Clock::now();
             if (now >= next_frame) {
-                if (!sendAll(fd, frame())) return;
+                if (!sendAll(fd, frame(), socket)) return;
                 {
                     std::lock_guard<std::mutex> lock(mutex);
                     ++stats.frames;
@@ -159,9 +300,11 @@ void ScipSimulator::Impl::serve(int fd) {
         const int r = ::poll(&p, 1, std::min(wait_ms, 20));
         if (r < 0) return;
         if (r == 0) continue;
+        if (!(p.revents & POLLIN)) return;  // hung up (pty: the host closed the tty)
         char buf[512];
-        const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
-        if (n <= 0) return;  // client hung up
+        const ssize_t n = receive(fd, buf, sizeof buf, socket);
+        if (n < 0 && retryable()) continue;
+        if (n <= 0) return;  // client hung up (pty: EIO)
         buffer.append(buf, static_cast<std::size_t>(n));
         std::size_t lf;
         while ((lf = buffer.find('\n')) != std::string::npos) {
@@ -169,7 +312,7 @@ void ScipSimulator::Impl::serve(int fd) {
             buffer.erase(0, lf + 1);
             if (!line.empty() && line.back() == '\r') line.pop_back();
             if (line.empty()) continue;
-            if (!sendAll(fd, handle(line))) return;
+            if (!sendAll(fd, handle(line), socket)) return;
         }
     }
 }

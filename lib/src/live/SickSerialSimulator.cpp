@@ -1,5 +1,6 @@
 #include <rbpf/core/Errors.h>
 #include <rbpf/live/SickSerialSimulator.h>
+#include "PseudoTerminal.h"
 
 #include <algorithm>
 #include <atomic>
@@ -75,39 +76,15 @@ void SickSerialSimulator::Impl::powerOn() {
 }
 
 void SickSerialSimulator::Impl::openPty() {
-    const int fd = ::posix_openpt(O_RDWR | O_NOCTTY);
-    if (fd < 0) throw IoError(std::string("simulated sick: posix_openpt: ") + std::strerror(errno));
-    char name[128];
-    if (::grantpt(fd) != 0 || ::unlockpt(fd) != 0 || ::ptsname_r(fd, name, sizeof name) != 0) {
-        const std::string why = std::strerror(errno);
-        ::close(fd);
-        throw IoError("simulated sick: cannot set up the pty: " + why);
-    }
-    // Raw before the driver opens the slave, so nothing is echoed or translated (binary
-    // telegrams carry 0x0A, 0x0D, 0x11, 0x13); non-blocking, so an unread pty never stalls us.
-    termios tio{};
-    if (::tcgetattr(fd, &tio) == 0) {
-        ::cfmakeraw(&tio);
-        ::tcsetattr(fd, TCSANOW, &tio);
-    }
-    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
-    ::fcntl(fd, F_SETFD, FD_CLOEXEC);
-    master = fd;
-    slave = name;
+    // Raw matters here: binary telegrams carry 0x0A, 0x0D, 0x11, 0x13.
+    master = detail::openRawPty("simulated sick", slave);
     ++stats.opens;
     powerOn();
-    if (!opt.link_path.empty()) {
-        const fs::path link(opt.link_path);
-        const fs::path tmp = link.string() + ".new";
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        fs::create_symlink(slave, tmp, ec);
-        if (!ec) fs::rename(tmp, link, ec);
-        if (ec) {
-            closePty();
-            throw IoError::at(opt.link_path, 0,
-                              "simulated sick: cannot create link: " + ec.message());
-        }
+    if (opt.link_path.empty()) return;
+    const std::string error = detail::replaceSymlink(opt.link_path, slave);
+    if (!error.empty()) {
+        closePty();
+        throw IoError::at(opt.link_path, 0, "simulated sick: cannot create link: " + error);
     }
 }
 

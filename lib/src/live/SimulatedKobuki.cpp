@@ -1,6 +1,7 @@
 #include <rbpf/core/Errors.h>
 #include <rbpf/live/KobukiPacketParser.h>
 #include <rbpf/live/SimulatedKobuki.h>
+#include "PseudoTerminal.h"
 
 #include <algorithm>
 #include <atomic>
@@ -51,41 +52,13 @@ struct SimulatedKobuki::Impl {
 };
 
 void SimulatedKobuki::Impl::openPty() {
-    const int fd = ::posix_openpt(O_RDWR | O_NOCTTY);
-    if (fd < 0)
-        throw IoError(std::string("simulated kobuki: posix_openpt: ") + std::strerror(errno));
-    char name[128];
-    if (::grantpt(fd) != 0 || ::unlockpt(fd) != 0 || ::ptsname_r(fd, name, sizeof name) != 0) {
-        const std::string why = std::strerror(errno);
-        ::close(fd);
-        throw IoError("simulated kobuki: cannot set up the pty: " + why);
-    }
-    // Raw at once: the default line discipline would echo and translate bytes before the
-    // driver configures the slave (HARDWARE.md 3.5). Non-blocking, so an unread pty never
-    // stalls the simulation.
-    termios tio{};
-    if (::tcgetattr(fd, &tio) == 0) {
-        ::cfmakeraw(&tio);
-        ::tcsetattr(fd, TCSANOW, &tio);
-    }
-    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
-    ::fcntl(fd, F_SETFD, FD_CLOEXEC);
-    master = fd;
-    slave = name;
+    master = detail::openRawPty("simulated kobuki", slave);
     parser.clear();
-    if (!opt.link_path.empty()) {
-        // Replace the link atomically: create beside it, then rename over it.
-        const fs::path link(opt.link_path);
-        const fs::path tmp = link.string() + ".new";
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        fs::create_symlink(slave, tmp, ec);
-        if (!ec) fs::rename(tmp, link, ec);
-        if (ec) {
-            closePty();
-            throw IoError::at(opt.link_path, 0,
-                              "simulated kobuki: cannot create link: " + ec.message());
-        }
+    if (opt.link_path.empty()) return;
+    const std::string error = detail::replaceSymlink(opt.link_path, slave);
+    if (!error.empty()) {
+        closePty();
+        throw IoError::at(opt.link_path, 0, "simulated kobuki: cannot create link: " + error);
     }
 }
 

@@ -1,17 +1,21 @@
 #pragma once
-// A simulated Hokuyo URG on a loopback TCP port, speaking SCIP 2.0 exactly as MRPT 2.5.8's
+// A simulated Hokuyo URG on a loopback TCP port (the UST/UTM Ethernet models) or on a
+// pseudo-terminal (a URG on USB, /dev/ttyACM0), speaking SCIP 2.0 exactly as MRPT 2.5.8's
 // CHokuyoURG expects (HARDWARE.md 3.3-3.5): one client at a time, back to accept after a
-// disconnect, replies to QT/SCIP2.0/SS/BM/HS/CR/PP/VV/II/MD/ME at once, and streams one MD
-// frame per scan period (each frame one write) with a monotonic 24-bit ms timestamp. The
-// ranges come from a callback, cast at the beam angles MRPT will assign them (its aperture
-// convention, centred on +X), so the scan MRPT builds matches the simulated world exactly.
-// Public methods are thread-safe.
+// disconnect (serial: after the host closes the tty), replies to
+// QT/SCIP2.0/SS/BM/HS/CR/PP/VV/II/MD/ME at once, and streams one MD frame per scan period (each
+// frame one write) with a monotonic 24-bit ms timestamp. The ranges come from a callback, cast at
+// the beam angles MRPT will assign them (its aperture convention, centred on +X), so the scan MRPT
+// builds matches the simulated world exactly. On a serial link "SS<baud>" is acknowledged and
+// otherwise ignored (a pty has no baud rate; CHokuyoURG sends SS115200 and switches its port
+// between 19200 and 115200 while opening). Public methods are thread-safe.
 
 #include <rbpf/live/ScipProtocol.h>
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace rbpf::live {
@@ -23,16 +27,21 @@ using RangeFunction =
 
 struct ScipSimulatorOptions {
     std::uint16_t port = 0;  ///< 0: an ephemeral port (see port())
+    /// Non-empty: serve on a pty instead of TCP (no listener), with a symlink to its slave kept
+    /// at this absolute path (as udev's /dev/hokuyo), so a driver finds it again after
+    /// closeDevice() / openDevice().
+    std::string serial_link;
     scip::SensorModel model;
     RangeFunction ranges;  ///< empty: every beam returns 1 m
 };
 
 struct ScipSimulatorStats {
-    std::uint64_t connections = 0;  ///< clients accepted
+    std::uint64_t connections = 0;  ///< clients accepted (serial: times the tty was opened)
     std::uint64_t commands = 0;     ///< command lines received
     std::uint64_t frames = 0;       ///< MD/ME data frames sent
     std::uint64_t unknown = 0;      ///< commands answered 0E
     double last_frame_time = 0.0;   ///< host time the last frame was written (mrpt::Clock, s)
+    std::uint64_t opens = 0;        ///< serial: pty (re)creations
 };
 
 class ScipSimulator {
@@ -42,15 +51,27 @@ class ScipSimulator {
     ScipSimulator(const ScipSimulator&) = delete;
     ScipSimulator& operator=(const ScipSimulator&) = delete;
 
-    /// Binds 127.0.0.1:port and starts the server thread. Throws IoError when it cannot bind.
+    /// Binds 127.0.0.1:port (or creates the pty and its link) and starts the server thread.
+    /// Throws IoError when it cannot bind or create the pty, ConfigError for a relative
+    /// serial_link.
     void start();
-    void stop();
-    /// The bound port (valid after start()).
+    void stop();  ///< serial: also closes the pty and removes the link
+    /// The bound port (valid after start(); 0 on a serial link).
     std::uint16_t port() const;
+    /// The tty a driver should open: serial_link ("" over TCP).
+    std::string devicePath() const;
     /// Pulls the cable: closes the current client's socket (the server keeps listening).
+    /// Serial: the sensor reboots (laser off, streaming stopped); the tty stays.
     void dropConnection();
-    /// While refusing, new clients are accepted and closed at once (a sensor still booting).
+    /// While refusing, new clients are accepted and closed at once (a sensor still booting);
+    /// serial: whatever the host writes is read and ignored.
     void setRefuseClients(bool refuse);
+    /// Serial only (no-op over TCP). Unplug: closes the pty master (the driver's reads fail
+    /// with EIO) and removes the link; returns once done.
+    void closeDevice();
+    /// Serial only. Plug back in: a new pty, the link pointed at it. Throws IoError.
+    void openDevice();
+    bool deviceOpen() const;
     bool clientConnected() const;
     ScipSimulatorStats stats() const;
 
