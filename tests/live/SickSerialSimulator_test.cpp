@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "LidarTestRoom.h"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <termios.h>
@@ -35,18 +37,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A 4 x 3 m room with a pillar; the sensor stands at (1.5, 1.2) facing +x.
-rbpf::sim::World room() {
-    rbpf::sim::World w(80, 60, 0.05);
-    w.fillBox(0, 0, 4, 0.1, true);
-    w.fillBox(0, 2.9, 4, 3, true);
-    w.fillBox(0, 0, 0.1, 3, true);
-    w.fillBox(3.9, 0, 4, 3, true);
-    w.fillBox(2.5, 1.5, 2.8, 1.8, true);
-    return w;
-}
-
-constexpr double kSensorX = 1.5, kSensorY = 1.2;
+using test::kSensorX;
+using test::kSensorY;
+rbpf::sim::World room() { return test::lidarTestRoom(); }
 constexpr double kHoleFrom = 0.5, kHoleTo = 0.7;  // rad: beams here return nothing
 
 bool noReturn(double a) { return a > kHoleFrom && a < kHoleTo; }
