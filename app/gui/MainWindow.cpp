@@ -237,16 +237,19 @@ void MainWindow::stopCompare() {
     }
 }
 
+void MainWindow::clearViewsForNewLog() {
+    last_frame_.reset();
+    plots_->reset();
+    scores_->clear();
+    map_view_->setReference({});
+}
+
 void MainWindow::openLog(const QString& path) {
     if (!QFileInfo(path).isFile()) {
         showError(tr("%1: no such file").arg(path));
         return;
     }
-    stopWorker(compare_worker_, compare_thread_);
-    if (compare_view_) {
-        delete compare_view_;
-        compare_view_ = nullptr;
-    }
+    stopCompare();
     SessionConfig config;
     try {
         config = filter_panel_->config();
@@ -255,10 +258,7 @@ void MainWindow::openLog(const QString& path) {
         return;
     }
     config.session = ++session_;
-    last_frame_.reset();
-    plots_->reset();
-    scores_->clear();
-    map_view_->setReference({});
+    clearViewsForNewLog();
     summary_->setPlainText(tr("Reading %1 ...").arg(path));
     step_label_->setText(tr("reading log..."));
     QMetaObject::invokeMethod(

@@ -136,6 +136,8 @@ class MainWindow : public QMainWindow {
     void onLiveFinished(const QString& dir, const QString& message);
     void onLiveFailed();
     void stopCompare();
+    /// A new log or live session: no frame, plots, scores or reference of the old one.
+    void clearViewsForNewLog();
     void endLiveForShutdown();
     void onFrame(const FramePtr& frame);
     void onCompareFrame(const FramePtr& frame);

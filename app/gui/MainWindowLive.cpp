@@ -111,10 +111,7 @@ void MainWindow::startLive(const live::LiveConfig& config) {
     }
     stopCompare();
     session.session = ++session_;
-    last_frame_.reset();
-    plots_->reset();
-    scores_->clear();
-    map_view_->setReference({});
+    clearViewsForNewLog();
     const QString dir = newLiveFolder();
     live_starting_ = true;
     updateLiveActions();

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "Eventually.h"
 #include "TempDir.h"
 
 #include <chrono>
@@ -24,15 +25,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Polls `cond` every 2 ms for at most `timeout_s`; true when it held.
-bool eventually(const std::function<bool()>& cond, double timeout_s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < end) {
-        if (cond()) return true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    return cond();
-}
+using rbpf::test::eventually;
 
 KobukiDriverParams paramsFor(const SimulatedKobuki& sim) {
     KobukiDriverParams p;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "Eventually.h"
 #include "TempDir.h"
 
 #include <chrono>
@@ -21,14 +22,7 @@ using namespace rbpf::live;
 
 namespace {
 
-bool eventually(const std::function<bool()>& cond, double timeout_s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < end) {
-        if (cond()) return true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return cond();
-}
+using rbpf::test::eventually;
 
 using rbpf::test::TempDir;
 

@@ -2,6 +2,8 @@
 #include <rbpf/core/YamlFile.h>
 #include <rbpf/live/LiveConfig.h>
 
+#include "ConfigValues.h"
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -32,12 +34,7 @@ void applyMapSection(run::MapConfig& c, const mrpt::containers::yaml& node,
 
 double number(const mrpt::containers::yaml& v, const std::string& key) {
     if (!v.isScalar()) throw ConfigError("key '" + key + "' must be a number");
-    const std::string text = v.as<std::string>();
-    char* end = nullptr;
-    const double d = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0')
-        throw ConfigError("key '" + key + "': '" + text + "' is not a number");
-    return d;
+    return detail::toDouble(v.as<std::string>(), "key '" + key + "'");
 }
 
 TeleopLimits teleopFromYaml(const mrpt::containers::yaml& node) {
