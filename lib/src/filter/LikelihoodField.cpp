@@ -14,6 +14,11 @@ constexpr std::size_t kMaxTableSize = std::size_t{1} << 16;
 /// Target interpolation error of the table, log units.
 constexpr double kTableError = 5e-7;
 
+bool isOccupied(const map::TiledGrid& grid, int x, int y) {
+    const map::TiledGrid::Tile* t = grid.tileOf(x, y);
+    return t && t->cells[map::TiledGrid::index(x, y)] > 0;
+}
+
 }  // namespace
 
 LikelihoodField::LikelihoodField(const LikelihoodParams& params, double resolution)
@@ -35,32 +40,34 @@ LikelihoodField::LikelihoodField(const LikelihoodParams& params, double resoluti
         return std::make_tuple(a.dx * a.dx + a.dy * a.dy, a.dy, a.dx) <
                std::make_tuple(b.dx * b.dx + b.dy * b.dy, b.dy, b.dx);
     });
-    if (p_.subcell) buildSubcell();
+    if (p_.subcell || p_.hit_means) buildSubcell();
 }
 
 void LikelihoodField::buildSubcell() {
     // Each cell is split into sub_bins_ x sub_bins_ bins, each with its own offset list sorted
-    // by a lower bound: a point lies within rb = sqrt(2) / (2 sub_bins_) cells of its bin's
-    // centre, so its distance to the centre of the cell at offset (dx, dy) is at least that
-    // of the bin centre minus rb (triangle inequality). Finer bins stop the search sooner;
-    // huge radii (over 64 cells) get one bin so the lists stay small.
+    // by a lower bound of the distance from any point of the bin to the target in the offset
+    // cell: its centre (subcell), or anywhere in it (hit_means: the endpoint mean lies in the
+    // cell). The bound is the distance between the two boxes. Finer bins stop the search
+    // sooner; huge radii (over 64 cells) get one bin so the lists stay small.
     const double r_cells = p_.max_corr_dist / resolution_;
     limit2_cells_ = r_cells * r_cells;
     sub_bins_ = r_cells <= 64.0 ? kMaxSubBins : 1;
     const int nb = sub_bins_;
-    const double rb = std::sqrt(0.5) / nb;
-    const int k = static_cast<int>(std::ceil(r_cells + 1.0));
+    const double half = 0.5 / nb + (p_.hit_means ? 0.5 : 0.0);  // bin + target half-widths
+    const int k = static_cast<int>(std::ceil(r_cells + 1.5));
     for (int by = 0; by < nb; ++by)
         for (int bx = 0; bx < nb; ++bx) {
             const double bcx = (bx + 0.5) / nb - 0.5, bcy = (by + 0.5) / nb - 0.5;
             const std::size_t first = sub_offsets_.size();
             for (int dy = -k; dy <= k; ++dy)
                 for (int dx = -k; dx <= k; ++dx) {
-                    const double lower = std::max(0.0, std::hypot(dx - bcx, dy - bcy) - rb - 1e-9);
+                    const double gx = std::max(0.0, std::abs(dx - bcx) - half - 1e-9);
+                    const double gy = std::max(0.0, std::abs(dy - bcy) - half - 1e-9);
+                    const double lower2 = gx * gx + gy * gy;
                     // Rounded down to float so that it stays a lower bound.
-                    const float lower2 = std::nextafter(static_cast<float>(lower * lower), 0.0f);
-                    if (lower * lower < limit2_cells_)
-                        sub_offsets_.push_back({std::max(lower2, 0.0f),
+                    const float lower2f = std::nextafter(static_cast<float>(lower2), 0.0f);
+                    if (lower2 < limit2_cells_)
+                        sub_offsets_.push_back({std::max(lower2f, 0.0f),
                                                 static_cast<std::int16_t>(dx),
                                                 static_cast<std::int16_t>(dy)});
                 }
@@ -106,9 +113,16 @@ ScanPoints LikelihoodField::prepare(const io::Scan& scan, double max_range) cons
         if (!std::isfinite(r) || r <= 0.0 || (max_range > 0.0 && r > max_range)) continue;
         if (valid_seen++ % static_cast<std::size_t>(p_.decimation) != 0) continue;
         const double a = scan.angle(k);
-        const double sx = r * std::cos(a), sy = r * std::sin(a);
+        const double ca = std::cos(a), sa = std::sin(a);
+        const double sx = r * ca, sy = r * sa;
         pts.x.push_back(scan.sensor_pose.x + cs * sx - ss * sy);
         pts.y.push_back(scan.sensor_pose.y + ss * sx + cs * sy);
+        if (p_.free_check) {
+            const double rf = r - std::sqrt(2.0) * resolution_;
+            const double fx = rf * ca, fy = rf * sa;
+            pts.free_x.push_back(scan.sensor_pose.x + cs * fx - ss * fy);
+            pts.free_y.push_back(scan.sensor_pose.y + ss * fx + cs * fy);
+        }
     }
     return pts;
 }
@@ -123,8 +137,10 @@ double LikelihoodField::termAtSquaredDistance(double d2) const {
     return term_table_[i] + f * (term_table_[i + 1] - term_table_[i]);
 }
 
-double LikelihoodField::pointTermSubcell(const map::TiledGrid& grid, double wx, double wy) const {
-    // E2 with d_k the distance from the point itself to the nearest occupied cell centre.
+double LikelihoodField::pointTermSubcell(const map::TiledGrid& grid, double wx, double wy,
+                                         const FreeCell* free) const {
+    // E2 with d_k the distance from the point itself to the nearest occupied cell's centre, or
+    // (hit_means) to the mean of the endpoints that fell in it.
     const int cx = grid.cellX(wx), cy = grid.cellY(wy);
     // The point relative to its cell's centre, in cells, in [-0.5, 0.5).
     const double fx = wx * inv_resolution_ - cx - 0.5, fy = wy * inv_resolution_ - cy - 0.5;
@@ -134,49 +150,88 @@ double LikelihoodField::pointTermSubcell(const map::TiledGrid& grid, double wx, 
     const std::size_t bin = static_cast<std::size_t>(by * nb + bx);
     const SubOffset* o = sub_offsets_.data() + (bin == 0 ? 0 : bin_end_[bin - 1]);
     const SubOffset* const end = sub_offsets_.data() + bin_end_[bin];
+    const bool means = p_.hit_means;
+    // Squared distance (cells^2) from the point to the target of an occupied offset cell.
+    const auto distance2 = [&](const SubOffset& off) {
+        double tx = off.dx, ty = off.dy;  // the cell's centre, relative to the point's cell centre
+        if (means) {
+            const int x = cx + off.dx, y = cy + off.dy;
+            const map::TiledGrid::MeanTile* mt = grid.meanTileOf(x, y);
+            const map::TiledGrid::HitMean* m =
+                mt ? &mt->cells[map::TiledGrid::index(x, y)] : nullptr;
+            if (m && m->n > 0) {  // else (a cell marked by hand) its centre
+                tx += m->x - 0.5;
+                ty += m->y - 0.5;
+            }
+        }
+        const double ex = tx - fx, ey = ty - fy;
+        return ex * ex + ey * ey;
+    };
+    const auto occupied = [&](const SubOffset& off) {
+        return isOccupied(grid, cx + off.dx, cy + off.dy) &&
+               !(free && isOccupied(grid, free->x + off.dx, free->y + off.dy));
+    };
     // Phase 1: the first occupied cell in bound order (lookups only, as in the centre path).
     for (;; ++o) {
         if (o == end) return miss_term_;
-        const int x = cx + o->dx, y = cy + o->dy;
-        const map::TiledGrid::Tile* t = grid.tileOf(x, y);
-        if (t && t->cells[map::TiledGrid::index(x, y)] > 0) break;
+        if (occupied(*o)) break;
     }
-    double ex = o->dx - fx, ey = o->dy - fy;
-    double best2 = ex * ex + ey * ey;
+    double best2 = distance2(*o);
     // Phase 2: a later offset can still be nearer while its bound is below the best so far.
     for (++o; o != end; ++o) {
         if (o->lower2 >= best2) break;
-        ex = o->dx - fx;
-        ey = o->dy - fy;
-        const double e2 = ex * ex + ey * ey;
-        if (e2 >= best2) continue;  // cheaper than the cell lookup
-        const int x = cx + o->dx, y = cy + o->dy;
-        const map::TiledGrid::Tile* t = grid.tileOf(x, y);
-        if (t && t->cells[map::TiledGrid::index(x, y)] > 0) best2 = e2;
+        if (!occupied(*o)) continue;
+        best2 = std::min(best2, distance2(*o));
     }
     if (best2 >= limit2_cells_) return miss_term_;
     return termAtSquaredDistance(best2 * resolution_ * resolution_);
 }
 
-double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double wy) const {
-    if (p_.subcell) return pointTermSubcell(grid, wx, wy);
+double LikelihoodField::pointTermCentre(const map::TiledGrid& grid, double wx, double wy,
+                                        const FreeCell* free) const {
     const int cx = grid.cellX(wx), cy = grid.cellY(wy);
     for (const Offset& o : offsets_) {
-        const int x = cx + o.dx, y = cy + o.dy;
-        const map::TiledGrid::Tile* t = grid.tileOf(x, y);
-        if (t && t->cells[map::TiledGrid::index(x, y)] > 0) return o.term;
+        if (!isOccupied(grid, cx + o.dx, cy + o.dy)) continue;
+        if (free && isOccupied(grid, free->x + o.dx, free->y + o.dy)) continue;
+        return o.term;
     }
     return miss_term_;
+}
+
+double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double wy) const {
+    if (p_.subcell || p_.hit_means) return pointTermSubcell(grid, wx, wy, nullptr);
+    return pointTermCentre(grid, wx, wy, nullptr);
+}
+
+double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& points,
+                                  std::size_t k, const Pose2& pose, double c, double s) const {
+    const double wx = pose.x + c * points.x[k] - s * points.y[k];
+    const double wy = pose.y + s * points.x[k] + c * points.y[k];
+    FreeCell cell{};
+    const FreeCell* free = nullptr;
+    if (p_.free_check && k < points.free_x.size()) {
+        cell.x = grid.cellX(pose.x + c * points.free_x[k] - s * points.free_y[k]);
+        cell.y = grid.cellY(pose.y + s * points.free_x[k] + c * points.free_y[k]);
+        free = &cell;
+    }
+    if (p_.subcell || p_.hit_means) return pointTermSubcell(grid, wx, wy, free);
+    return pointTermCentre(grid, wx, wy, free);
 }
 
 double LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
                                       const Pose2& pose) const {
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     double sum = 0.0;
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        const double wx = pose.x + c * points.x[k] - s * points.y[k];
-        const double wy = pose.y + s * points.x[k] + c * points.y[k];
-        sum += pointTerm(grid, wx, wy);
+    if (!p_.subcell && !p_.hit_means && !p_.free_check) {
+        // MRPT's field, the default: the hottest loop of every filter, kept free of the options.
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            const double wx = pose.x + c * points.x[k] - s * points.y[k];
+            const double wy = pose.y + s * points.x[k] + c * points.y[k];
+            sum += pointTermCentre(grid, wx, wy, nullptr);
+        }
+    } else {
+        for (std::size_t k = 0; k < points.size(); ++k)
+            sum += pointTerm(grid, points, k, pose, c, s);
     }
     return p_.lambda * sum;
 }

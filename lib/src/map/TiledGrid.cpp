@@ -32,10 +32,47 @@ const std::vector<mrpt::maps::COccupancyGridMap2D::cellType>& rawToMrptLut() {
     return lut;
 }
 
+/// The writable object behind a copy-on-write slot: allocates an empty one or clones a shared
+/// one.
+template <class T>
+T& writableSlot(std::shared_ptr<const T>& slot) {
+    if (!slot) {
+        auto t = std::make_shared<T>();
+        T& ref = *t;
+        slot = std::move(t);
+        return ref;
+    }
+    if (slot.use_count() > 1) {
+        auto t = std::make_shared<T>(*slot);
+        T& ref = *t;
+        slot = std::move(t);
+        return ref;
+    }
+    // Sole owner: another grid that shared this tile released it, possibly from another thread
+    // after reading it. Pair with that release before writing.
+    std::atomic_thread_fence(std::memory_order_acquire);
+    // The tile was created non-const by make_shared<T> and nobody else holds it.
+    return const_cast<T&>(*slot);
+}
+
+/// Moves the row-major `tiles` of an (ntx x nty) index at tile (tx0, ty0) into one of
+/// (nw x nh) at (nx0, ny0), which contains it.
+template <class T>
+void regrid(std::vector<std::shared_ptr<const T>>& tiles, int tx0, int ty0, int ntx, int nty,
+            int nx0, int ny0, int nw, int nh) {
+    std::vector<std::shared_ptr<const T>> grown(static_cast<std::size_t>(nw) * nh);
+    if (!tiles.empty())
+        for (int ty = 0; ty < nty; ++ty)
+            for (int tx = 0; tx < ntx; ++tx)
+                grown[static_cast<std::size_t>(ty + ty0 - ny0) * nw + (tx + tx0 - nx0)] =
+                    std::move(tiles[static_cast<std::size_t>(ty) * ntx + tx]);
+    tiles = std::move(grown);
+}
+
 }  // namespace
 
-TiledGrid::TiledGrid(double resolution)
-    : resolution_(resolution), inv_resolution_(1.0 / resolution) {}
+TiledGrid::TiledGrid(double resolution, bool hit_means)
+    : resolution_(resolution), inv_resolution_(1.0 / resolution), hit_means_(hit_means) {}
 
 void TiledGrid::reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max) {
     if (ntx_ > 0 && tx_min >= tx0_ && ty_min >= ty0_ && tx_max < tx0_ + ntx_ &&
@@ -54,12 +91,8 @@ void TiledGrid::reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max) {
         if (ny1 >= ty0_ + nty_) ny1 += 2;
     }
     const int nw = nx1 - nx0 + 1, nh = ny1 - ny0 + 1;
-    std::vector<std::shared_ptr<const Tile>> grown(static_cast<std::size_t>(nw) * nh);
-    for (int ty = 0; ty < nty_; ++ty)
-        for (int tx = 0; tx < ntx_; ++tx)
-            grown[static_cast<std::size_t>(ty + ty0_ - ny0) * nw + (tx + tx0_ - nx0)] =
-                std::move(tiles_[static_cast<std::size_t>(ty) * ntx_ + tx]);
-    tiles_ = std::move(grown);
+    regrid(tiles_, tx0_, ty0_, ntx_, nty_, nx0, ny0, nw, nh);
+    if (hit_means_) regrid(means_, tx0_, ty0_, ntx_, nty_, nx0, ny0, nw, nh);
     tx0_ = nx0;
     ty0_ = ny0;
     ntx_ = nw;
@@ -68,24 +101,26 @@ void TiledGrid::reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max) {
 
 TiledGrid::Tile& TiledGrid::writableTile(int cx, int cy) {
     const int tx = (cx >> kTileBits) - tx0_, ty = (cy >> kTileBits) - ty0_;
-    auto& slot = tiles_[static_cast<std::size_t>(ty) * ntx_ + tx];
-    if (!slot) {
-        auto t = std::make_shared<Tile>();
-        Tile& ref = *t;
-        slot = std::move(t);
-        return ref;
-    }
-    if (slot.use_count() > 1) {
-        auto t = std::make_shared<Tile>(*slot);
-        Tile& ref = *t;
-        slot = std::move(t);
-        return ref;
-    }
-    // Sole owner: another grid that shared this tile released it, possibly from another thread
-    // after reading it. Pair with that release before writing.
-    std::atomic_thread_fence(std::memory_order_acquire);
-    // The tile was created non-const by make_shared<Tile> and nobody else holds it.
-    return const_cast<Tile&>(*slot);
+    return writableSlot(tiles_[static_cast<std::size_t>(ty) * ntx_ + tx]);
+}
+
+void TiledGrid::addHitMean(int cx, int cy, double fx, double fy) {
+    const int tx = (cx >> kTileBits) - tx0_, ty = (cy >> kTileBits) - ty0_;
+    HitMean& m =
+        writableSlot(means_[static_cast<std::size_t>(ty) * ntx_ + tx]).cells[index(cx, cy)];
+    m.n = std::min(m.n + 1, kMeanCount);
+    m.x += static_cast<float>((fx - m.x) / m.n);
+    m.y += static_cast<float>((fy - m.y) / m.n);
+}
+
+bool TiledGrid::hitMean(int cx, int cy, double& wx, double& wy) const {
+    const MeanTile* t = meanTileOf(cx, cy);
+    if (!t) return false;
+    const HitMean& m = t->cells[index(cx, cy)];
+    if (m.n == 0) return false;
+    wx = (cx + static_cast<double>(m.x)) * resolution_;
+    wy = (cy + static_cast<double>(m.y)) * resolution_;
+    return true;
 }
 
 void TiledGrid::addLogOdds(int cx, int cy, double delta, double clamp) {
@@ -146,6 +181,7 @@ void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
     struct Ray {
         int x, y;
         bool hit;
+        double fx, fy;  ///< the endpoint in its cell, from the corner (cells)
     };
     std::vector<Ray> rays;
     rays.reserve(ranges.size());
@@ -161,9 +197,10 @@ void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
         const bool hit = is_valid && r <= usable;
         const double len = std::min(r, usable);
         const double a = sensor.theta + angle_min + static_cast<double>(k) * angle_increment;
-        const int ex = cellX(sensor.x + len * std::cos(a));
-        const int ey = cellY(sensor.y + len * std::sin(a));
-        rays.push_back({ex, ey, hit});
+        const double wx = (sensor.x + len * std::cos(a)) * inv_resolution_;
+        const double wy = (sensor.y + len * std::sin(a)) * inv_resolution_;
+        const int ex = static_cast<int>(std::floor(wx)), ey = static_cast<int>(std::floor(wy));
+        rays.push_back({ex, ey, hit, wx - ex, wy - ey});
         min_x = std::min(min_x, ex);
         max_x = std::max(max_x, ex);
         min_y = std::min(min_y, ey);
@@ -173,7 +210,10 @@ void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
     reserveTiles(min_x >> kTileBits, min_y >> kTileBits, max_x >> kTileBits, max_y >> kTileBits);
     const std::int16_t miss = toRaw(update.miss), hit = toRaw(update.hit),
                        clamp = toRaw(update.clamp);
-    for (const Ray& ray : rays) castRay(sx, sy, ray.x, ray.y, ray.hit, miss, hit, clamp);
+    for (const Ray& ray : rays) {
+        castRay(sx, sy, ray.x, ray.y, ray.hit, miss, hit, clamp);
+        if (hit_means_ && ray.hit) addHitMean(ray.x, ray.y, ray.fx, ray.fy);
+    }
 }
 
 bool TiledGrid::bounds(int& cx_min, int& cy_min, int& cx_max, int& cy_max) const {
@@ -201,18 +241,24 @@ std::size_t TiledGrid::tileCount() const {
 }
 
 std::size_t TiledGrid::bytes() const {
-    return tileCount() * sizeof(Tile) + tiles_.size() * sizeof(tiles_[0]) + sizeof(*this);
+    const auto mean_tiles =
+        std::count_if(means_.begin(), means_.end(), [](const auto& t) { return t != nullptr; });
+    return tileCount() * sizeof(Tile) + static_cast<std::size_t>(mean_tiles) * sizeof(MeanTile) +
+           (tiles_.size() + means_.size()) * sizeof(tiles_[0]) + sizeof(*this);
 }
 
 std::size_t TiledGrid::sharedBytes(const std::vector<const TiledGrid*>& grids) {
     std::unordered_set<const Tile*> unique;
+    std::unordered_set<const MeanTile*> unique_means;
     std::size_t index_bytes = 0;
     for (const TiledGrid* g : grids) {
-        index_bytes += g->tiles_.size() * sizeof(g->tiles_[0]) + sizeof(*g);
+        index_bytes += (g->tiles_.size() + g->means_.size()) * sizeof(g->tiles_[0]) + sizeof(*g);
         for (const auto& t : g->tiles_)
             if (t) unique.insert(t.get());
+        for (const auto& t : g->means_)
+            if (t) unique_means.insert(t.get());
     }
-    return unique.size() * sizeof(Tile) + index_bytes;
+    return unique.size() * sizeof(Tile) + unique_means.size() * sizeof(MeanTile) + index_bytes;
 }
 
 bool TiledGrid::sharesTileWith(const TiledGrid& other, int cx, int cy) const {

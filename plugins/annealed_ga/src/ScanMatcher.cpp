@@ -13,12 +13,9 @@ double ScanMatcher::quality(const filter::LikelihoodField& field, const map::Til
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     double sum = 0.0;
     for (std::size_t k = 0; k < points.size(); ++k) {
-        const double wx = pose.x + c * points.x[k] - s * points.y[k];
-        const double wy = pose.y + s * points.x[k] + c * points.y[k];
         // E2 term = log(z_hit k + z_rand / z_max): solve for the kernel k in [0, 1].
-        const double kernel =
-            lp.z_hit > 0.0 ? (std::exp(field.pointTerm(grid, wx, wy)) - floor_term) / lp.z_hit
-                           : 0.0;
+        const double term = field.pointTerm(grid, points, k, pose, c, s);
+        const double kernel = lp.z_hit > 0.0 ? (std::exp(term) - floor_term) / lp.z_hit : 0.0;
         sum += std::clamp(kernel, 0.0, 1.0);
     }
     return sum / static_cast<double>(points.size());

@@ -23,11 +23,19 @@ struct LikelihoodParams {
     /// false: d between cell centres (MRPT; L piecewise constant at the resolution). true: d from
     /// the point's exact position to the nearest occupied cell's centre (continuous in the pose).
     bool subcell = false;
+    /// true: d from the point itself to the mean of the beam endpoints that fell in the nearest
+    /// occupied cell (GMapping's cell.mean(); the grid must keep hit means, else cell centres).
+    bool hit_means = false;
+    /// true: an occupied cell counts for a point only when the cell at the same offset from a
+    /// point sqrt(2) cells back along the beam is not occupied (GMapping's free-cell test), so a
+    /// beam does not match the far side of a wall it would have crossed.
+    bool free_check = false;
 };
 
 /// Scan endpoints in the robot frame (sensor pose applied), decimated: built once per scan.
 struct ScanPoints {
     std::vector<double> x, y;
+    std::vector<double> free_x, free_y;  ///< sqrt(2) cells back along each beam (free_check)
     std::size_t size() const { return x.size(); }
 };
 
@@ -38,7 +46,9 @@ struct ScanPoints {
 /// obstacle's) as MRPT does, so L is piecewise constant at the grid resolution.
 /// subcell = true: d is measured from the point itself to the obstacle cell's centre, so L is
 /// continuous in the pose; the term then comes from a table in d^2 (linear interpolation,
-/// error < 5e-7 in log units). The grid must have the field's resolution.
+/// error < 5e-7 in log units). hit_means = true: as subcell, but to the mean endpoint of the
+/// occupied cell (TiledGrid hit means), so walls are placed to a fraction of a cell.
+/// The grid must have the field's resolution.
 /// Immutable after construction; thread-safe; no allocation per evaluation.
 class LikelihoodField {
    public:
@@ -50,8 +60,12 @@ class LikelihoodField {
     /// lambda * log p(z | m, x), the log of L(x) in E2.
     double logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
                          const Pose2& pose) const;
-    /// The untempered term of one world point.
+    /// The untempered term of one world point (no free-cell test).
     double pointTerm(const map::TiledGrid& grid, double wx, double wy) const;
+    /// The untempered term of point k placed with `pose` (c, s: its cosine and sine), with the
+    /// free-cell test when enabled.
+    double pointTerm(const map::TiledGrid& grid, const ScanPoints& points, std::size_t k,
+                     const Pose2& pose, double c, double s) const;
     /// The term of a point whose nearest obstacle is `d` metres away (d >= max: the miss value).
     double termAtDistance(double d) const;
 
@@ -68,8 +82,15 @@ class LikelihoodField {
         float lower2;
         std::int16_t dx, dy;
     };
+    /// A cell of the free-cell test: the cell of the point's free companion (free_check).
+    struct FreeCell {
+        int x, y;
+    };
     void buildSubcell();
-    double pointTermSubcell(const map::TiledGrid& grid, double wx, double wy) const;
+    double pointTermCentre(const map::TiledGrid& grid, double wx, double wy,
+                           const FreeCell* free) const;
+    double pointTermSubcell(const map::TiledGrid& grid, double wx, double wy,
+                            const FreeCell* free) const;
     /// The term at squared distance `d2` (m^2) from the table; >= max_corr_dist^2: the miss value.
     double termAtSquaredDistance(double d2) const;
 

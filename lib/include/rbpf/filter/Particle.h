@@ -65,7 +65,8 @@ struct Particle {
     WeightClass weight_class = WeightClass::None;
     ProposalInfo info;  ///< this step's proposal report
 
-    explicit Particle(double resolution = 0.05) : map(resolution) {}
+    explicit Particle(double resolution = 0.05, bool hit_means = false)
+        : map(resolution, hit_means) {}
 };
 
 }  // namespace rbpf::filter
