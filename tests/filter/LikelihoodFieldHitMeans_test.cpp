@@ -7,6 +7,8 @@
 #include <rbpf/filter/RbpfParams.h>
 #include <rbpf/map/TiledGrid.h>
 
+#include "LikelihoodByHand.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,16 +21,12 @@ using rbpf::filter::LikelihoodField;
 using rbpf::filter::LikelihoodParams;
 using rbpf::map::OccupancyUpdate;
 using rbpf::map::TiledGrid;
+using rbpf::test::nearestObstacle;
+using rbpf::test::thrunTerm;
 
 namespace {
 
 constexpr double kRes = 0.05;
-
-double byHand(const LikelihoodParams& p, double d) {
-    d = std::min(d, p.max_corr_dist);
-    return std::log(p.z_hit * std::exp(-d * d / (2 * p.std_hit * p.std_hit)) +
-                    p.z_random / p.z_max);
-}
 
 LikelihoodParams meansParams() {
     LikelihoodParams p;
@@ -52,20 +50,6 @@ TiledGrid wallAt(double wall_x) {
     return g;
 }
 
-// Brute force: the distance from (wx, wy) to the nearest occupied cell's mean endpoint.
-double nearestMean(const TiledGrid& g, double wx, double wy) {
-    int x0, y0, x1, y1;
-    double best = std::numeric_limits<double>::infinity();
-    if (!g.bounds(x0, y0, x1, y1)) return best;
-    for (int cy = y0; cy < y1; ++cy)
-        for (int cx = x0; cx < x1; ++cx) {
-            double mx = 0, my = 0;
-            if (g.occupied(cx, cy) && g.hitMean(cx, cy, mx, my))
-                best = std::min(best, std::hypot(mx - wx, my - wy));
-        }
-    return best;
-}
-
 }  // namespace
 
 TEST(LikelihoodFieldHitMeans, WallBetweenCellCentresIsPlacedWhereTheEndpointsFell) {
@@ -79,10 +63,10 @@ TEST(LikelihoodFieldHitMeans, WallBetweenCellCentresIsPlacedWhereTheEndpointsFel
     centre_params.subcell = true;
     const LikelihoodField centres(centre_params, kRes);
     for (const double x : {1.012, 0.95, 0.90, 1.04, 1.08}) {
-        EXPECT_NEAR(means.pointTerm(g, x, 0.1242), byHand(p, std::abs(x - 1.012)), 1e-6)
+        EXPECT_NEAR(means.pointTerm(g, x, 0.1242), thrunTerm(p, std::abs(x - 1.012)), 1e-6)
             << "x = " << x;
         EXPECT_NEAR(centres.pointTerm(g, x, 0.1242),
-                    byHand(p, std::hypot(x - 1.025, 0.125 - 0.1242)), 1e-6)
+                    thrunTerm(p, std::hypot(x - 1.025, 0.125 - 0.1242)), 1e-6)
             << "x = " << x;
     }
     // The best placement of a scan of that wall is where it is, to the millimetre.
@@ -111,27 +95,15 @@ TEST(LikelihoodFieldHitMeans, MatchesBruteForceOnARandomMap) {
     for (int k = 0; k < 10; ++k)
         g.addLogOdds(static_cast<int>(pos(rng) / kRes), static_cast<int>(pos(rng) / kRes), 3.0,
                      5.0);
-    const auto brute = [&](double x, double y) {
-        double best = nearestMean(g, x, y);
-        int x0, y0, x1, y1;
-        g.bounds(x0, y0, x1, y1);
-        for (int cy = y0; cy < y1; ++cy)
-            for (int cx = x0; cx < x1; ++cx) {
-                double mx = 0, my = 0;
-                if (g.occupied(cx, cy) && !g.hitMean(cx, cy, mx, my))
-                    best = std::min(best, std::hypot((cx + 0.5) * kRes - x, (cy + 0.5) * kRes - y));
-            }
-        return best;
-    };
     const LikelihoodParams p = meansParams();
     const LikelihoodField lf(p, kRes);
     std::uniform_real_distribution<double> coord(-2.0, 2.0);
     int near = 0;
     for (int k = 0; k < 3000; ++k) {
         const double x = coord(rng), y = coord(rng);
-        const double d = brute(x, y);
+        const double d = nearestObstacle(g, x, y);
         near += d < p.max_corr_dist;
-        EXPECT_NEAR(lf.pointTerm(g, x, y), byHand(p, d), 1e-6)
+        EXPECT_NEAR(lf.pointTerm(g, x, y), thrunTerm(p, d), 1e-6)
             << "at (" << x << ", " << y << "), d = " << d;
     }
     EXPECT_GT(near, 500) << "many points have an obstacle within range";

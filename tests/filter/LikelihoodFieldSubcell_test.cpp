@@ -4,6 +4,8 @@
 #include <rbpf/filter/RbpfParams.h>
 #include <rbpf/map/TiledGrid.h>
 
+#include "LikelihoodByHand.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,16 +17,12 @@ using rbpf::Pose2;
 using rbpf::filter::LikelihoodField;
 using rbpf::filter::LikelihoodParams;
 using rbpf::map::TiledGrid;
+using rbpf::test::nearestObstacle;
+using rbpf::test::thrunTerm;
 
 namespace {
 
 constexpr double kRes = 0.05;
-
-double byHand(const LikelihoodParams& p, double d) {
-    d = std::min(d, p.max_corr_dist);
-    return std::log(p.z_hit * std::exp(-d * d / (2 * p.std_hit * p.std_hit)) +
-                    p.z_random / p.z_max);
-}
 
 LikelihoodParams params(bool subcell) {
     LikelihoodParams p;
@@ -32,18 +30,6 @@ LikelihoodParams params(bool subcell) {
     p.max_corr_dist = 0.3;
     p.subcell = subcell;
     return p;
-}
-
-// Brute force: the distance from (wx, wy) to the nearest occupied cell centre of `g`.
-double nearestCentre(const TiledGrid& g, double wx, double wy) {
-    int x0, y0, x1, y1;
-    double best = std::numeric_limits<double>::infinity();
-    if (!g.bounds(x0, y0, x1, y1)) return best;
-    for (int cy = y0; cy < y1; ++cy)
-        for (int cx = x0; cx < x1; ++cx)
-            if (g.occupied(cx, cy))
-                best = std::min(best, std::hypot((cx + 0.5) * kRes - wx, (cy + 0.5) * kRes - wy));
-    return best;
 }
 
 }  // namespace
@@ -57,18 +43,18 @@ TEST(LikelihoodFieldSubcell, SingleObstacleGivesTheExactGaussianOfTheTrueDistanc
                              {1.2, 0.2},     {0.74, 0.02},   {1.30, 0.12}, {0.726, 0.025}};
     for (const auto& q : pts) {
         const double d = std::hypot(q[0] - 1.025, q[1] - 0.025);
-        EXPECT_NEAR(lf.pointTerm(g, q[0], q[1]), byHand(p, d), 1e-6)
+        EXPECT_NEAR(lf.pointTerm(g, q[0], q[1]), thrunTerm(p, d), 1e-6)
             << "point (" << q[0] << ", " << q[1] << "), d = " << d;
     }
     // (0.93, 0.03) lies in cell 18, whose centre is 0.10 m from the obstacle: off, the term
     // is that of 0.10 m; on, that of the true 0.0951 m.
     const LikelihoodField off(params(false), kRes);
-    EXPECT_NEAR(off.pointTerm(g, 0.93, 0.03), byHand(p, 0.10), 1e-12);
+    EXPECT_NEAR(off.pointTerm(g, 0.93, 0.03), thrunTerm(p, 0.10), 1e-12);
     EXPECT_GT(lf.pointTerm(g, 0.93, 0.03), off.pointTerm(g, 0.93, 0.03) + 1e-3);
     // Just beyond max_corr_dist: the miss value, continuous with the inside.
-    EXPECT_NEAR(lf.pointTerm(g, 1.025 - 0.301, 0.025), byHand(p, 0.3), 1e-12);
-    EXPECT_NEAR(lf.pointTerm(g, 1.025 - 0.2999, 0.025), byHand(p, 0.2999), 1e-6);
-    EXPECT_NEAR(lf.pointTerm(g, -40.0, 7.0), byHand(p, 0.3), 1e-12) << "unknown space";
+    EXPECT_NEAR(lf.pointTerm(g, 1.025 - 0.301, 0.025), thrunTerm(p, 0.3), 1e-12);
+    EXPECT_NEAR(lf.pointTerm(g, 1.025 - 0.2999, 0.025), thrunTerm(p, 0.2999), 1e-6);
+    EXPECT_NEAR(lf.pointTerm(g, -40.0, 7.0), thrunTerm(p, 0.3), 1e-12) << "unknown space";
 }
 
 TEST(LikelihoodFieldSubcell, TermVariesContinuouslyOnAndIsPiecewiseConstantOff) {
@@ -111,7 +97,7 @@ TEST(LikelihoodFieldSubcell, ScanLikelihoodSeesSubCellShifts) {
     const Pose2 truth{0.0, 0.0, 0.0}, shifted{-0.015, 0.0, 0.0};  // both in cells 20
     EXPECT_EQ(off.logLikelihood(g, pts, truth), off.logLikelihood(g, pts, shifted));
     EXPECT_GT(on.logLikelihood(g, pts, truth), on.logLikelihood(g, pts, shifted) + 1e-3);
-    EXPECT_NEAR(on.logLikelihood(g, pts, shifted), 5 * byHand(params(true), 0.015), 1e-5);
+    EXPECT_NEAR(on.logLikelihood(g, pts, shifted), 5 * thrunTerm(params(true), 0.015), 1e-5);
 }
 
 TEST(LikelihoodFieldSubcell, MatchesBruteForceOnARandomMap) {
@@ -128,9 +114,9 @@ TEST(LikelihoodFieldSubcell, MatchesBruteForceOnARandomMap) {
         int near = 0;
         for (int k = 0; k < 3000; ++k) {
             const double x = coord(rng), y = coord(rng);
-            const double d = nearestCentre(g, x, y);
+            const double d = nearestObstacle(g, x, y);
             near += d < p.max_corr_dist;
-            EXPECT_NEAR(lf.pointTerm(g, x, y), byHand(p, d), 1e-6)
+            EXPECT_NEAR(lf.pointTerm(g, x, y), thrunTerm(p, d), 1e-6)
                 << "sigma " << sigma << " at (" << x << ", " << y << "), d = " << d;
         }
         EXPECT_GT(near, 1000) << "most points have an obstacle within range";

@@ -1,6 +1,8 @@
 #include <rbpf/filter/LikelihoodField.h>
 #include <rbpf/map/TiledGrid.h>
 
+#include "LikelihoodByHand.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +11,7 @@ using rbpf::Pose2;
 using rbpf::filter::LikelihoodField;
 using rbpf::filter::LikelihoodParams;
 using rbpf::map::TiledGrid;
+using rbpf::test::thrunTerm;
 
 namespace {
 
@@ -21,11 +24,6 @@ TiledGrid wallMap() {
     return g;
 }
 
-double byHand(const LikelihoodParams& p, double d) {
-    return std::log(p.z_hit * std::exp(-d * d / (2 * p.std_hit * p.std_hit)) +
-                    p.z_random / p.z_max);
-}
-
 }  // namespace
 
 TEST(LikelihoodField, PointTermsMatchTheFormulaNearAWall) {
@@ -35,15 +33,16 @@ TEST(LikelihoodField, PointTermsMatchTheFormulaNearAWall) {
     const LikelihoodField lf(p, kRes);
     const TiledGrid g = wallMap();
     // Points in cells cx = 20 (on the wall), 18 (2 cells off), 14 (6 cells = 0.3 m), 10 (far).
-    EXPECT_NEAR(lf.pointTerm(g, 1.02, 0.0), byHand(p, 0.0), 1e-12);
-    EXPECT_NEAR(lf.pointTerm(g, 0.92, 0.0), byHand(p, 0.10), 1e-12);
-    EXPECT_NEAR(lf.pointTerm(g, 0.72, 0.0), byHand(p, 0.30), 1e-12);
-    EXPECT_NEAR(lf.pointTerm(g, 0.52, 0.0), byHand(p, 0.30), 1e-12) << "beyond: the miss value";
-    EXPECT_NEAR(lf.pointTerm(g, 1.13, 0.0), byHand(p, 0.10), 1e-12) << "other side";
+    EXPECT_NEAR(lf.pointTerm(g, 1.02, 0.0), thrunTerm(p, 0.0), 1e-12);
+    EXPECT_NEAR(lf.pointTerm(g, 0.92, 0.0), thrunTerm(p, 0.10), 1e-12);
+    EXPECT_NEAR(lf.pointTerm(g, 0.72, 0.0), thrunTerm(p, 0.30), 1e-12);
+    EXPECT_NEAR(lf.pointTerm(g, 0.52, 0.0), thrunTerm(p, 0.30), 1e-12) << "beyond: the miss value";
+    EXPECT_NEAR(lf.pointTerm(g, 1.13, 0.0), thrunTerm(p, 0.10), 1e-12) << "other side";
     // Near the end of the wall (cy = 39) the nearest cell is diagonal: sqrt(2^2 + 1^2) cells.
-    EXPECT_NEAR(lf.pointTerm(g, 0.92, 40 * kRes + 0.01), byHand(p, std::sqrt(5.0) * kRes), 1e-12);
+    EXPECT_NEAR(lf.pointTerm(g, 0.92, 40 * kRes + 0.01), thrunTerm(p, std::sqrt(5.0) * kRes),
+                1e-12);
     // Unknown space far from anything.
-    EXPECT_NEAR(lf.pointTerm(g, -50.0, 30.0), byHand(p, 0.30), 1e-12);
+    EXPECT_NEAR(lf.pointTerm(g, -50.0, 30.0), thrunTerm(p, 0.30), 1e-12);
 }
 
 TEST(LikelihoodField, ScanLogLikelihoodIsTemperedSumAndPeaksAtTruePose) {
@@ -70,9 +69,9 @@ TEST(LikelihoodField, ScanLogLikelihoodIsTemperedSumAndPeaksAtTruePose) {
     EXPECT_NEAR(pts.y[1], 1.025 * std::tan(0.1), 1e-5);
 
     const double at_truth = lf.logLikelihood(g, pts, {0.0, 0.0, 0.0});
-    EXPECT_NEAR(at_truth, 0.5 * 2 * byHand(p, 0.0), 1e-9);
+    EXPECT_NEAR(at_truth, 0.5 * 2 * thrunTerm(p, 0.0), 1e-9);
     const double shifted = lf.logLikelihood(g, pts, {-0.1, 0.0, 0.0});
-    EXPECT_NEAR(shifted, 0.5 * 2 * byHand(p, 0.10), 1e-9);
+    EXPECT_NEAR(shifted, 0.5 * 2 * thrunTerm(p, 0.10), 1e-9);
     EXPECT_GT(at_truth, shifted);
     EXPECT_EQ(lf.prepare(scan, 1.0).size(), 0u) << "max_range drops longer beams";
 }

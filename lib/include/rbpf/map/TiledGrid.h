@@ -111,7 +111,8 @@ class TiledGrid {
             return nullptr;
         return means_[static_cast<std::size_t>(ty) * ntx_ + tx].get();
     }
-    /// World position of the mean endpoint of a cell; false when none fell in it.
+    /// World position of the mean endpoint of a cell; false (wx, wy untouched) when none fell in
+    /// it.
     bool hitMean(int cx, int cy, double& wx, double& wy) const;
 
     static int index(int cx, int cy) {
