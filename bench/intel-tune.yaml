@@ -1,8 +1,9 @@
 # Issue 3: can annealed-ga with N = 8 reach GMapping-30's ATE 0.131 m / loop 0.070 m on intel?
 # The default against the settings ALGORITHM.md leaves open that came closest in the hand sweep
-# of 2026-12-13 (/tmp/tune, one job at a time, niced). 10 seeds x 7 configurations = 70 runs.
-# Run: rbpf bench bench/intel-tune.yaml --out /tmp/intel-tune -j 1 --quiet
-# Time (shared machine, -j 1): about 5 s CPU per run (lf_subcell about 9 s), so about 7-8 min.
+# of 2026-12-13 (/tmp/tune, one job at a time, niced). 10 seeds x 9 configurations = 90 runs.
+# Run: rbpf bench bench/intel-tune.yaml --out /tmp/intel-tune -j 2 --quiet
+# Time (shared machine): about 5 s CPU per run (lf_subcell about 9 s, lf_hit_means about 13 s),
+# 90 runs, so about 6 min with -j 2.
 # Results of the sweep (intel, N = 8; mean / median ATE and loop error in m; runs with ATE > 1 m):
 #   seeds 1-20: default 0.499 / 0.209 ATE, 0.521 / 0.101 loop (1 of 20);
 #   alpha = 0 0.490 / 0.190, 0.511 / 0.102 (1); alpha = 0.2 0.637 / 0.209, 0.598 / 0.108 (2);
@@ -23,11 +24,40 @@
 #   Seeds 1-3: aces default 0.267 / 0.229 ATE, 0.241 / 0.094 loop, lf_subcell 0.931 / 1.011,
 #   1.296 / 1.412 (2 of 3 over 1 m); freiburg-101 default 0.088 / 0.086, 0.093 / 0.095,
 #   lf_subcell 0.083 / 0.083, 0.088 / 0.084. Not better on intel or aces, so it stays off.
+# Second sweep, 2026-12-13 (/tmp/s3, -j 2, beside other jobs), intel N = 8; mean / median ATE,
+# mean / median loop error (m), runs over 1 m, CPU s per run. The default, seeds 1-20:
+# 0.499 / 0.209, 0.521 / 0.101 (1), as in the first sweep (same bytes). GMapping's two likelihood
+# features first:
+#   lf_hit_means (distance to the mean of the endpoints that fell in the cell, GMapping's
+#   cell.mean()): seeds 1-10 0.812 / 0.166, 0.824 / 0.092 (1), 12.7 s against the default's 5.3 s;
+#   seeds 11-20 1.627 / 0.247, 1.908 / 0.114 (3) against the default's 0.780 / 0.184, 0.925 / 0.091
+#   (1); aces seeds 1-3 1.018 / 0.407 (1) against 0.267 / 0.229; freiburg-101 seeds 1-3 0.074 /
+#   0.074 against 0.088 / 0.086.
+#   lf_free_check (an occupied cell counts only if the cell at the same offset from a point sqrt(2)
+#   cells back along the beam is not occupied, GMapping's score()): seeds 1-10 1.409 / 0.241,
+#   1.760 / 0.104 (1), 6.7 s; with lf_hit_means 0.655 / 0.216, 0.764 / 0.100 (1), 13.5 s.
+#   lf_decimation 1 (every beam, as GMapping): 0.842 / 0.218, 0.699 / 0.125 (2), 14.0 s; with
+#   lf_hit_means, seeds 11-20: 0.361 / 0.203, 0.268 / 0.108 (1), 35.1 s; lf_decimation 2 with
+#   lf_hit_means, seeds 11-20: 0.286 / 0.188, 0.183 / 0.097 (1), 18.0 s.
+#   beta 0.25, seeds 1-4: mean ATE 0.198 against the default's 0.194; beta 0.1 never resamples
+#   at N = 8 (N_eff >= 1 > 0.8) and every seed tried (1-4) ended 14-19 m off.
+#   Hill climbing from 0.1 m / 0.1 rad steps (match_lstep, match_astep), seeds 1-20: 1.105 /
+#   0.179, 1.307 / 0.091 (2), 5.5 s. K grid R_l = R_a = 0.1 (grid_linear_range,
+#   grid_angular_range; 405 samples), seeds 1-20: 0.948 / 0.195, 0.996 / 0.100 (2), 23.8 s; both,
+#   seeds 11-20: 1.730 / 0.276, 2.179 / 0.119 (2). K grid steps 0.0125 (grid fine), seeds 1-10:
+#   1.195 / 0.205, 1.282 / 0.108 (1), 18.3 s.
+#   GA, seeds 1-10: greedy_replacement 0.217 / 0.186, 0.149 / 0.096 (0); resample_after_ga
+#   0.462 / 0.236, 0.346 / 0.155 (1); crossover_lambda towards_high 0.800 / 0.235, 0.827 / 0.131
+#   (1); mutation_kappa 1.0 2.453 / 0.235 (2); mutation_kappa 2.5 1.567 / 0.243 (2).
+# A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
+# (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
+# tried in the two sweeps none reaches the target on average, so every default stays.
 name: intel-tune
 description: >-
   annealed-ga (mode P) on intel at N = 8 over 10 seeds: the default against the tuning candidates
   (GMapping's proposal alpha = 0, a constant alpha of 0.2, lf_std_hit at both ends of ALGORITHM.md's
-  0.05-0.10 m range, a shorter usable range, the sub-cell likelihood field).
+  0.05-0.10 m range, a shorter usable range, the sub-cell likelihood field, GMapping's endpoint
+  means and free-cell test).
 datasets_dir: ../../shared/datasets
 datasets:
   - radish: intel
@@ -53,6 +83,12 @@ filters:
   - label: lf_subcell
     filter: annealed-ga
     params: {mode: P, lf_subcell: true, threads: 1}
+  - label: lf_hit_means
+    filter: annealed-ga
+    params: {mode: P, lf_hit_means: true, threads: 1}
+  - label: lf_free_check
+    filter: annealed-ga
+    params: {mode: P, lf_free_check: true, threads: 1}
 particles: [8]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 map_args: [--set, output.octomap=false]
