@@ -1,6 +1,7 @@
 #include "Args.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 
 #include <algorithm>
 #include <cmath>
@@ -60,20 +61,16 @@ std::vector<std::string> Args::values(const std::string& name) const {
 std::optional<long long> Args::integer(const std::string& name) const {
     const auto v = value(name);
     if (!v) return std::nullopt;
-    char* end = nullptr;
-    const long long n = std::strtoll(v->c_str(), &end, 10);
-    if (v->empty() || *end != '\0')
-        throw ConfigError("option --" + name + ": '" + *v + "' is not an integer");
+    const auto n = parseInteger(*v);
+    if (!n) throw ConfigError("option --" + name + ": '" + *v + "' is not an integer");
     return n;
 }
 
 std::optional<double> Args::real(const std::string& name) const {
     const auto v = value(name);
     if (!v) return std::nullopt;
-    char* end = nullptr;
-    const double x = std::strtod(v->c_str(), &end);
-    if (v->empty() || *end != '\0' || !std::isfinite(x))
-        throw ConfigError("option --" + name + ": '" + *v + "' is not a number");
+    const auto x = parseFinite(*v);
+    if (!x) throw ConfigError("option --" + name + ": '" + *v + "' is not a number");
     return x;
 }
 

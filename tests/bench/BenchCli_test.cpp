@@ -190,4 +190,23 @@ TEST(BenchCli, BadSpecIsAConfigErrorNamingTheKey) {
     EXPECT_NE(r.output.find("colour"), std::string::npos) << r.output;
 }
 
+TEST(BenchCli, TargetThresholdMustBeOneFiniteNumber) {
+    const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_bad_target_test";
+    fs::create_directories(dir);
+    for (const char* value : {"0.1x", "1e999", "abc"}) {
+        std::ofstream bad(dir / "bad.yaml");
+        bad << "datasets:\n  - name: x\n    sim: {world: lab}\nfilters: [basic]\nparticles: [3]\n"
+               "target: {metric: ate_rmse_m, at_most: "
+            << value << "}\n";
+        bad.close();
+        const auto r =
+            runCommand(rbpf::test::rbpfExe() + " bench " + shellQuote((dir / "bad.yaml").string()) +
+                       " --out " + shellQuote((dir / "bad-out").string()));
+        EXPECT_EQ(r.exit_code, 1) << value << ": " << r.output;
+        EXPECT_NE(r.output.find("target.at_most"), std::string::npos) << value << ": " << r.output;
+        EXPECT_FALSE(fs::exists(dir / "bad-out" / "results.csv")) << value;
+    }
+    fs::remove_all(dir);
+}
+
 }  // namespace

@@ -102,6 +102,22 @@ TEST(MapQuality, ReadsMapServerYamlAndImage) {
     EXPECT_EQ(m.at(0, 2), Cell::Unknown);
     EXPECT_EQ(m.at(1, 2), Cell::Occupied);
     EXPECT_THROW(rbpf::bench::readMapYaml((dir / "missing.yaml").string()), rbpf::IoError);
+    // Keys that are not numbers name the file and the key, trailing characters included.
+    for (const char* bad :
+         {"resolution: 0.5cm\norigin: [0, 0, 0]", "resolution: 0.5\norigin: [x, 0, 0]",
+          "resolution: 0.5\norigin: [0, 1e999, 0]"}) {
+        std::ofstream((dir / "bad.yaml").string()) << "image: m.pgm\n" << bad << "\n";
+        try {
+            rbpf::bench::readMapYaml((dir / "bad.yaml").string());
+            ADD_FAILURE() << "accepted: " << bad;
+        } catch (const rbpf::IoError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("bad.yaml"), std::string::npos) << what;
+            EXPECT_TRUE(what.find("resolution") != std::string::npos ||
+                        what.find("origin") != std::string::npos)
+                << what;
+        }
+    }
     std::filesystem::remove_all(dir);
 }
 

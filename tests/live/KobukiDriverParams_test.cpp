@@ -55,4 +55,13 @@ TEST(KobukiDriverParams, ErrorsNameTheKeyPath) {
     EXPECT_NE(errorOf("battery_low_v: 17\n").find("live.kobuki.battery_"), std::string::npos);
     EXPECT_NE(errorOf("port: [a, b]\n").find("live.kobuki.port: must be a scalar"),
               std::string::npos);
+    // Not numbers, though strtod reads a number at their start or calls them one.
+    for (const char* v : {"nan", "inf", "0.5s", "1e999"})
+        EXPECT_NE(errorOf(std::string("lost_timeout_s: ") + v + "\n")
+                      .find("live.kobuki.lost_timeout_s: '" + std::string(v) + "' is not a number"),
+                  std::string::npos)
+            << v;
+    EXPECT_NE(errorOf("max_queued_samples: 99999999999999999999\n")
+                  .find("live.kobuki.max_queued_samples"),
+              std::string::npos);
 }

@@ -1,5 +1,6 @@
 #include <rbpf/bench/BenchSpec.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 #include <rbpf/core/YamlFile.h>
 
 #include <mrpt/containers/yaml.h>
@@ -181,11 +182,9 @@ BenchSpec loadBenchSpec(const std::string& path) {
             ctx.fail("target", "needs exactly one of at_least, at_most");
         q.higher_is_better = t.has("at_least");
         const std::string k = q.higher_is_better ? "at_least" : "at_most";
-        try {
-            q.threshold = std::stod(ctx.scalar(t[k], "target." + k));
-        } catch (const std::invalid_argument&) {
-            ctx.fail("target." + k, "must be a number");
-        }
+        const auto threshold = parseFinite(ctx.scalar(t[k], "target." + k));
+        if (!threshold) ctx.fail("target." + k, "must be a number");
+        q.threshold = *threshold;
         spec.target = q;
     }
     return spec;

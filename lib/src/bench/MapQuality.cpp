@@ -1,5 +1,6 @@
 #include <rbpf/bench/MapQuality.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 #include <rbpf/core/YamlFile.h>
 
 #include <mrpt/containers/yaml.h>
@@ -17,11 +18,9 @@ namespace {
 
 double number(const mrpt::containers::yaml& doc, const std::string& key, const std::string& file) {
     if (!doc.has(key)) throw IoError(file + ": missing key '" + key + "'");
-    try {
-        return std::stod(doc[key].as<std::string>());
-    } catch (const std::exception&) {
-        throw IoError(file + ": key '" + key + "' is not a number");
-    }
+    const auto v = parseFinite(doc[key].as<std::string>());
+    if (!v) throw IoError(file + ": key '" + key + "' is not a number");
+    return *v;
 }
 
 // A mask of the cells within `r` (Chebyshev) of a set cell: two separable 1D max passes.
@@ -53,8 +52,12 @@ TrinaryMap readMapYaml(const std::string& yaml_path) {
     if (!(map.resolution > 0)) throw IoError(yaml_path + ": resolution must be > 0");
     if (!doc.has("origin") || !doc["origin"].isSequence() || doc["origin"].asSequence().size() < 2)
         throw IoError(yaml_path + ": origin must be [x, y, theta]");
-    map.origin_x = std::stod(doc["origin"].asSequence()[0].as<std::string>());
-    map.origin_y = std::stod(doc["origin"].asSequence()[1].as<std::string>());
+    const auto& origin = doc["origin"].asSequence();
+    const auto ox = parseFinite(origin[0].as<std::string>());
+    const auto oy = parseFinite(origin[1].as<std::string>());
+    if (!ox || !oy) throw IoError(yaml_path + ": origin must be [x, y, theta] numbers");
+    map.origin_x = *ox;
+    map.origin_y = *oy;
     const double occ =
         doc.has("occupied_thresh") ? number(doc, "occupied_thresh", yaml_path) : 0.65;
     const double fre = doc.has("free_thresh") ? number(doc, "free_thresh", yaml_path) : 0.196;

@@ -1,4 +1,5 @@
 target_sources(rbpf_core PRIVATE
+  NumberText.cpp
   Params.cpp
   YamlFile.cpp
 )

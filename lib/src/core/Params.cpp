@@ -1,10 +1,9 @@
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 #include <rbpf/core/Params.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 
 namespace rbpf {
@@ -15,11 +14,6 @@ std::string describeRange(const ParamSpec& s) {
     std::ostringstream o;
     o << "[" << s.min << ", " << s.max << "]";
     return o.str();
-}
-
-std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-    return s;
 }
 
 }  // namespace
@@ -109,28 +103,23 @@ void ParamSet::setFromText(const std::string& name, const std::string& text,
     };
     switch (s.type) {
         case ParamSpec::Type::Bool: {
-            const std::string t = lower(text);
-            if (t == "true" || t == "1" || t == "yes" || t == "on")
-                values_[name] = true;
-            else if (t == "false" || t == "0" || t == "no" || t == "off")
-                values_[name] = false;
-            else
-                throw bad("is not a boolean (true/false)");
+            const auto b = parseBoolean(text);
+            if (!b) throw bad("is not a boolean (true/false)");
+            values_[name] = *b;
             return;
         }
         case ParamSpec::Type::Int: {
-            char* end = nullptr;
-            errno = 0;
-            const long long v = std::strtoll(text.c_str(), &end, 10);
-            if (text.empty() || *end != '\0' || errno == ERANGE) throw bad("is not an integer");
+            const auto parsed = parseInteger(text);
+            if (!parsed) throw bad("is not an integer");
+            const long long v = *parsed;
             if (v < s.min || v > s.max) throw bad("is outside " + describeRange(s));
             values_[name] = static_cast<std::int64_t>(v);
             return;
         }
         case ParamSpec::Type::Double: {
-            char* end = nullptr;
-            const double v = std::strtod(text.c_str(), &end);
-            if (text.empty() || *end != '\0' || !std::isfinite(v)) throw bad("is not a number");
+            const auto parsed = parseFinite(text);
+            if (!parsed) throw bad("is not a number");
+            const double v = *parsed;
             if (v < s.min || v > s.max) throw bad("is outside " + describeRange(s));
             values_[name] = v;
             return;

@@ -1,4 +1,5 @@
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 #include <rbpf/eval/TrajectoryIO.h>
 
 #include <cmath>
@@ -27,11 +28,9 @@ void forEachRecord(const std::string& path, std::size_t columns, const char* lay
         std::string word;
         fields.clear();
         while (words >> word) {
-            char* end = nullptr;
-            const double v = std::strtod(word.c_str(), &end);
-            if (*end != '\0' || !std::isfinite(v))
-                throw IoError::at(path, line_no, "'" + word + "' is not a finite number");
-            fields.push_back(v);
+            const auto v = parseFinite(word);
+            if (!v) throw IoError::at(path, line_no, "'" + word + "' is not a finite number");
+            fields.push_back(*v);
         }
         if (fields.empty()) continue;
         if (fields.size() != columns)

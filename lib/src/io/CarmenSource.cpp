@@ -1,13 +1,13 @@
 #include "CarmenSource.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 #include <rbpf/io/CarmenLayout.h>
 #include <rbpf/io/ScanNormalization.h>
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -50,13 +50,11 @@ CarmenSource::CarmenSource(const std::string& path, const SourceOptions& options
 
 double CarmenSource::number(const std::vector<std::string>& tok, std::size_t i) const {
     const std::string& s = tok[i];
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || errno == ERANGE)
+    const auto v = parseReal(s);
+    if (!v)
         throw IoError::at(path_, line_no_,
                           tok[0] + ": field " + std::to_string(i) + " '" + s + "' is not a number");
-    return v;  // NaN/inf text parses; ranges flag it, poses reject it below
+    return *v;  // NaN/inf text parses; ranges flag it, poses reject it below
 }
 
 void CarmenSource::need(const std::vector<std::string>& tok, std::size_t n) const {

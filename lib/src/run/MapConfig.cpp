@@ -1,4 +1,5 @@
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 #include <rbpf/core/YamlFile.h>
 #include <rbpf/run/MapConfig.h>
 
@@ -14,18 +15,15 @@ namespace rbpf::run {
 namespace {
 
 double parseReal(const std::string& text, const std::string& key) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v))
-        throw ConfigError("key '" + key + "': '" + text + "' is not a number");
-    return v;
+    const auto v = parseFinite(text);
+    if (!v) throw ConfigError("key '" + key + "': '" + text + "' is not a number");
+    return *v;
 }
 
 long long parseInt(const std::string& text, const std::string& key, long long min) {
-    char* end = nullptr;
-    const long long v = std::strtoll(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0')
-        throw ConfigError("key '" + key + "': '" + text + "' is not an integer");
+    const auto parsed = parseInteger(text);
+    if (!parsed) throw ConfigError("key '" + key + "': '" + text + "' is not an integer");
+    const long long v = *parsed;
     if (v < min)
         throw ConfigError("key '" + key + "': " + text + " is below the minimum " +
                           std::to_string(min));
@@ -33,8 +31,7 @@ long long parseInt(const std::string& text, const std::string& key, long long mi
 }
 
 bool parseBool(const std::string& text, const std::string& key) {
-    if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
-    if (text == "false" || text == "0" || text == "no" || text == "off") return false;
+    if (const auto b = parseBoolean(text)) return *b;
     throw ConfigError("key '" + key + "': '" + text + "' is not a boolean");
 }
 

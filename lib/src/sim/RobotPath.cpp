@@ -1,6 +1,7 @@
 #include <rbpf/sim/RobotPath.h>
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,9 +18,9 @@ namespace rbpf::sim {
 namespace {
 
 bool parseDouble(const std::string& s, double& v) {
-    char* end = nullptr;
-    v = std::strtod(s.c_str(), &end);
-    return !s.empty() && *end == '\0' && std::isfinite(v);
+    const auto parsed = parseFinite(s);
+    if (parsed) v = *parsed;
+    return parsed.has_value();
 }
 
 /// True when every point of the segment (sampled at half a cell) satisfies `ok(cx, cy)`.

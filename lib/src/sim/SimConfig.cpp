@@ -1,14 +1,13 @@
 #include <rbpf/sim/SimConfig.h>
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 #include <rbpf/core/YamlFile.h>
 
 #include <mrpt/containers/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -17,26 +16,19 @@ namespace rbpf::sim {
 namespace {
 
 double real(const std::string& text, const std::string& where) {
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        throw ConfigError(where + ": '" + text + "' is not a number");
-    return v;
+    const auto v = parseFinite(text);
+    if (!v) throw ConfigError(where + ": '" + text + "' is not a number");
+    return *v;
 }
 
 long long integer(const std::string& text, const std::string& where) {
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || errno == ERANGE)
-        throw ConfigError(where + ": '" + text + "' is not an integer");
-    return v;
+    const auto v = parseInteger(text);
+    if (!v) throw ConfigError(where + ": '" + text + "' is not an integer");
+    return *v;
 }
 
 bool boolean(const std::string& text, const std::string& where) {
-    if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
-    if (text == "false" || text == "0" || text == "no" || text == "off") return false;
+    if (const auto b = parseBoolean(text)) return *b;
     throw ConfigError(where + ": '" + text + "' is not a boolean");
 }
 

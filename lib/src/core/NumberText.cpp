@@ -1,0 +1,53 @@
+#include <rbpf/core/NumberText.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace rbpf {
+
+namespace {
+
+// strtod and strtoll skip leading white space; a value must not.
+bool startsClean(const std::string& text) {
+    return !text.empty() && !std::isspace(static_cast<unsigned char>(text.front()));
+}
+
+}  // namespace
+
+std::optional<double> parseReal(const std::string& text) {
+    if (!startsClean(text)) return std::nullopt;
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    if (*end != '\0') return std::nullopt;
+    // ERANGE is overflow (+-HUGE_VAL) or underflow (a tiny value, kept).
+    if (errno == ERANGE && std::isinf(v)) return std::nullopt;
+    return v;
+}
+
+std::optional<double> parseFinite(const std::string& text) {
+    const auto v = parseReal(text);
+    if (!v || !std::isfinite(*v)) return std::nullopt;
+    return v;
+}
+
+std::optional<long long> parseInteger(const std::string& text) {
+    if (!startsClean(text)) return std::nullopt;
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(text.c_str(), &end, 10);
+    if (*end != '\0' || errno == ERANGE) return std::nullopt;
+    return v;
+}
+
+std::optional<bool> parseBoolean(const std::string& text) {
+    std::string t = text;
+    for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (t == "true" || t == "yes" || t == "on" || t == "1") return true;
+    if (t == "false" || t == "no" || t == "off" || t == "0") return false;
+    return std::nullopt;
+}
+
+}  // namespace rbpf

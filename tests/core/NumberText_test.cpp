@@ -1,0 +1,51 @@
+// The one rule for numbers and booleans in user text (rbpf/core/NumberText.h).
+#include <rbpf/core/NumberText.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using rbpf::parseBoolean;
+using rbpf::parseFinite;
+using rbpf::parseInteger;
+using rbpf::parseReal;
+
+TEST(NumberText, FiniteTakesTheWholeTextAsOneNumber) {
+    EXPECT_EQ(parseFinite("1.5"), 1.5);
+    EXPECT_EQ(parseFinite("-2e3"), -2000.0);
+    EXPECT_EQ(parseFinite("0"), 0.0);
+    const auto tiny = parseFinite("1e-400");
+    ASSERT_TRUE(tiny.has_value()) << "underflow is a tiny number, not an error";
+    EXPECT_GE(*tiny, 0.0);
+    EXPECT_LT(*tiny, 1e-300);
+    for (const char* bad :
+         {"", " 1", "1 ", "1.5x", "0.1.2", "x", "nan", "inf", "-inf", "1e999", "-1e999", "1,5"})
+        EXPECT_FALSE(parseFinite(bad).has_value()) << "'" << bad << "'";
+}
+
+TEST(NumberText, RealAlsoTakesNanAndInfButNotOverflow) {
+    EXPECT_TRUE(std::isnan(parseReal("nan").value_or(0.0)));
+    EXPECT_TRUE(std::isinf(parseReal("inf").value_or(0.0)));
+    EXPECT_EQ(parseReal("3.25"), 3.25);
+    EXPECT_FALSE(parseReal("1e999").has_value()) << "overflow is not 'inf'";
+    EXPECT_FALSE(parseReal("nan2").has_value());
+    EXPECT_FALSE(parseReal("").has_value());
+}
+
+TEST(NumberText, IntegerIsBaseTenAndMustFit) {
+    EXPECT_EQ(parseInteger("42"), 42);
+    EXPECT_EQ(parseInteger("-7"), -7);
+    EXPECT_EQ(parseInteger("9223372036854775807"), 9223372036854775807LL);
+    for (const char* bad : {"", " 5", "5 ", "4.0", "1e3", "0x10", "12abc", "9223372036854775808",
+                            "-99999999999999999999"})
+        EXPECT_FALSE(parseInteger(bad).has_value()) << "'" << bad << "'";
+}
+
+TEST(NumberText, BooleanWordsInAnyCase) {
+    for (const char* yes : {"true", "True", "TRUE", "yes", "on", "1"})
+        EXPECT_EQ(parseBoolean(yes), true) << yes;
+    for (const char* no : {"false", "False", "no", "off", "OFF", "0"})
+        EXPECT_EQ(parseBoolean(no), false) << no;
+    for (const char* bad : {"", "2", "y", "truee", " true"})
+        EXPECT_FALSE(parseBoolean(bad).has_value()) << "'" << bad << "'";
+}
