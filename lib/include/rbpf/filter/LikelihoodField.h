@@ -48,6 +48,8 @@ struct ScanPoints {
 /// continuous in the pose; the term then comes from a table in d^2 (linear interpolation,
 /// error < 5e-7 in log units). hit_means = true: as subcell, but to the mean endpoint of the
 /// occupied cell (TiledGrid hit means), so walls are placed to a fraction of a cell.
+/// free_check = true (any of the above): an occupied cell is skipped for a point when the cell
+/// at the same offset from the point's free companion (ScanPoints::free_x/y) is occupied.
 /// The grid must have the field's resolution.
 /// Immutable after construction; thread-safe; no allocation per evaluation.
 class LikelihoodField {
