@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include "LidarReconnect.h"
 #include "LidarTestRoom.h"
 
 #include <arpa/inet.h>
@@ -383,13 +384,7 @@ TEST(SickLmsSimulator, LidarDeviceInvalidatesNoReturnsAndReconnectsAfterADrop) {
     const auto before = lidar.status();
     EXPECT_EQ(before.lost_count, 0u);
     simulator.dropConnection();
-    ASSERT_TRUE(lidar.waitUntil(
-        [&](const LidarDeviceStatus& s) {
-            return s.reconnects >= 1 && s.scans >= before.scans + 5;
-        },
-        6.0))
-        << "lost " << lidar.status().lost_count << ", reconnects " << lidar.status().reconnects
-        << ", scans " << lidar.status().scans << ": " << lidar.status().last_error;
+    ASSERT_TRUE(test::reconnectsWithNewScans(lidar, before));
     EXPECT_GE(lidar.status().lost_count, 1u);
     EXPECT_GE(simulator.stats().connections, 2u);
     EXPECT_EQ(lidar.status().link, LinkStatus::Connected);

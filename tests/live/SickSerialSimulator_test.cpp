@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "LidarReconnect.h"
 #include "LidarTestRoom.h"
 
 #include <fcntl.h>
@@ -429,13 +430,7 @@ TEST(SickSerialSimulator, LidarDeviceReportsAVanishedPtyAndReconnects) {
     EXPECT_FALSE(
         lidar.waitUntil([&](const LidarDeviceStatus& s) { return s.scans > before.scans; }, 0.5));
     sim.openDevice();
-    ASSERT_TRUE(lidar.waitUntil(
-        [&](const LidarDeviceStatus& s) {
-            return s.reconnects >= 1 && s.scans >= before.scans + 5;
-        },
-        6.0))
-        << "lost " << lidar.status().lost_count << ", reconnects " << lidar.status().reconnects
-        << ", scans " << lidar.status().scans << ": " << lidar.status().last_error;
+    ASSERT_TRUE(test::reconnectsWithNewScans(lidar, before));
     EXPECT_EQ(lidar.status().link, LinkStatus::Connected);
     EXPECT_EQ(sim.stats().opens, 2u);
     EXPECT_TRUE(sim.stats().continuous) << "the driver set the new pty up again";
