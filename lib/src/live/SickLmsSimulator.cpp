@@ -5,7 +5,6 @@
 
 #include <mrpt/core/Clock.h>
 
-#include <arpa/inet.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>

@@ -12,8 +12,6 @@
 #include <mutex>
 #include <thread>
 
-#include <fcntl.h>
-#include <termios.h>
 #include <unistd.h>
 
 namespace rbpf::live {

@@ -14,8 +14,6 @@
 #include <mutex>
 #include <thread>
 
-#include <fcntl.h>
-#include <termios.h>
 #include <unistd.h>
 
 namespace rbpf::live {
