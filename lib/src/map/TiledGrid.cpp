@@ -100,14 +100,12 @@ void TiledGrid::reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max) {
 }
 
 TiledGrid::Tile& TiledGrid::writableTile(int cx, int cy) {
-    const int tx = (cx >> kTileBits) - tx0_, ty = (cy >> kTileBits) - ty0_;
-    return writableSlot(tiles_[static_cast<std::size_t>(ty) * ntx_ + tx]);
+    return writableSlot(tiles_[static_cast<std::size_t>(slotOf(cx, cy))]);
 }
 
 void TiledGrid::addHitMean(int cx, int cy, double fx, double fy) {
-    const int tx = (cx >> kTileBits) - tx0_, ty = (cy >> kTileBits) - ty0_;
     HitMean& m =
-        writableSlot(means_[static_cast<std::size_t>(ty) * ntx_ + tx]).cells[index(cx, cy)];
+        writableSlot(means_[static_cast<std::size_t>(slotOf(cx, cy))]).cells[index(cx, cy)];
     m.n = std::min(m.n + 1, kMeanCount);
     m.x += static_cast<float>((fx - m.x) / m.n);
     m.y += static_cast<float>((fy - m.y) / m.n);

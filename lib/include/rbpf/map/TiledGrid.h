@@ -97,19 +97,13 @@ class TiledGrid {
 
     /// Tile lookup by cell, nullptr when unallocated (for fast read loops).
     const Tile* tileOf(int cx, int cy) const {
-        const int tx = (cx >> kTileBits) - tx0_, ty = (cy >> kTileBits) - ty0_;
-        if (static_cast<unsigned>(tx) >= static_cast<unsigned>(ntx_) ||
-            static_cast<unsigned>(ty) >= static_cast<unsigned>(nty_))
-            return nullptr;
-        return tiles_[static_cast<std::size_t>(ty) * ntx_ + tx].get();
+        const std::ptrdiff_t i = slotOf(cx, cy);
+        return i < 0 ? nullptr : tiles_[static_cast<std::size_t>(i)].get();
     }
     /// Hit-mean tile by cell, nullptr when no endpoint fell in it (or no means are kept).
     const MeanTile* meanTileOf(int cx, int cy) const {
-        const int tx = (cx >> kTileBits) - tx0_, ty = (cy >> kTileBits) - ty0_;
-        if (means_.empty() || static_cast<unsigned>(tx) >= static_cast<unsigned>(ntx_) ||
-            static_cast<unsigned>(ty) >= static_cast<unsigned>(nty_))
-            return nullptr;
-        return means_[static_cast<std::size_t>(ty) * ntx_ + tx].get();
+        const std::ptrdiff_t i = means_.empty() ? -1 : slotOf(cx, cy);
+        return i < 0 ? nullptr : means_[static_cast<std::size_t>(i)].get();
     }
     /// World position of the mean endpoint of a cell; false (wx, wy untouched) when none fell in
     /// it.
@@ -120,6 +114,14 @@ class TiledGrid {
     }
 
    private:
+    /// Index in tiles_ (and means_) of the tile holding cell (cx, cy); -1 outside the index.
+    std::ptrdiff_t slotOf(int cx, int cy) const {
+        const int tx = (cx >> kTileBits) - tx0_, ty = (cy >> kTileBits) - ty0_;
+        if (static_cast<unsigned>(tx) >= static_cast<unsigned>(ntx_) ||
+            static_cast<unsigned>(ty) >= static_cast<unsigned>(nty_))
+            return -1;
+        return static_cast<std::ptrdiff_t>(ty) * ntx_ + tx;
+    }
     /// Makes the tile index cover tiles [tx_min, tx_max] x [ty_min, ty_max].
     void reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max);
     /// The writable tile holding (cx, cy), which must lie inside the index: allocates an
