@@ -1,9 +1,11 @@
 #include <rbpf/annealed_ga/AnnealedGaFilter.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/io/Source.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -114,6 +116,74 @@ TEST(AnnealedGaEngine, ParamSpecsCoverSectionTwelve) {
     set.setFromText("alpha_schedule", "constant", "alpha_schedule");
     EXPECT_EQ(annealedGaParamsFrom(set).proposal.alpha, 0.0);
     EXPECT_THROW(set.setFromText("mode", "Q", "mode"), ConfigError);
+}
+
+struct TrackedRun {
+    std::vector<TimedPose> path;
+    std::vector<bool> skipped;
+};
+
+TrackedRun runAces(bool track_skipped, std::size_t steps) {
+    filter::EngineConfig config;
+    config.particles = 8;
+    config.seed = 3;
+    config.params = ParamSet(annealedGaParamSpecs());
+    config.params.setFromText("track_skipped", track_skipped ? "true" : "false", "track_skipped");
+    EXPECT_EQ(annealedGaParamsFrom(config.params).proposal.track_skipped, track_skipped);
+    auto engine = makeAnnealedGaEngine(config);
+    auto source = io::openSource(kAces);
+    TrackedRun r;
+    for (std::size_t i = 0; i < steps; ++i) {
+        const auto step = source->next();
+        if (!step) break;
+        r.skipped.push_back((engine->process(*step).flags & filter::StepStats::kSkipped) != 0);
+    }
+    r.path = engine->snapshot()->best_path;
+    return r;
+}
+
+TEST(AnnealedGaEngine, TrackSkippedMatchesSkippedScansAndLeavesTheFilterAlone) {
+    const std::size_t n = 200;
+    const TrackedRun off = runAces(false, n), on = runAces(true, n);
+    const auto ref = eval::readTrajectory(std::string(RBPF_DATASETS_DIR) + "/radish/aces.ref.txt");
+    ASSERT_EQ(off.path.size(), n);
+    ASSERT_EQ(on.path.size(), n);
+    ASSERT_GE(ref.size(), n);
+    // The heading change from the previous scan against the reference's (GMapping-corrected),
+    // in degrees, over the skipped scans only.
+    const auto turnError = [&](const std::vector<TimedPose>& path, std::size_t k) {
+        const double d = wrapAngle((path[k].pose.theta - path[k - 1].pose.theta) -
+                                   (ref[k].pose.theta - ref[k - 1].pose.theta));
+        return std::fabs(d) * 180.0 / M_PI;
+    };
+    double err_off = 0.0, err_on = 0.0;
+    std::size_t skipped = 0, moved = 0;
+    for (std::size_t k = 1; k < n; ++k) {
+        ASSERT_NEAR(ref[k].t, off.path[k].t, 1e-3);
+        ASSERT_EQ(on.skipped[k], off.skipped[k]);
+        const Pose2 &a = on.path[k].pose, &b = off.path[k].pose;
+        if (!off.skipped[k]) {
+            // Updates are untouched: the same draws, weights and maps give the same poses.
+            EXPECT_EQ(a.x, b.x) << "step " << k;
+            EXPECT_EQ(a.y, b.y) << "step " << k;
+            EXPECT_EQ(a.theta, b.theta) << "step " << k;
+            continue;
+        }
+        ++skipped;
+        moved += (a.x != b.x || a.y != b.y || a.theta != b.theta) ? 1 : 0;
+        err_off += turnError(off.path, k);
+        err_on += turnError(on.path, k);
+    }
+    err_off /= static_cast<double>(skipped);
+    err_on /= static_cast<double>(skipped);
+    std::printf(
+        "aces, %zu skipped scans of %zu (%zu moved): heading error %.2f deg by odometry, "
+        "%.2f deg matched\n",
+        skipped, n, moved, err_off, err_on);
+    EXPECT_GE(skipped, 15u);
+    EXPECT_GE(moved, skipped - 2);
+    // Seeds 1-20 of the full log give ratios of 0.23-0.43.
+    EXPECT_LT(err_on, 0.6 * err_off);
 }
 
 }  // namespace

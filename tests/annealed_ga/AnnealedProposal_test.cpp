@@ -57,6 +57,60 @@ TEST(AnnealedProposal, HillClimbFindsTheTruePose) {
     EXPECT_GE(m.log_l, room.field.logLikelihood(grid, room.points, start));
 }
 
+TEST(AnnealedProposal, RefineMatchesASkippedScanOnlyWhenAsked) {
+    const Pose2 truth = kTruePrev.oplus(kU);
+    RoomContext room(truth, kU);
+    const filter::Particle p = roomParticle(kTruePrev, roomGrid());
+    const Pose2 guess{truth.x + 0.08, truth.y - 0.06, truth.theta + 0.04};
+
+    ProposalParams on;
+    on.track_skipped = true;
+    const AnnealedProposal q_on{on};
+    EXPECT_TRUE(q_on.refines());
+    Pose2 x = guess;
+    ASSERT_TRUE(q_on.refine(room.ctx, p, x));
+    // E5's climb from the guess, on log L + log p(x | x_t, u): x_t is p.pose, u the odometry.
+    const auto prior = [&](const Pose2& y) { return room.motion.logDensity(y, p.pose, kU); };
+    const MatchResult m = q_on.matcher().match(room.field, p.map, room.points, guess, prior);
+    EXPECT_EQ(x.x, m.pose.x);
+    EXPECT_EQ(x.y, m.pose.y);
+    EXPECT_EQ(x.theta, m.pose.theta);
+    EXPECT_LT(std::hypot(x.x - truth.x, x.y - truth.y), 0.04);
+    EXPECT_LT(std::fabs(wrapAngle(x.theta - truth.theta)), 0.02);
+
+    // Where the scan says nothing (an empty map) the motion term alone moves the guess to
+    // x_t (+) u; a climb on L alone would not move at all.
+    ProposalParams blind = on;
+    blind.min_quality = 0.0;
+    const filter::Particle featureless = roomParticle(kTruePrev, map::TiledGrid(0.05));
+    Pose2 w = guess;
+    ASSERT_TRUE(AnnealedProposal{blind}.refine(room.ctx, featureless, w));
+    EXPECT_LT(std::hypot(w.x - truth.x, w.y - truth.y), 0.005);
+    EXPECT_LT(std::fabs(wrapAngle(w.theta - truth.theta)), 0.005);
+    const MatchResult flat = q_on.matcher().match(room.field, featureless.map, room.points, guess);
+    EXPECT_EQ(flat.pose.x, guess.x);
+    EXPECT_EQ(flat.pose.theta, guess.theta);
+
+    // A scan that does not fit (q < q_min everywhere near the guess) leaves the guess alone.
+    const Pose2 lost{truth.x + 1.5, truth.y + 1.0, truth.theta + 2.0};
+    RoomContext elsewhere(lost, kU);
+    ProposalParams strict = on;
+    strict.min_quality = 0.95;
+    Pose2 y = guess;
+    EXPECT_FALSE(AnnealedProposal{strict}.refine(elsewhere.ctx, p, y));
+    EXPECT_EQ(y.x, guess.x);
+    EXPECT_EQ(y.theta, guess.theta);
+
+    // Off (the default): never moves a pose, and the engine is told not to ask.
+    const AnnealedProposal q_off{ProposalParams{}};
+    EXPECT_FALSE(q_off.refines());
+    Pose2 z = guess;
+    EXPECT_FALSE(q_off.refine(room.ctx, p, z));
+    EXPECT_EQ(z.x, guess.x);
+    EXPECT_EQ(z.y, guess.y);
+    EXPECT_EQ(z.theta, guess.theta);
+}
+
 TEST(AnnealedProposal, AlphaOneIsTheSirWeightExactly) {
     // E11, alpha = 1: log w_t = log w_{t-1} + log L(x).
     RoomContext room(kTruePrev.oplus(kU), kU);

@@ -255,3 +255,92 @@ TEST(BasicEngine, RejectsAStateOfAnotherParticleCount) {
     a->process(run.steps[0]);
     EXPECT_THROW(b->restoreState(*a->saveState()), rbpf::RuntimeError);
 }
+
+namespace {
+
+/// The motion-model proposal, plus a refine() that puts every particle at the true pose of a
+/// skipped scan; it records what the engine hands it (threads = 1, so plain members do).
+class TruthRefiner : public MotionProposal {
+   public:
+    TruthRefiner(const std::vector<Pose2>& truth, bool on) : truth_(truth), on_(on) {}
+    bool refines() const override { return on_; }
+    bool refine(const StepContext& ctx, const Particle& p, Pose2& pose) const override {
+        ++refine_calls;
+        // The guess: the particle's pose so far moved by this scan's odometry.
+        const Pose2 inc = ctx.step->odometry.ominus(last_odometry);
+        const Pose2 expect = p.tracked ? p.track.oplus(inc) : p.pose.oplus(ctx.u);
+        bad_guesses += std::hypot(pose.x - expect.x, pose.y - expect.y) > 1e-9 ? 1 : 0;
+        pose = truth_[ctx.step_index];
+        return true;
+    }
+    void propose(const StepContext& ctx, Particle& p, Random& rng) const override {
+        // After refined scans the update still predicts from x_{t-1} and the odometry.
+        if (p.tracked) ++tracked_at_update;
+        MotionProposal::propose(ctx, p, rng);
+    }
+    const std::vector<Pose2>& truth_;
+    bool on_;
+    mutable std::size_t refine_calls = 0, bad_guesses = 0, tracked_at_update = 0;
+    Pose2 last_odometry;  ///< set by the test before each Step
+};
+
+}  // namespace
+
+TEST(RbpfEngine, RefinedSkippedScansMovePosesButNotWeightsOrTheFilter) {
+    const Recording run = simulate();
+    EngineConfig c = config(9, 6);
+    c.params.setFromText("threads", "1", "threads");
+    const RbpfParams params = fromParamSet(c.params);
+    auto* refiner = new TruthRefiner(run.truth, true);
+    RbpfEngine tracked(params, 6, 9, std::unique_ptr<Proposal>(refiner),
+                       std::make_unique<SystematicResampler>(params.beta));
+    auto plain = makeBasicEngine(c);  // the same filter without refine()
+
+    std::size_t skipped = 0, updates_after_skips = 0;
+    bool after_skip = false;
+    for (std::size_t k = 0; k < run.steps.size(); ++k) {
+        std::vector<double> w_before;
+        for (const auto& p : tracked.particles()) w_before.push_back(p.log_weight);
+        refiner->last_odometry = k > 0 ? run.steps[k - 1].odometry : Pose2{};
+        const StepStats s = tracked.process(run.steps[k]);
+        const StepStats b = plain->process(run.steps[k]);
+        if (s.flags & StepStats::kSkipped) {
+            ++skipped;
+            after_skip = true;
+            EXPECT_EQ(s.best_pose.x, run.truth[k].x) << "step " << k;
+            EXPECT_EQ(s.best_pose.theta, run.truth[k].theta) << "step " << k;
+            for (std::size_t i = 0; i < w_before.size(); ++i)
+                EXPECT_EQ(tracked.particles()[i].log_weight, w_before[i]) << "step " << k;
+        } else {
+            // Updates are the basic filter's, draw for draw: refine() touched only the path.
+            EXPECT_EQ(s.best_pose.x, b.best_pose.x) << "step " << k;
+            EXPECT_EQ(s.best_pose.y, b.best_pose.y) << "step " << k;
+            EXPECT_EQ(s.best_pose.theta, b.best_pose.theta) << "step " << k;
+            for (const auto& p : tracked.particles()) EXPECT_FALSE(p.tracked) << "step " << k;
+            if (k > 0 && after_skip) ++updates_after_skips;
+            after_skip = false;
+        }
+    }
+    EXPECT_GT(skipped, 50u);
+    EXPECT_GT(updates_after_skips, 10u);
+    EXPECT_EQ(refiner->refine_calls, 6 * skipped);
+    EXPECT_EQ(refiner->bad_guesses, 0u);
+    EXPECT_EQ(refiner->tracked_at_update, 6 * updates_after_skips);
+    const auto path = tracked.snapshot()->best_path;
+    ASSERT_EQ(path.size(), run.steps.size());
+    EXPECT_EQ(path[3].pose.x, run.truth[3].x)
+        << "step 3 was skipped: the path keeps the refined pose";
+
+    // refines() false: refine() is never called and the path is the basic filter's exactly.
+    auto* idle = new TruthRefiner(run.truth, false);
+    RbpfEngine untracked(params, 6, 9, std::unique_ptr<Proposal>(idle),
+                         std::make_unique<SystematicResampler>(params.beta));
+    for (const auto& step : run.steps) untracked.process(step);
+    EXPECT_EQ(idle->refine_calls, 0u);
+    const auto a = untracked.snapshot()->best_path, b = plain->snapshot()->best_path;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        EXPECT_EQ(a[k].pose.x, b[k].pose.x) << "step " << k;
+        EXPECT_EQ(a[k].pose.theta, b[k].pose.theta) << "step " << k;
+    }
+}

@@ -87,7 +87,10 @@ void RbpfEngine::forEachParticle(const std::function<void(std::size_t)>& fn) {
     if (worker_error) std::rethrow_exception(worker_error);
 }
 
-Pose2 RbpfEngine::displayPose(std::size_t i) const { return particles_[i].pose.oplus(partial_); }
+Pose2 RbpfEngine::displayPose(std::size_t i) const {
+    const Particle& p = particles_[i];
+    return p.tracked ? p.track : p.pose.oplus(partial_);
+}
 
 void RbpfEngine::appendPaths(double t) {
     for (std::size_t i = 0; i < n_; ++i) {
@@ -129,6 +132,33 @@ void RbpfEngine::initialise(const io::Step& step, StepStats& stats) {
     for (std::size_t i = 0; i < n_; ++i) particles_[i].ancestor = i;
     if (!hasValidBeam(s)) stats.flags |= StepStats::kEmptyScan;
     started_ = true;
+}
+
+void RbpfEngine::follow(const io::Step& step, const Pose2& inc, bool with_scan) {
+    const bool refine = with_scan && proposal_->refines();
+    const bool any_tracked = std::any_of(particles_.begin(), particles_.end(),
+                                         [](const Particle& p) { return p.tracked; });
+    if (!refine && !any_tracked) return;  // every pose is pose (+) partial_ (displayPose)
+    const ScanPoints points =
+        refine ? observation_.prepare(step.scan, usableRange(step.scan)) : ScanPoints{};
+    StepContext ctx;
+    ctx.k = updates_;
+    ctx.step_index = step.index;
+    ctx.u = partial_;
+    ctx.step = &step;
+    ctx.points = &points;
+    ctx.motion = &motion_;
+    ctx.observation = &observation_;
+    ctx.seed = seed_;
+    forEachParticle([&](std::size_t i) {
+        Particle& p = particles_[i];
+        Pose2 x = p.tracked ? p.track.oplus(inc) : p.pose.oplus(partial_);
+        const bool refined = refine && proposal_->refine(ctx, p, x);
+        if (refined || p.tracked) {
+            p.track = x;
+            p.tracked = true;
+        }
+    });
 }
 
 void RbpfEngine::update(const io::Step& step, const Pose2& u, StepStats& stats) {
@@ -181,6 +211,7 @@ void RbpfEngine::update(const io::Step& step, const Pose2& u, StepStats& stats) 
         if (std::isfinite(p.log_weight)) l_max = std::max(l_max, p.log_weight);
     if (std::isfinite(l_max))
         for (auto& p : particles_) p.log_weight -= l_max;
+    for (auto& p : particles_) p.tracked = false;  // x_t is the pose now
 
     // ALGORITHM.md section 8: the map update comes last, once every final pose is known.
     insertScan(step);
@@ -199,8 +230,9 @@ StepStats RbpfEngine::process(const io::Step& step) {
         initialise(step, stats);
         last_odometry_ = update_odometry_ = step.has_odometry ? step.odometry : Pose2{};
     } else {
+        Pose2 inc;  // odometry since the previous Step
         if (step.has_odometry) {
-            const Pose2 inc = step.odometry.ominus(last_odometry_);
+            inc = step.odometry.ominus(last_odometry_);
             travelled_ += std::hypot(inc.x, inc.y);
             turned_ += std::fabs(inc.theta);
             last_odometry_ = step.odometry;
@@ -210,10 +242,9 @@ StepStats RbpfEngine::process(const io::Step& step) {
         // Without odometry the motion is unknown: update on every scan.
         const bool moved = !step.has_odometry || travelled_ >= params_.linear_update ||
                            turned_ >= params_.angular_update;
-        if (empty) {
-            stats.flags |= StepStats::kEmptyScan;
-        } else if (!moved) {
-            stats.flags |= StepStats::kSkipped;
+        if (empty || !moved) {
+            stats.flags |= empty ? StepStats::kEmptyScan : StepStats::kSkipped;
+            follow(step, inc, !empty);
         } else {
             const Pose2 u = partial_;
             partial_ = Pose2{};

@@ -51,6 +51,10 @@ std::vector<ParamSpec> annealedGaParamSpecs() {
         real("grid_linear_step", p.grid_lstep, 1e-4, 1.0, "s_l: K-grid spacing (m)"),
         real("grid_angular_range", p.grid_arange, 0.0, 1.0, "R_a: half-width of the K grid (rad)"),
         real("grid_angular_step", p.grid_astep, 1e-4, 1.0, "s_a: K-grid spacing (rad)"),
+        flag("track_skipped", p.track_skipped,
+             "a skipped scan (below linear/angular_update) puts in each particle's path the climb "
+             "on log L + log p_mot from its odometry pose (the scan's E3 target); no weight "
+             "change, no map insert, and the next update still predicts from odometry"),
         real("class_k_high", g.k_high, 0.0, 10.0,
              "k_H: high class is N w >= 1 + k_H sqrt(N/N_eff - 1) (E18)"),
         real("class_c_low", g.c_low, 0.0, 1.0, "c_L: low class is N w < c_L (E18)"),
@@ -102,6 +106,7 @@ AnnealedGaParams annealedGaParamsFrom(const ParamSet& ps) {
     p.grid_lstep = ps.getDouble("grid_linear_step");
     p.grid_arange = ps.getDouble("grid_angular_range");
     p.grid_astep = ps.getDouble("grid_angular_step");
+    p.track_skipped = ps.getBool("track_skipped");
     if (p.alpha_min > p.alpha_max)
         throw ConfigError("parameter 'alpha_min' (" + std::to_string(p.alpha_min) +
                           ") must not exceed 'alpha_max' (" + std::to_string(p.alpha_max) + ")");

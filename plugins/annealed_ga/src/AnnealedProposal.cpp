@@ -167,6 +167,19 @@ void AnnealedProposal::propose(const filter::StepContext& ctx, filter::Particle&
     info.log_target = log_l + log_mot;
 }
 
+bool AnnealedProposal::refine(const filter::StepContext& ctx, const filter::Particle& p,
+                              Pose2& pose) const {
+    if (!p_.track_skipped || !ctx.points || ctx.points->size() == 0) return false;
+    // The mode of this scan's target (E3) from the last update: L(x) p(x | x_t, u). The motion
+    // term holds the pose where the scan says little (along a corridor), so accurate odometry
+    // is not traded for the likelihood field's cell steps.
+    const auto prior = [&](const Pose2& x) { return ctx.motion->logDensity(x, p.pose, ctx.u); };
+    const MatchResult m = matcher_.match(*ctx.observation, p.map, *ctx.points, pose, prior);
+    if (!(m.quality >= p_.min_quality) || !std::isfinite(m.log_l)) return false;
+    pose = m.pose;
+    return true;
+}
+
 void AnnealedProposal::endStep(const filter::StepContext& /*ctx*/,
                                std::vector<filter::Particle>& particles, filter::StepStats& stats) {
     // Means over the particles that report them. match_failures is counted by RbpfEngine from

@@ -22,10 +22,15 @@ double ScanMatcher::quality(const filter::LikelihoodField& field, const map::Til
 }
 
 MatchResult ScanMatcher::match(const filter::LikelihoodField& field, const map::TiledGrid& grid,
-                               const filter::ScanPoints& points, const Pose2& start) const {
+                               const filter::ScanPoints& points, const Pose2& start,
+                               const std::function<double(const Pose2&)>& prior) const {
+    const auto score = [&](const Pose2& x) {
+        const double l = field.logLikelihood(grid, points, x);
+        return prior ? l + prior(x) : l;
+    };
     MatchResult r;
     Pose2 current = start;
-    double current_score = field.logLikelihood(grid, points, current);
+    double current_score = score(current);
     r.evaluations = 1;
     double ldelta = lstep_, adelta = astep_;
     int refinement = 0;
@@ -40,7 +45,7 @@ MatchResult ScanMatcher::match(const filter::LikelihoodField& field, const map::
                                 {0, -ldelta, 0}, {0, 0, adelta},  {0, 0, -adelta}};
         for (const Pose2& m : moves) {
             const Pose2 cand{current.x + m.x, current.y + m.y, wrapAngle(current.theta + m.theta)};
-            const double s = field.logLikelihood(grid, points, cand);
+            const double s = score(cand);
             ++r.evaluations;
             if (s > best_score) {
                 best_score = s;
@@ -58,7 +63,7 @@ MatchResult ScanMatcher::match(const filter::LikelihoodField& field, const map::
         adelta *= 0.5;
     }
     r.pose = current;
-    r.log_l = current_score;
+    r.log_l = prior ? field.logLikelihood(grid, points, current) : current_score;
     r.quality = quality(field, grid, points, current);
     return r;
 }

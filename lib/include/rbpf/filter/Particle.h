@@ -64,6 +64,10 @@ struct Particle {
     ParticleOrigin origin = ParticleOrigin::Proposal;
     WeightClass weight_class = WeightClass::None;
     ProposalInfo info;  ///< this step's proposal report
+    /// Between updates: true once a skipped scan moved the pose (Proposal::refine); `track` is
+    /// then the particle's current pose. False: it is `pose` moved by odometry since the update.
+    bool tracked = false;
+    Pose2 track;
 
     explicit Particle(double resolution = 0.05, bool hit_means = false)
         : map(resolution, hit_means) {}

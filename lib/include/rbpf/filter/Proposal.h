@@ -53,6 +53,15 @@ class Proposal {
     /// Once per update, after every propose() (single thread); may add to `stats`.
     virtual void endStep(const StepContext& /*ctx*/, std::vector<Particle>& /*particles*/,
                          StepStats& /*stats*/) {}
+    /// On a skipped scan (no update): may move `pose`, particle p's current pose moved by this
+    /// scan's odometry, to where the scan fits p's map, and return true. Nothing else changes:
+    /// no weight, no map insert. `ctx` has the scan's points and `u`, the odometry since the
+    /// last update. Thread-safe like propose().
+    virtual bool refine(const StepContext& /*ctx*/, const Particle& /*p*/, Pose2& /*pose*/) const {
+        return false;
+    }
+    /// Whether refine() may move poses: when false the engine does not call it.
+    virtual bool refines() const { return false; }
 };
 
 /// The resampler seam, called after the weight update and before the scan is inserted into the

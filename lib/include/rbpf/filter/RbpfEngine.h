@@ -17,7 +17,8 @@ namespace rbpf::filter {
 /// The grid RBPF framework (DESIGN.md "Engines"): particles with copy-on-write maps and shared
 /// paths, the E1 motion model, the E2 likelihood field, N_eff (E15), and two seams, a Proposal
 /// and a Resampler. One process() call: u_t = o_t (-) o_{t-1}; below the update thresholds the
-/// scan is skipped (kSkipped: particles follow odometry, no weight update, no map insert);
+/// scan is skipped (kSkipped: particles follow odometry, and the proposal may refine their poses
+/// on the scan, Proposal::refine; no weight update, no map insert);
 /// otherwise proposal -> normalise (E15) -> resampler -> insert the scan into every map.
 /// The first Step only inserts its scan. Results depend only on the seed and the Steps (per-
 /// particle random streams), not on thread scheduling. Not thread-safe.
@@ -34,7 +35,8 @@ class RbpfEngine : public Engine {
     const std::vector<Particle>& particles() const { return particles_; }
     /// The particle with the highest weight (ties: the one descending from the last best).
     std::size_t bestIndex() const { return best_; }
-    /// Pose shown for particle i now: its filter pose moved by odometry since the last update.
+    /// Pose of particle i now: its filter pose moved by odometry since the last update, or
+    /// where the proposal refined it on the skipped scans since (Particle::track).
     Pose2 displayPose(std::size_t i) const;
     std::size_t updates() const { return updates_; }
     const RbpfParams& params() const { return params_; }
@@ -47,6 +49,9 @@ class RbpfEngine : public Engine {
    private:
     struct SavedState;
     void initialise(const io::Step& step, StepStats& stats);
+    /// A Step without an update: every particle follows odometry `inc`, and on a scan
+    /// (`with_scan`) the proposal may refine where it is (Proposal::refine).
+    void follow(const io::Step& step, const Pose2& inc, bool with_scan);
     void update(const io::Step& step, const Pose2& u, StepStats& stats);
     void insertScan(const io::Step& step);
     double usableRange(const io::Scan& scan) const;

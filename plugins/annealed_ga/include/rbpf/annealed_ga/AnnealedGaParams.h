@@ -23,15 +23,16 @@ struct ProposalParams {
     double alpha = 0.6;      ///< the constant schedule's alpha; 0 is GMapping's proposal
     double alpha_max = 0.6;  ///< E13 (b), (c)
     double alpha_min = 0.02;
-    double alpha_gamma = 0.9;   ///< cooling factor per processed scan, E13 (c)
-    double lstep = 0.05;        ///< hill-climb initial linear step, m (E5)
-    double astep = 0.05;        ///< hill-climb initial angular step, rad
-    int iterations = 5;         ///< hill-climb step halvings
-    double min_quality = 0.1;   ///< q_min: a match with quality below it fails (E5)
-    double grid_lrange = 0.05;  ///< R_l, m (E5 grid)
-    double grid_lstep = 0.025;  ///< s_l, m
-    double grid_arange = 0.05;  ///< R_a, rad
-    double grid_astep = 0.025;  ///< s_a, rad
+    double alpha_gamma = 0.9;    ///< cooling factor per processed scan, E13 (c)
+    double lstep = 0.05;         ///< hill-climb initial linear step, m (E5)
+    double astep = 0.05;         ///< hill-climb initial angular step, rad
+    int iterations = 5;          ///< hill-climb step halvings
+    double min_quality = 0.1;    ///< q_min: a match with quality below it fails (E5)
+    double grid_lrange = 0.05;   ///< R_l, m (E5 grid)
+    double grid_lstep = 0.025;   ///< s_l, m
+    double grid_arange = 0.05;   ///< R_a, rad
+    double grid_astep = 0.025;   ///< s_a, rad
+    bool track_skipped = false;  ///< skipped scans' path poses: climb on L p_mot (no weight)
 };
 
 /// The genetic resampler's options (ALGORITHM.md sections 4-7 and 12).

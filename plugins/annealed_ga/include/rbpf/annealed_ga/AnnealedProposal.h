@@ -20,6 +20,11 @@ class AnnealedProposal : public filter::Proposal {
                  filter::Random& rng) const override;
     void endStep(const filter::StepContext& ctx, std::vector<filter::Particle>& particles,
                  filter::StepStats& stats) override;
+    /// track_skipped: a skipped scan's pose is the climb (E5) from `pose` on log L + log p_mot
+    /// (the motion from p's last update pose by odometry u), unless the match fails.
+    bool refine(const filter::StepContext& ctx, const filter::Particle& p,
+                Pose2& pose) const override;
+    bool refines() const override { return p_.track_skipped; }
 
     /// The Gaussian of E6-E7 around `x_hat` for particle p (motion term included when
     /// `with_motion`, else L alone as Sigma_z of E14), and log eta in `log_eta`.
