@@ -134,6 +134,20 @@ void RbpfEngine::initialise(const io::Step& step, StepStats& stats) {
     started_ = true;
 }
 
+StepContext RbpfEngine::context(const io::Step& step, const Pose2& u,
+                                const ScanPoints& points) const {
+    StepContext ctx;
+    ctx.k = updates_;
+    ctx.step_index = step.index;
+    ctx.u = u;
+    ctx.step = &step;
+    ctx.points = &points;
+    ctx.motion = &motion_;
+    ctx.observation = &observation_;
+    ctx.seed = seed_;
+    return ctx;
+}
+
 void RbpfEngine::follow(const io::Step& step, const Pose2& inc, bool with_scan) {
     const bool refine = with_scan && proposal_->refines();
     const bool any_tracked = std::any_of(particles_.begin(), particles_.end(),
@@ -141,15 +155,7 @@ void RbpfEngine::follow(const io::Step& step, const Pose2& inc, bool with_scan) 
     if (!refine && !any_tracked) return;  // every pose is pose (+) partial_ (displayPose)
     const ScanPoints points =
         refine ? observation_.prepare(step.scan, usableRange(step.scan)) : ScanPoints{};
-    StepContext ctx;
-    ctx.k = updates_;
-    ctx.step_index = step.index;
-    ctx.u = partial_;
-    ctx.step = &step;
-    ctx.points = &points;
-    ctx.motion = &motion_;
-    ctx.observation = &observation_;
-    ctx.seed = seed_;
+    const StepContext ctx = context(step, partial_, points);
     forEachParticle([&](std::size_t i) {
         Particle& p = particles_[i];
         Pose2 x = p.tracked ? p.track.oplus(inc) : p.pose.oplus(partial_);
@@ -164,15 +170,7 @@ void RbpfEngine::follow(const io::Step& step, const Pose2& inc, bool with_scan) 
 void RbpfEngine::update(const io::Step& step, const Pose2& u, StepStats& stats) {
     ++updates_;
     const ScanPoints points = observation_.prepare(step.scan, usableRange(step.scan));
-    StepContext ctx;
-    ctx.k = updates_;
-    ctx.step_index = step.index;
-    ctx.u = u;
-    ctx.step = &step;
-    ctx.points = &points;
-    ctx.motion = &motion_;
-    ctx.observation = &observation_;
-    ctx.seed = seed_;
+    const StepContext ctx = context(step, u, points);
 
     for (std::size_t i = 0; i < n_; ++i) {
         Particle& p = particles_[i];

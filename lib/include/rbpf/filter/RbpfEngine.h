@@ -49,6 +49,9 @@ class RbpfEngine : public Engine {
    private:
     struct SavedState;
     void initialise(const io::Step& step, StepStats& stats);
+    /// What the proposal and resampler see of `step`: odometry `u` since the last update, the
+    /// scan's `points` (both must outlive the context).
+    StepContext context(const io::Step& step, const Pose2& u, const ScanPoints& points) const;
     /// A Step without an update: every particle follows odometry `inc`, and on a scan
     /// (`with_scan`) the proposal may refine where it is (Proposal::refine).
     void follow(const io::Step& step, const Pose2& inc, bool with_scan);
