@@ -49,6 +49,15 @@
 #   GA, seeds 1-10: greedy_replacement 0.217 / 0.186, 0.149 / 0.096 (0); resample_after_ga
 #   0.462 / 0.236, 0.346 / 0.155 (1); crossover_lambda towards_high 0.800 / 0.235, 0.827 / 0.131
 #   (1); mutation_kappa 1.0 2.453 / 0.235 (2); mutation_kappa 2.5 1.567 / 0.243 (2).
+# Third sweep, 2026-12-13/14 (/tmp/s4, -j 2), intel N = 8, same columns:
+#   every scan an update (linear_update 0, angular_update 0), seeds 1-10: 0.502 / 0.263, 0.414 /
+#   0.131 (1); 0.5 m / 0.25 rad: 0.426 / 0.244, 0.321 / 0.109 (1); the default on those seeds
+#   0.218 / 0.236, 0.117 / 0.115 (0).
+#   Grisetti's draw-independent weight (alpha = 0: eta Delta; the mixture: E10 with the Gaussian's
+#   density replaced by tau / (eta Delta)), an experiment since removed: alpha = 0 seeds 1-10
+#   0.212 / 0.159, 0.113 / 0.087 (0), but seeds 1-20 0.881 / 0.218 (2); the mixture seeds 1-20
+#   1.763 / 0.197, 1.934 / 0.103 (4). As with lf_hit_means, 10 seeds looked better than 20 did.
+#   Skipped scans matched for their path poses: bench/track-skipped.yaml.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
