@@ -57,6 +57,12 @@
 #   density replaced by tau / (eta Delta)), an experiment since removed: alpha = 0 seeds 1-10
 #   0.212 / 0.159, 0.113 / 0.087 (0), but seeds 1-20 0.881 / 0.218 (2); the mixture seeds 1-20
 #   1.763 / 0.197, 1.934 / 0.103 (4). As with lf_hit_means, 10 seeds looked better than 20 did.
+#   ALGORITHM.md section 5's rank classes (H = the ceil(0.2 N) = 2 heaviest, L = the ceil(0.3 N) = 3
+#   lightest), an experiment since removed: seeds 1-20 1.310 / 0.189, 1.386 / 0.097 (3); with L =
+#   the ceil(0.15 N) = 2 lightest: 0.500 / 0.180, 0.474 / 0.091 (2). Better medians and more
+#   diverging seeds, as before. (The default's one diverging seed, 15, collapses through four GA
+#   rounds with one high particle: E19 gives the best parent p_c = 0, so every low particle became
+#   a copy of it; the rank rule mapped seed 15 to 0.14 m, but seeds 5, 9 and 19 diverged instead.)
 #   Skipped scans matched for their path poses: bench/track-skipped.yaml.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
