@@ -63,6 +63,8 @@
 #   diverging seeds, as before. (The default's one diverging seed, 15, collapses through four GA
 #   rounds with one high particle: E19 gives the best parent p_c = 0, so every low particle became
 #   a copy of it; the rank rule mapped seed 15 to 0.14 m, but seeds 5, 9 and 19 diverged instead.)
+#   greedy_replacement, seeds 11-20 added: seeds 1-20 0.502 / 0.206, 0.537 / 0.096 (1: seed 15,
+#   5.57 m, as the default), so its 10-seed lead was luck too.
 #   Skipped scans matched for their path poses: bench/track-skipped.yaml.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
