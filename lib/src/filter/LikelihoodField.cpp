@@ -198,9 +198,14 @@ double LikelihoodField::pointTermCentre(const map::TiledGrid& grid, double wx, d
     return miss_term_;
 }
 
+double LikelihoodField::term(const map::TiledGrid& grid, double wx, double wy,
+                             const FreeCell* free) const {
+    if (p_.subcell || p_.hit_means) return pointTermSubcell(grid, wx, wy, free);
+    return pointTermCentre(grid, wx, wy, free);
+}
+
 double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double wy) const {
-    if (p_.subcell || p_.hit_means) return pointTermSubcell(grid, wx, wy, nullptr);
-    return pointTermCentre(grid, wx, wy, nullptr);
+    return term(grid, wx, wy, nullptr);
 }
 
 double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& points,
@@ -214,8 +219,7 @@ double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& 
         cell.y = grid.cellY(pose.y + s * points.free_x[k] + c * points.free_y[k]);
         free = &cell;
     }
-    if (p_.subcell || p_.hit_means) return pointTermSubcell(grid, wx, wy, free);
-    return pointTermCentre(grid, wx, wy, free);
+    return term(grid, wx, wy, free);
 }
 
 double LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,

@@ -89,6 +89,9 @@ class LikelihoodField {
         int x, y;
     };
     void buildSubcell();
+    /// The untempered term of a world point by the configured distance (centre, sub-cell or hit
+    /// means), with the free-cell test when `free` is given.
+    double term(const map::TiledGrid& grid, double wx, double wy, const FreeCell* free) const;
     double pointTermCentre(const map::TiledGrid& grid, double wx, double wy,
                            const FreeCell* free) const;
     double pointTermSubcell(const map::TiledGrid& grid, double wx, double wy,
