@@ -4,8 +4,6 @@
 #include <rbpf/core/NumberText.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdlib>
 
 namespace rbpf::cli {
 

@@ -3,7 +3,6 @@
 #include <rbpf/core/Params.h>
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
 
 namespace rbpf {
