@@ -1,7 +1,7 @@
 # tests for live (Kobuki codec, driver, simulator)
 rbpf_add_test(live_kobuki_protocol_test KobukiProtocol_test.cpp)
 rbpf_add_test(live_kobuki_parser_test KobukiPacketParser_test.cpp)
-rbpf_add_test(live_kobuki_odometry_test KobukiOdometry_test.cpp)
+rbpf_add_test(live_kobuki_odometry_test KobukiOdometry_test.cpp DeviceClock_test.cpp)
 rbpf_add_test(live_kobuki_driver_test KobukiDriver_test.cpp KobukiDriverParams_test.cpp)
 # live lidar, SCIP simulator, live source, `rbpf live`
 find_package(mrpt-hwdrivers REQUIRED)

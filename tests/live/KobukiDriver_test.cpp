@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <thread>
@@ -154,6 +155,40 @@ TEST(KobukiDriver, OdometryFollowsStraightThenRotationInPlace) {
     const auto obs = toObservation(samples.back());
     EXPECT_NEAR(obs->odometry.phi(), samples.back().pose.theta, 1e-12);
     EXPECT_EQ(obs->encoderLeftTicks, samples.back().left_ticks);
+}
+
+// A USB adapter or a busy host hands the packets over in batches: the samples keep the time
+// the base made them (its ms counter), so odometry between them is still its speed.
+TEST(KobukiDriver, BatchedPacketsKeepTheTimeTheBaseMadeThem) {
+    SimulatedKobukiOptions opt;
+    opt.batch_s = 0.1;                 // five 20 ms packets at a time
+    opt.initial_timestamp_ms = 65000;  // and the counter wraps on the way
+    SimulatedKobuki sim(opt);
+    sim.start();
+    KobukiDriver driver(paramsFor(sim));
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    driver.setVelocity(0.2, 0.0);
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.1; }, 4.0));  // up to speed
+    driver.takeSamples();
+    ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.5; }, 4.0));
+    const auto samples = driver.takeSamples();
+    driver.stopMotion();
+    ASSERT_GT(samples.size(), 50u);
+    double worst_dt = 0.0, worst_speed = 0.0;
+    for (std::size_t k = 1; k < samples.size(); ++k) {
+        const double dt = samples[k].t - samples[k - 1].t;
+        const auto counter_ms =
+            static_cast<std::uint16_t>(samples[k].firmware_ms - samples[k - 1].firmware_ms);
+        worst_dt = std::max(worst_dt, std::fabs(dt - counter_ms / 1000.0));
+        const double ds = samples[k].pose.x - samples[k - 1].pose.x;
+        worst_speed = std::max(worst_speed, dt > 0 ? std::fabs(ds / dt - 0.2) : 1e9);
+    }
+    std::printf("batched samples: worst spacing error %.2f ms, worst speed error %.4f m/s\n",
+                1000.0 * worst_dt, worst_speed);
+    // Stamped on arrival, five samples would share one time and the next come 100 ms on.
+    EXPECT_LT(worst_dt, 0.002);
+    EXPECT_LT(worst_speed, 0.02);  // the counter's 1 ms steps in ~20 ms
 }
 
 TEST(KobukiDriver, EncoderWrapAroundNear65535) {

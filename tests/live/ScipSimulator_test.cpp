@@ -1,7 +1,7 @@
 // The SCIP 2.0 simulator against MRPT's own CHokuyoURG over loopback TCP and over a pty (a URG
 // on USB): the handshake runs, scans arrive with MRPT's geometry, and every range matches the
-// simulated world. Also the LidarDevice wrapper on top: host-stamped scans, and a dropped
-// connection or an unplugged tty it recovers from.
+// simulated world. Also the LidarDevice wrapper on top: scans stamped when made (also through a
+// link that batches them), and a dropped connection or an unplugged tty it recovers from.
 // Every wait is a condition with a timeout that fails the test.
 #include <rbpf/core/Errors.h>
 #include <rbpf/live/LidarDevice.h>
@@ -24,6 +24,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <thread>
+#include <vector>
 
 #include <unistd.h>
 
@@ -112,7 +114,7 @@ TEST(ScipSimulator, MrptHokuyoDriverReadsScansMatchingTheWorld) {
     EXPECT_EQ(st.connections, 1u);
 }
 
-TEST(LidarDevice, StampsScansOnArrivalAndReconnectsAfterADrop) {
+TEST(LidarDevice, StampsScansWhenMadeAndReconnectsAfterADrop) {
     const auto world = room();
     ScipSimulator simulator(roomOptions(world));
     simulator.start();
@@ -127,6 +129,8 @@ TEST(LidarDevice, StampsScansOnArrivalAndReconnectsAfterADrop) {
     lidar.start();
     ASSERT_TRUE(lidar.waitUntil([](const LidarDeviceStatus& s) { return s.scans >= 5; }, 5.0))
         << lidar.status().last_error;
+    EXPECT_FALSE(lidar.status().stamps_settled);  // CHokuyoURG: arrival times for 10 scans
+    ASSERT_TRUE(lidar.waitUntil([](const LidarDeviceStatus& s) { return s.stamps_settled; }, 3.0));
     auto scans = lidar.takeScans();
     ASSERT_GE(scans.size(), 5u);
     const double now = mrpt::Clock::nowDouble();
@@ -135,18 +139,16 @@ TEST(LidarDevice, StampsScansOnArrivalAndReconnectsAfterADrop) {
         EXPECT_NEAR(scans[i].t - scans[i - 1].t, 0.1, 0.05);  // 10 Hz
     }
     EXPECT_LT(now - scans.back().t, 0.5);
-    // Stamped on arrival: within a few ms of the frame leaving the simulator.
-    double worst_delay = 0.0;
+    // Within a few ms of the frame being made in the simulator.
+    double worst = 0.0;
     for (int i = 0; i < 10; ++i) {
         const auto n = lidar.status().scans;
         ASSERT_TRUE(lidar.waitUntil([&](const LidarDeviceStatus& s) { return s.scans > n; }, 1.0));
-        const double sent = simulator.stats().last_frame_time;
-        const double received = lidar.takeScans().back().t;
-        worst_delay = std::max(worst_delay, received - sent);
-        EXPECT_GE(received, sent);
+        const double made = simulator.stats().last_frame_time;
+        worst = std::max(worst, std::fabs(lidar.takeScans().back().t - made));
     }
-    std::printf("worst frame-sent to scan-stamped delay: %.2f ms\n", 1000.0 * worst_delay);
-    EXPECT_LT(worst_delay, 0.025);  // a 100 ms scan period
+    std::printf("worst stamp error against the frame's making: %.2f ms\n", 1000.0 * worst);
+    EXPECT_LT(worst, 0.005);  // a 100 ms scan period, the sensor's 1 ms counter
     EXPECT_NEAR(scans.back().obs->sensorPose.x(), 0.1, 1e-6);
 
     const auto before = lidar.status();
@@ -155,6 +157,51 @@ TEST(LidarDevice, StampsScansOnArrivalAndReconnectsAfterADrop) {
     EXPECT_GE(lidar.status().lost_count, 1u);
     EXPECT_GE(simulator.stats().connections, 2u);
     EXPECT_EQ(lidar.status().link, LinkStatus::Connected);
+    lidar.stop();
+}
+
+// A busy network or a USB adapter hands frames over in batches (here every 230 ms, 2-3 scans):
+// the scans keep the time the sensor made them, not the time they arrived. The clock offset is
+// pinned by the frame that came through fastest; against 100 ms scans a 230 ms batch period
+// sweeps its phase in 10 ms steps, so after 10 batches one came within 10 ms.
+TEST(LidarDevice, BatchedFramesKeepTheTimeTheSensorMadeThem) {
+    const auto world = room();
+    auto options = roomOptions(world);
+    options.batch_s = 0.23;
+    ScipSimulator simulator(options);
+    simulator.start();
+    LidarDeviceParams p;
+    p.driver = "hokuyo";
+    p.port = "127.0.0.1:" + std::to_string(simulator.port());
+    LidarDevice lidar(p);
+    lidar.start();
+    ASSERT_TRUE(lidar.waitUntil([](const LidarDeviceStatus& s) { return s.stamps_settled; }, 5.0))
+        << lidar.status().last_error;
+    lidar.takeScans();
+    std::vector<LidarScan> all;
+    double worst_newest = 0.0, worst_lag = 0.0;
+    for (int batch = 0; batch < 18; ++batch) {
+        const auto n = lidar.status().scans;
+        ASSERT_TRUE(lidar.waitUntil([&](const LidarDeviceStatus& s) { return s.scans > n; }, 1.0));
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the rest of the batch
+        const double arrived = mrpt::Clock::nowDouble();
+        const double made = simulator.stats().last_frame_time;
+        auto scans = lidar.takeScans();
+        ASSERT_FALSE(scans.empty());
+        if (batch >= 10) worst_newest = std::max(worst_newest, std::fabs(scans.back().t - made));
+        worst_lag = std::max(worst_lag, arrived - scans.front().t);
+        if (batch >= 10) all.insert(all.end(), scans.begin(), scans.end());
+    }
+    double worst_spacing = 0.0;
+    for (std::size_t i = 1; i < all.size(); ++i)
+        worst_spacing = std::max(worst_spacing, std::fabs(all[i].t - all[i - 1].t - 0.1));
+    std::printf(
+        "batched frames: stamps %.2f ms from the making, spacing within %.2f ms of 100 ms, "
+        "arrivals up to %.0f ms late\n",
+        1000.0 * worst_newest, 1000.0 * worst_spacing, 1000.0 * worst_lag);
+    EXPECT_GT(worst_lag, 0.15);  // arrival stamps would be this far off
+    EXPECT_LT(worst_newest, 0.012);
+    EXPECT_LT(worst_spacing, 0.012);
     lidar.stop();
 }
 

@@ -12,6 +12,7 @@ target_sources(rbpf_core PRIVATE
   ScipSimulator.cpp
   LoopbackListener.cpp
   PseudoTerminal.cpp
+  DeviceClock.cpp
   LidarDevice.cpp
   LiveSource.cpp
   WaypointPilot.cpp

@@ -1,4 +1,5 @@
 #include <rbpf/core/Errors.h>
+#include <rbpf/live/DeviceClock.h>
 #include <rbpf/live/EncoderOdometry.h>
 #include <rbpf/live/KobukiDriver.h>
 #include <rbpf/live/KobukiKinematics.h>
@@ -69,6 +70,8 @@ struct KobukiDriver::Impl {
     SerialPort port;
     PacketParser parser;
     EncoderOdometry odometry;
+    // Readings are stamped by the base's u16 ms counter, mapped to the host clock.
+    DeviceClock firmware_clock{DeviceClockParams{65.536}};
     Pose2 fused;
     bool gyro_seeded = false;
     double gyro_offset = 0.0;
@@ -213,6 +216,7 @@ bool KobukiDriver::Impl::tryOpen() {
         return false;
     }
     parser.clear();
+    firmware_clock.reset();  // the base may have rebooted
     // Continue the pose across a reconnect: the first reading decides (onPayload) whether the
     // encoders carry on from the last one or seed again.
     if (ever_connected && !resume_pending) {
@@ -329,7 +333,7 @@ void KobukiDriver::Impl::onPayload(const std::uint8_t* payload, std::size_t n) {
         // heading is then overwritten by the gyro's.
         fused = fused.oplus(inc);
         OdometrySample s;
-        s.t = host_t;
+        s.t = firmware_clock.toHost(b.timestamp_ms / 1000.0, host_t);
         s.firmware_ms = b.timestamp_ms;
         s.encoder_pose = odometry.pose();
         s.v = odometry.v();

@@ -1,4 +1,5 @@
 #include <rbpf/core/Errors.h>
+#include <rbpf/live/DeviceClock.h>
 #include <rbpf/live/LidarDevice.h>
 #include "ConfigValues.h"
 
@@ -82,8 +83,9 @@ std::string LidarDeviceParams::toIni() const {
             ini << "IP_DIR = " << host << "\nPORT_DIR = " << tcp << "\n";
         else
             ini << "COM_port_LIN = " << port << "\n";
-        // Host receive times are used anyway (LidarDevice stamps on arrival).
-        ini << "disable_firmware_timestamp = true\nHOKUYO_motorSpeed_rpm = 0\n";
+        // The sensor's ms counter (after 10 scans MRPT offsets it to the host time of one
+        // arrival); LidarDevice maps it to the host clock with the fastest arrival.
+        ini << "disable_firmware_timestamp = false\nHOKUYO_motorSpeed_rpm = 0\n";
     } else if (cls == "CLMS100Eth") {
         ini << "ip_address = " << host << "\nTCP_port = " << tcp << "\n";
     } else {
@@ -241,6 +243,7 @@ std::unique_ptr<C2DRangeFinderAbstract> LidarDevice::Impl::open() {
     {
         std::lock_guard<std::mutex> lock(mutex);
         ++st.opens;
+        st.stamps_settled = false;
     }
     s->initialize();  // throws on a refused connection; a protocol failure sets ssError
     if (s->getState() == mrpt::hwdrivers::CGenericSensor::ssError)
@@ -276,6 +279,10 @@ void LidarDevice::Impl::run() {
         const double lms2xx_fov_rad =
             (fov_key == params.mrpt.end() ? 180.0 : std::atof(fov_key->second.c_str())) * M_PI /
             180.0;
+        // A new driver has a new time base (CHokuyoURG syncs again, from its 11th scan).
+        DeviceClock sensor_clock;
+        std::uint64_t scans_here = 0;
+        const bool hokuyo = params.mrptClass() == "CHokuyoURG";
         std::string why;
         while (running) {
             mrpt::hwdrivers::CGenericSensor::TListObservations obs;
@@ -303,11 +310,19 @@ void LidarDevice::Impl::run() {
                 for (std::size_t i = 0; i < scan->getScanSize(); ++i)
                     if (!(scan->getScanRange(i) > 0.0f)) scan->setScanRangeValidity(i, false);
                 if (lms2xx) scan->aperture = static_cast<float>(lms2xx_fov_rad);
-                // Host receive time for every device: one clock for lidar and odometry.
-                scan->timestamp = mrpt::Clock::now();
+                // When the scan was made, on the host clock KobukiDriver stamps odometry with:
+                // the driver's stamp (the sensor's clock for CHokuyoURG, its own arrival time
+                // for the others) through a DeviceClock.
+                const double host = mrpt::Clock::nowDouble();
+                const double t = sensor_clock.toHost(scan->timestamp == mrpt::Clock::time_point()
+                                                         ? host
+                                                         : mrpt::Clock::toDouble(scan->timestamp),
+                                                     host);
+                scan->timestamp = mrpt::Clock::fromDouble(t);
                 std::lock_guard<std::mutex> lock(mutex);
-                queue.push_back({mrpt::Clock::toDouble(scan->timestamp), scan});
+                queue.push_back({t, scan});
                 ++st.scans;
+                st.stamps_settled = !hokuyo || ++scans_here > 10;
                 if (outage) ++st.reconnects;
                 outage = false;
                 st.link = LinkStatus::Connected;

@@ -100,7 +100,10 @@ void LiveSession::connect(const std::function<bool()>& cancelled) {
         throw IoError("lidar: cannot open " + c.lidar.port + " (" + c.lidar.driver + ", " + why(e) +
                       ")");
     }
-    lidar_->takeScans();  // the session starts now
+    // The session starts now, or once the scans carry the time they were made (CHokuyoURG:
+    // a second later); a lidar that never settles is still used.
+    lidar_->waitUntil([](const LidarDeviceStatus& s) { return s.stamps_settled; }, 2.0);
+    lidar_->takeScans();
 
     LiveSourceOptions options;
     options.source = c.map.source;

@@ -87,6 +87,11 @@ struct ScipSimulator::Impl {
     bool intensity = false;
     unsigned skip = 0;
     Clock::time_point next_frame;
+    // Frames made but not yet written (opt.batch_s), and when the newest was made.
+    std::string held;
+    std::uint64_t held_frames = 0;
+    double held_made = 0.0;
+    Clock::time_point next_flush;
 
     void run();
     void runSerial();
@@ -270,28 +275,44 @@ void ScipSimulator::Impl::runSerial() {
 void ScipSimulator::Impl::serve(int fd) {
     const bool socket = !serial;
     laser_on = streaming = false;
+    held.clear();
+    held_frames = 0;
+    next_flush = Clock::now();
     std::string buffer;
     while (running && !drop && !unplug) {
         int wait_ms = 20;
         if (streaming) {
             const auto now = Clock::now();
             if (now >= next_frame) {
-                if (!sendAll(fd, frame(), socket)) return;
-                {
-                    std::lock_guard<std::mutex> lock(mutex);
-                    ++stats.frames;
-                    stats.last_frame_time = mrpt::Clock::nowDouble();
-                }
+                held += frame();
+                ++held_frames;
+                held_made = mrpt::Clock::nowDouble();
                 const auto period = std::chrono::duration_cast<Clock::duration>(
                     std::chrono::duration<double>(opt.model.period() * (skip + 1)));
                 next_frame += period;
                 if (next_frame < now) next_frame = now + period;  // fell behind: no burst
+            }
+            if (held_frames && now >= next_flush) {
+                if (!sendAll(fd, held, socket)) return;
+                {
+                    std::lock_guard<std::mutex> lock(mutex);
+                    stats.frames += held_frames;
+                    stats.last_frame_time = held_made;
+                }
+                held.clear();
+                held_frames = 0;
+                // A fixed schedule, as a USB adapter's latency timer: its phase against the
+                // scans drifts unless batch_s is a multiple of the scan period.
+                next_flush += std::chrono::duration_cast<Clock::duration>(
+                    std::chrono::duration<double>(opt.batch_s));
+                if (next_flush < now) next_flush = now;
                 continue;
             }
-            wait_ms = static_cast<int>(
-                          std::chrono::duration_cast<std::chrono::milliseconds>(next_frame - now)
-                              .count()) +
-                      1;
+            const auto due = held_frames ? std::min(next_frame, next_flush) : next_frame;
+            wait_ms =
+                static_cast<int>(
+                    std::chrono::duration_cast<std::chrono::milliseconds>(due - now).count()) +
+                1;
         }
         pollfd p{fd, POLLIN, 0};
         const int r = ::poll(&p, 1, std::min(wait_ms, 20));

@@ -33,6 +33,11 @@ struct SimulatedKobuki::Impl {
     PacketParser parser;
     SimulatedBase base;
     std::uint16_t timestamp_ms = 0;
+    // The base moves, and its ms counter runs, in real time (from `epoch`), as a real one does
+    // also while the host is too busy to read it.
+    std::chrono::steady_clock::time_point epoch, last_step, last_flush;
+    Bytes held;  // feedback not yet written (opt.batch_s)
+    std::uint64_t held_packets = 0;
     std::uint8_t gyro_frame = 0;
     bool answer_versions = false, answer_gains = false;
     Bytes garbage;
@@ -67,6 +72,8 @@ void SimulatedKobuki::Impl::closePty() {
     }
     if (master >= 0) ::close(master);
     master = -1;
+    held.clear();
+    held_packets = 0;
 }
 
 void SimulatedKobuki::Impl::readCommands() {
@@ -144,21 +151,30 @@ Bytes SimulatedKobuki::Impl::feedbackPayload() {
 
 void SimulatedKobuki::Impl::tick() {
     readCommands();
-    base.step(opt.period_s);
-    timestamp_ms = static_cast<std::uint16_t>(timestamp_ms + std::lround(opt.period_s * 1000.0));
+    const auto now = std::chrono::steady_clock::now();
+    base.step(std::chrono::duration<double>(now - last_step).count());
+    last_step = now;
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now - epoch).count();
+    timestamp_ms = static_cast<std::uint16_t>(opt.initial_timestamp_ms + ms);
     ++stats.ticks;
     if (master < 0) return;
-    Bytes out = std::move(garbage);
+    held.insert(held.end(), garbage.begin(), garbage.end());
     garbage.clear();
     Bytes packet = frame(feedbackPayload());
     if (corrupt > 0) {
         packet.back() ^= 0x5A;
         --corrupt;
     }
-    out.insert(out.end(), packet.begin(), packet.end());
-    // One write per tick; if nobody reads the slave the bytes are dropped, like a real link.
-    if (::write(master, out.data(), out.size()) == static_cast<ssize_t>(out.size()))
-        ++stats.packets_sent;
+    held.insert(held.end(), packet.begin(), packet.end());
+    ++held_packets;
+    if (opt.batch_s > 0 && std::chrono::duration<double>(now - last_flush).count() < opt.batch_s)
+        return;
+    last_flush = now;
+    // One write per flush; if nobody reads the slave the bytes are dropped, like a real link.
+    if (::write(master, held.data(), held.size()) == static_cast<ssize_t>(held.size()))
+        stats.packets_sent += held_packets;
+    held.clear();
+    held_packets = 0;
 }
 
 void SimulatedKobuki::Impl::run() {
@@ -166,6 +182,7 @@ void SimulatedKobuki::Impl::run() {
         std::chrono::duration<double>(opt.period_s));
     auto next = std::chrono::steady_clock::now();
     std::unique_lock<std::mutex> lock(mutex);
+    last_step = last_flush = next;
     while (running) {
         next += period;
         const auto now = std::chrono::steady_clock::now();
@@ -178,9 +195,11 @@ void SimulatedKobuki::Impl::run() {
 
 SimulatedKobuki::SimulatedKobuki(SimulatedKobukiOptions options) : impl_(std::make_unique<Impl>()) {
     if (!(options.period_s > 0)) throw ConfigError("simulated_kobuki.period_s: must be > 0");
+    if (!(options.batch_s >= 0)) throw ConfigError("simulated_kobuki.batch_s: must be >= 0");
     impl_->opt = std::move(options);
     impl_->base.setEncoders(impl_->opt.initial_left_ticks, impl_->opt.initial_right_ticks);
     impl_->timestamp_ms = impl_->opt.initial_timestamp_ms;
+    impl_->epoch = impl_->last_step = impl_->last_flush = std::chrono::steady_clock::now();
     impl_->battery_v = impl_->opt.battery_v;
 }
 
@@ -264,7 +283,12 @@ void SimulatedKobuki::setBatteryVoltage(double volts) {
 
 Pose2 SimulatedKobuki::truePose() const {
     std::lock_guard<std::mutex> lock(impl_->mutex);
-    return impl_->base.pose();
+    if (!impl_->running) return impl_->base.pose();
+    // Where the base is now, not at the last tick: the lidar casts from here.
+    SimulatedBase now = impl_->base;
+    now.step(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - impl_->last_step).count());
+    return now.pose();
 }
 
 BaseControl SimulatedKobuki::lastCommand() const {

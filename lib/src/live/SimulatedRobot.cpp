@@ -27,6 +27,8 @@ void SimulatedRobotParams::validate(const std::string& key_path) const {
         throw ConfigError(k + "turn_rate: must be in (0, 3] rad/s");
     if (!(range_noise >= 0 && range_noise < 0.5))
         throw ConfigError(k + "range_noise: must be in [0, 0.5) m");
+    if (!(link_batch_s >= 0 && link_batch_s <= 1.0))
+        throw ConfigError(k + "link_batch_s: must be in [0, 1] s");
 }
 
 SimulatedRobotParams SimulatedRobotParams::fromYaml(const mrpt::containers::yaml& node,
@@ -65,6 +67,8 @@ SimulatedRobotParams SimulatedRobotParams::fromYaml(const mrpt::containers::yaml
             p.lidar_mount.theta = toDouble(v, where) * M_PI / 180.0;
         else if (key == "kobuki_link")
             p.kobuki_link = v;
+        else if (key == "link_batch_s")
+            p.link_batch_s = toDouble(v, where);
         else
             throw ConfigError(where + ": unknown key");
     }
@@ -95,6 +99,7 @@ void SimulatedRobot::start() {
     if (kobuki_) return;
     SimulatedKobukiOptions ko;
     ko.link_path = params_.kobuki_link;
+    ko.batch_s = params_.link_batch_s;
     if (ko.link_path.empty()) {
         char tmpl[] = "/tmp/rbpf-live-sim-XXXXXX";
         if (!::mkdtemp(tmpl)) throw IoError("simulated robot: cannot create a temp directory");
@@ -106,6 +111,7 @@ void SimulatedRobot::start() {
 
     ScipSimulatorOptions so;
     so.port = params_.lidar_port;
+    so.batch_s = params_.link_batch_s;
     const double max_range = so.model.dmax_mm / 1000.0;
     auto rng = std::make_shared<std::mt19937_64>(params_.noise_seed);
     so.ranges = [this, rng, max_range](const std::vector<double>& angles,

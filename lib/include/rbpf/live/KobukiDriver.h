@@ -32,7 +32,7 @@ const char* toString(LinkStatus s);
 
 /// One odometry reading, stamped when its packet arrived.
 struct OdometrySample {
-    double t = 0.0;                 ///< host time, seconds (mrpt::Clock::toDouble)
+    double t = 0.0;  ///< when the base made it: its ms counter on the host clock (DeviceClock), s
     std::uint16_t firmware_ms = 0;  ///< the base's own timestamp (wraps at 65536)
     Pose2 pose;                     ///< reported odometry (gyro heading when enabled)
     Pose2 encoder_pose;             ///< encoders only

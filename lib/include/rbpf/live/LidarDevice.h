@@ -1,13 +1,14 @@
 #pragma once
 // A 2D lidar through MRPT's hwdrivers (HARDWARE.md 2): CHokuyoURG over USB/serial or
 // Ethernet, CSickLaserSerial, CLMS100Eth, CRoboPeakLidar (MRPT 2.5.8 on Debian is built with
-// MRPT_HAS_ROBOPEAK_LIDAR). A background thread polls the driver, stamps every scan with the
-// host receive time (mrpt::Clock, the same clock KobukiDriver stamps odometry with, so no
-// cross-device clock offset is needed). A driver-side reconnect (CHokuyoURG's "connection lost")
-// or lost_timeout_s without a scan marks the link lost; if the driver does not recover within
-// open_timeout_s more, it is destroyed and reopened every reconnect_period_s. Driver log errors
-// go to status().last_error, not the console. Public methods are thread-safe; nothing throws
-// out of the thread (failures show in status()).
+// MRPT_HAS_ROBOPEAK_LIDAR). A background thread polls the driver and stamps every scan with
+// the time it was made on the host clock (mrpt::Clock, the one KobukiDriver stamps odometry
+// with): the driver's stamp (for CHokuyoURG the sensor's own ms counter) through a DeviceClock,
+// so a busy host or a batching link does not delay it. A driver-side reconnect (CHokuyoURG's
+// "connection lost") or lost_timeout_s without a scan marks the link lost; if the driver does not
+// recover within open_timeout_s more, it is destroyed and reopened every reconnect_period_s. Driver
+// log errors go to status().last_error, not the console. Public methods are thread-safe; nothing
+// throws out of the thread (failures show in status()).
 
 #include <rbpf/core/Pose2.h>
 #include <rbpf/live/KobukiDriver.h>
@@ -53,9 +54,9 @@ struct LidarDeviceParams {
                                       const std::string& key_path = "lidar");
 };
 
-/// One scan, stamped on arrival.
+/// One scan, stamped when it was made.
 struct LidarScan {
-    double t = 0.0;  ///< host receive time, seconds (mrpt::Clock::toDouble); also obs->timestamp
+    double t = 0.0;  ///< host clock (mrpt::Clock::toDouble), s; also obs->timestamp
     mrpt::obs::CObservation2DRangeScan::Ptr obs;
 };
 
@@ -66,6 +67,9 @@ struct LidarDeviceStatus {
     std::uint64_t opens = 0;       ///< driver instances created
     std::uint64_t lost_count = 0;  ///< times the link was lost
     std::uint64_t reconnects = 0;  ///< times scans came back after a loss
+    /// Scans carry the time they were made. CHokuyoURG stamps the first 10 scans of a
+    /// connection with their arrival, and the sensor's clock after that.
+    bool stamps_settled = false;
 };
 
 class LidarDevice {

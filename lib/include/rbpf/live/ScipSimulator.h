@@ -4,11 +4,11 @@
 // CHokuyoURG expects (HARDWARE.md 3.3-3.5): one client at a time, back to accept after a
 // disconnect (serial: after the host closes the tty), replies to
 // QT/SCIP2.0/SS/BM/HS/CR/PP/VV/II/MD/ME at once, and streams one MD frame per scan period (each
-// frame one write) with a monotonic 24-bit ms timestamp. The ranges come from a callback, cast at
-// the beam angles MRPT will assign them (its aperture convention, centred on +X), so the scan MRPT
-// builds matches the simulated world exactly. On a serial link "SS<baud>" is acknowledged and
-// otherwise ignored (a pty has no baud rate; CHokuyoURG sends SS115200 and switches its port
-// between 19200 and 115200 while opening). Public methods are thread-safe.
+// frame one write, or batches of them) with a monotonic 24-bit ms timestamp. The ranges come from a
+// callback, cast at the beam angles MRPT will assign them (its aperture convention, centred on +X),
+// so the scan MRPT builds matches the simulated world exactly. On a serial link "SS<baud>" is
+// acknowledged and otherwise ignored (a pty has no baud rate; CHokuyoURG sends SS115200 and
+// switches its port between 19200 and 115200 while opening). Public methods are thread-safe.
 
 #include <rbpf/live/ScipProtocol.h>
 
@@ -33,6 +33,9 @@ struct ScipSimulatorOptions {
     std::string serial_link;
     scip::SensorModel model;
     RangeFunction ranges;  ///< empty: every beam returns 1 m
+    /// > 0: frames are held and written every batch_s (a busy network, a USB adapter's
+    /// latency timer); each keeps the timestamp of when it was made.
+    double batch_s = 0.0;
 };
 
 struct ScipSimulatorStats {
@@ -40,7 +43,7 @@ struct ScipSimulatorStats {
     std::uint64_t commands = 0;     ///< command lines received
     std::uint64_t frames = 0;       ///< MD/ME data frames sent
     std::uint64_t unknown = 0;      ///< commands answered 0E
-    double last_frame_time = 0.0;   ///< host time the last frame was written (mrpt::Clock, s)
+    double last_frame_time = 0.0;   ///< host time the last frame written was made (mrpt::Clock, s)
     std::uint64_t opens = 0;        ///< serial: pty (re)creations
 };
 

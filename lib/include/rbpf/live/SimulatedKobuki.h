@@ -1,9 +1,10 @@
 #pragma once
 // A simulated Kobuki behind a pseudo-terminal: the slave path is opened exactly like a real
-// /dev/ttyUSB0. A thread streams feedback at 50 Hz (IDs 1, 3, 4, 5, 6, 13, 16) from a
-// SimulatedBase driven by the Base Control commands it receives, answers Request Extra with
-// IDs 10, 11, 19 and Get Controller Gain with ID 21 in the next packet, and can inject faults
-// (garbage bytes, bad checksums) or vanish and come back. Public methods are thread-safe.
+// /dev/ttyUSB0. The base moves, and its firmware ms counter runs, in real time. A thread streams
+// feedback at 50 Hz (IDs 1, 3, 4, 5, 6, 13, 16) from a SimulatedBase driven by the Base Control
+// commands it receives, answers Request Extra with IDs 10, 11, 19 and Get Controller Gain with
+// ID 21 in the next packet, and can inject faults (garbage bytes, bad checksums), deliver in
+// batches, or vanish and come back. Public methods are thread-safe.
 
 #include <rbpf/core/Pose2.h>
 #include <rbpf/live/KobukiProtocol.h>
@@ -21,6 +22,9 @@ struct SimulatedKobukiOptions {
     /// so a driver finds the device again after closeDevice() / openDevice().
     std::string link_path;
     double period_s = 0.02;  ///< feedback period (50 Hz)
+    /// > 0: feedback is held and written every batch_s, as a USB serial adapter's latency
+    /// timer or a busy host delivers it; the packets keep their own timestamps.
+    double batch_s = 0.0;
     std::uint16_t initial_left_ticks = 0;
     std::uint16_t initial_right_ticks = 0;
     std::uint16_t initial_timestamp_ms = 0;
@@ -73,6 +77,7 @@ class SimulatedKobuki {
     void setWheelDrop(std::uint8_t flags);
     void setBatteryVoltage(double volts);
 
+    /// Where the base is now (while running: its last tick carried on to the present).
     Pose2 truePose() const;
     kobuki::BaseControl lastCommand() const;
     SimulatedKobukiStats stats() const;

@@ -34,6 +34,9 @@ struct SimulatedRobotParams {
     std::uint16_t lidar_port = 0;      ///< 0: ephemeral
     Pose2 lidar_mount{0.1, 0.0, 0.0};  ///< sensor on the robot
     std::string kobuki_link;           ///< pty symlink path; empty: a temp path chosen at start()
+    /// > 0: both links deliver in batches this often (s), as USB adapters and busy hosts do;
+    /// readings keep the devices' own timestamps.
+    double link_batch_s = 0.0;
 
     void validate(const std::string& key_path = "simulation") const;
     /// ConfigError naming "<key_path>.<key>" for unknown keys or bad values.
