@@ -66,6 +66,18 @@
 #   greedy_replacement, seeds 11-20 added: seeds 1-20 0.502 / 0.206, 0.537 / 0.096 (1: seed 15,
 #   5.57 m, as the default), so its 10-seed lead was luck too.
 #   Skipped scans matched for their path poses: bench/track-skipped.yaml.
+# Fourth sweep, 2026-12-14 (/tmp/s5, -j 2), intel N = 8, seeds 1-20, same columns:
+#   lambda 0.5 (the one tempering exponent, so also in the proposal): 2.696 / 0.388, 3.287 / 0.200
+#   (5); lambda 0.25: 4.061 / 0.450, 4.516 / 0.398 (7). A broader Gaussian around the match.
+#   Weight increments only tempered (log w += g (log tau - log q), and g on the E27 delta; GMapping's
+#   1/(ogain N) in effect; a throwaway build, against ALGORITHM.md's one lambda): g 0.5 0.861 /
+#   0.205, 0.816 / 0.100 (2), 440 GA rounds, 5.7 distinct ancestors; g 0.2 0.860 / 0.209, 0.945 /
+#   0.101 (2), 280 GA rounds, 6.6 ancestors; the default (seeds 1-20) 619 GA rounds, 4.6 ancestors.
+#   More diversity, the same median, more diverging seeds.
+#   max_usable_range 20: 1.016 / 0.253, 1.106 / 0.119 (2); 25: 1.967 / 0.255, 2.111 / 0.118 (4).
+#   N = 30, seeds 1-20 (16 s CPU per run): the default 0.180 / 0.161, 0.110 / 0.087 (0); alpha = 0
+#   0.268 / 0.150, 0.205 / 0.084 (2). With 30 particles this filter's median is 0.161 m, above
+#   GMapping-30's 0.131 m; the target asks that of 8.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
