@@ -289,6 +289,20 @@ TEST(LidarDeviceParams, BadKeysAndValuesNameTheKey) {
     } catch (const rbpf::ConfigError& e) {
         EXPECT_NE(std::string(e.what()).find("lidar.driver"), std::string::npos) << e.what();
     }
+    // CSickLaserSerial's FOV sets the scans' aperture: only the two the LMS2xx has.
+    for (const char* fov : {"wide", "90"}) {
+        try {
+            LidarDeviceParams::fromYaml(yaml(std::string("driver: sick-serial\nport: /dev/ttyUSB0\n"
+                                                         "mrpt:\n  FOV: ") +
+                                             fov + "\n"));
+            FAIL() << "no error for FOV " << fov;
+        } catch (const rbpf::ConfigError& e) {
+            EXPECT_NE(std::string(e.what()).find("lidar.mrpt.FOV"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(fov), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_NO_THROW(LidarDeviceParams::fromYaml(
+        yaml("driver: sick-serial\nport: /dev/ttyUSB0\nmrpt:\n  FOV: 100\n")));
     const auto p = LidarDeviceParams::fromYaml(yaml(
         "driver: hokuyo\nport: 10.0.0.5:10940\npose_yaw_deg: 90\nmrpt:\n  reduced_fov: 180\n"));
     const std::string ini = p.toIni();

@@ -66,6 +66,11 @@ void LidarDeviceParams::validate(const std::string& key_path) const {
     if (!(open_timeout_s > 0)) throw ConfigError(k + "open_timeout_s: must be > 0");
     if (!(reconnect_period_s > 0)) throw ConfigError(k + "reconnect_period_s: must be > 0");
     if (label.empty()) throw ConfigError(k + "label: empty");
+    if (const auto fov = mrpt.find("FOV"); cls == "CSickLaserSerial" && fov != mrpt.end()) {
+        const double deg = toDouble(fov->second, k + "mrpt.FOV");
+        if (deg != 180.0 && deg != 100.0)
+            throw ConfigError(k + "mrpt.FOV: must be 180 or 100 (deg), got '" + fov->second + "'");
+    }
 }
 
 std::string LidarDeviceParams::toIni() const {
@@ -277,8 +282,9 @@ void LidarDevice::Impl::run() {
         const bool lms2xx = params.mrptClass() == "CSickLaserSerial";
         const auto fov_key = params.mrpt.find("FOV");
         const double lms2xx_fov_rad =
-            (fov_key == params.mrpt.end() ? 180.0 : std::atof(fov_key->second.c_str())) * M_PI /
-            180.0;
+            (lms2xx && fov_key != params.mrpt.end() ? toDouble(fov_key->second, "lidar.mrpt.FOV")
+                                                    : 180.0) *
+            M_PI / 180.0;
         // A new driver has a new time base (CHokuyoURG syncs again, from its 11th scan).
         DeviceClock sensor_clock;
         std::uint64_t scans_here = 0;
