@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace rbpf::annealed_ga {
@@ -55,6 +56,40 @@ TEST(AnnealedProposal, HillClimbFindsTheTruePose) {
     EXPECT_LT(std::fabs(wrapAngle(m.pose.theta - truth.theta)), 0.02);
     EXPECT_GT(m.quality, 0.6);
     EXPECT_GE(m.log_l, room.field.logLikelihood(grid, room.points, start));
+}
+
+TEST(AnnealedProposal, IcpFindsTheTruePoseAndDrivesTheProposalWhenChosen) {
+    const Pose2 truth = kTruePrev.oplus(kU);
+    RoomContext room(truth, kU);
+    const map::TiledGrid grid = roomGrid();
+    const IcpMatcher icp;
+    const Pose2 start{truth.x + 0.08, truth.y - 0.06, truth.theta + 0.04};
+    const MatchResult m = icp.match(room.field, grid, room.points, start);
+    std::printf("icp: (%.3f %.3f %.3f) vs truth (%.3f %.3f %.3f), quality %.3f, %d iterations\n",
+                m.pose.x, m.pose.y, m.pose.theta, truth.x, truth.y, truth.theta, m.quality,
+                m.evaluations);
+    EXPECT_LT(std::hypot(m.pose.x - truth.x, m.pose.y - truth.y), 0.05);  // to cell centres
+    EXPECT_LT(std::fabs(wrapAngle(m.pose.theta - truth.theta)), 0.02);
+    EXPECT_GT(m.quality, 0.6);
+    EXPECT_GT(m.evaluations, 0);
+    EXPECT_DOUBLE_EQ(m.log_l, room.field.logLikelihood(grid, room.points, m.pose));
+    // Nothing to align with: the start comes back, with quality 0 (a failed match).
+    const map::TiledGrid empty(0.05);
+    const MatchResult none = icp.match(room.field, empty, room.points, start);
+    EXPECT_EQ(none.pose.x, start.x);
+    EXPECT_EQ(none.quality, 0.0);
+
+    // matcher = icp: the proposal's match is ICP's from x' (the particle at the true previous
+    // pose, so x' is the truth), and the draw stays near it.
+    ProposalParams params = constantAlpha(0.0);
+    params.matcher = Matcher::Icp;
+    const AnnealedProposal q{params};
+    const filter::Particle p = proposeOnce(q, room.ctx, roomParticle(kTruePrev, grid), 5);
+    const MatchResult direct = icp.match(room.field, grid, room.points, kTruePrev.oplus(kU));
+    EXPECT_FALSE(p.info.match_failed);
+    EXPECT_EQ(p.info.match.x, direct.pose.x);
+    EXPECT_EQ(p.info.match.theta, direct.pose.theta);
+    EXPECT_LT(std::hypot(p.pose.x - truth.x, p.pose.y - truth.y), 0.06);
 }
 
 TEST(AnnealedProposal, RefineMatchesASkippedScanOnlyWhenAsked) {

@@ -42,6 +42,9 @@ std::vector<ParamSpec> annealedGaParamSpecs() {
         real("alpha_max", p.alpha_max, 0.0, 1.0, "alpha for a poor match / at the start (E13)"),
         real("alpha_min", p.alpha_min, 0.0, 1.0, "alpha for a perfect match / cooled (E13)"),
         real("alpha_gamma", p.alpha_gamma, 0.0, 1.0, "cooling factor per processed scan (E13 c)"),
+        choice("matcher", p.matcher == Matcher::Icp ? "icp" : "hill", {"hill", "icp"},
+               "E5: hill climbing on the likelihood field, or MRPT's ICP (CICP) on the "
+               "particle's occupied cells"),
         real("match_lstep", p.lstep, 1e-4, 1.0, "hill climbing: initial linear step (m) (E5)"),
         real("match_astep", p.astep, 1e-4, 1.0, "hill climbing: initial angular step (rad)"),
         integer("match_iterations", p.iterations, 0, 30, "hill climbing: step halvings"),
@@ -98,6 +101,7 @@ AnnealedGaParams annealedGaParamsFrom(const ParamSet& ps) {
     p.alpha_max = ps.getDouble("alpha_max");
     p.alpha_min = ps.getDouble("alpha_min");
     p.alpha_gamma = ps.getDouble("alpha_gamma");
+    p.matcher = ps.getString("matcher") == "icp" ? Matcher::Icp : Matcher::HillClimb;
     p.lstep = ps.getDouble("match_lstep");
     p.astep = ps.getDouble("match_astep");
     p.iterations = static_cast<int>(ps.getInt("match_iterations"));

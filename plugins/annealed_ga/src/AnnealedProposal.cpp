@@ -115,7 +115,9 @@ void AnnealedProposal::propose(const filter::StepContext& ctx, filter::Particle&
 
     // E4-E5: predict with the motion mean, then climb the likelihood from there.
     const Pose2 x_pred = p.prev_pose.oplus(ctx.u);
-    const MatchResult m = matcher_.match(*ctx.observation, p.map, *ctx.points, x_pred);
+    const MatchResult m = p_.matcher == Matcher::Icp
+                              ? icp_.match(*ctx.observation, p.map, *ctx.points, x_pred)
+                              : matcher_.match(*ctx.observation, p.map, *ctx.points, x_pred);
     info.match_quality = m.quality;
     info.match_failed = !(m.quality >= p_.min_quality) || !std::isfinite(m.log_l);
     info.has_match = !info.match_failed;

@@ -13,6 +13,8 @@ enum class AlphaSchedule { Constant, Quality, Cooling };
 enum class ProposalForm { Linear, Geometric };
 /// Mode P: the paper's GA with weights E27; mode S: resample-move with MH (E28-E30).
 enum class GaMode { P, S };
+/// E5's matcher: hill climbing on the likelihood field, or MRPT's ICP on the particle's grid.
+enum class Matcher { HillClimb, Icp };
 /// Crossover coefficient lambda_c ~ U(0,1) (Uniform) or U(0.5,1) (TowardsHigh), E23.
 enum class CrossoverLambda { Uniform, TowardsHigh };
 
@@ -23,7 +25,8 @@ struct ProposalParams {
     double alpha = 0.6;      ///< the constant schedule's alpha; 0 is GMapping's proposal
     double alpha_max = 0.6;  ///< E13 (b), (c)
     double alpha_min = 0.02;
-    double alpha_gamma = 0.9;    ///< cooling factor per processed scan, E13 (c)
+    double alpha_gamma = 0.9;  ///< cooling factor per processed scan, E13 (c)
+    Matcher matcher = Matcher::HillClimb;
     double lstep = 0.05;         ///< hill-climb initial linear step, m (E5)
     double astep = 0.05;         ///< hill-climb initial angular step, rad
     int iterations = 5;          ///< hill-climb step halvings

@@ -1,13 +1,15 @@
 #pragma once
 
 #include <rbpf/annealed_ga/AnnealedGaParams.h>
+#include <rbpf/annealed_ga/IcpMatcher.h>
 #include <rbpf/annealed_ga/PoseGaussian.h>
 #include <rbpf/annealed_ga/ScanMatcher.h>
 #include <rbpf/filter/Proposal.h>
 
 namespace rbpf::annealed_ga {
 
-/// The annealed mixture proposal (ALGORITHM.md E4-E14): scan matching from x' = x_{t-1} (+) u,
+/// The annealed mixture proposal (ALGORITHM.md E4-E14): scan matching from x' = x_{t-1} (+) u
+/// (hill climbing, or ICP with matcher = icp),
 /// the K-sample Gaussian of the target around the match, and a draw from
 /// q = alpha p_mot + (1 - alpha) N(mu, Sigma) (or the geometric bridge E14), weighted by
 /// target / proposal (E10). A failed match falls back to the motion model (alpha = 1).
@@ -20,7 +22,8 @@ class AnnealedProposal : public filter::Proposal {
                  filter::Random& rng) const override;
     void endStep(const filter::StepContext& ctx, std::vector<filter::Particle>& particles,
                  filter::StepStats& stats) override;
-    /// track_skipped: a skipped scan's pose is the climb (E5) from `pose` on log L + log p_mot
+    /// track_skipped: a skipped scan's pose is the climb (E5, hill climbing whatever the
+    /// matcher: ICP takes no prior) from `pose` on log L + log p_mot
     /// (the motion from p's last update pose by odometry u), unless the match fails.
     bool refine(const filter::StepContext& ctx, const filter::Particle& p,
                 Pose2& pose) const override;
@@ -45,6 +48,7 @@ class AnnealedProposal : public filter::Proposal {
 
     ProposalParams p_;
     ScanMatcher matcher_;
+    IcpMatcher icp_;
     Eigen::Matrix3d floor_;  ///< Sigma_floor of E7
 };
 

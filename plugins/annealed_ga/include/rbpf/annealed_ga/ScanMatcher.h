@@ -14,7 +14,7 @@ struct MatchResult {
     Pose2 pose;            ///< x-hat, the best pose found
     double log_l = 0.0;    ///< lambda log L(x-hat)
     double quality = 0.0;  ///< mean hit term at x-hat, in [0, 1]
-    int evaluations = 0;
+    int evaluations = 0;   ///< likelihood evaluations (hill climbing) or ICP iterations
 };
 
 class ScanMatcher {
