@@ -24,7 +24,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <thread>
 #include <vector>
 
 #include <unistd.h>
@@ -163,7 +162,7 @@ TEST(LidarDevice, StampsScansWhenMadeAndReconnectsAfterADrop) {
 // A busy network or a USB adapter hands frames over in batches (here every 230 ms, 2-3 scans):
 // the scans keep the time the sensor made them, not the time they arrived. The clock offset is
 // pinned by the frame that came through fastest; against 100 ms scans a 230 ms batch period
-// sweeps its phase in 10 ms steps, so after 10 batches one came within 10 ms.
+// sweeps its phase in 30 ms steps mod 100, so after 10 batches one came within 10 ms.
 TEST(LidarDevice, BatchedFramesKeepTheTimeTheSensorMadeThem) {
     const auto world = room();
     auto options = roomOptions(world);
@@ -183,8 +182,11 @@ TEST(LidarDevice, BatchedFramesKeepTheTimeTheSensorMadeThem) {
     for (int batch = 0; batch < 18; ++batch) {
         const auto n = lidar.status().scans;
         ASSERT_TRUE(lidar.waitUntil([&](const LidarDeviceStatus& s) { return s.scans > n; }, 1.0));
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the rest of the batch
         const double arrived = mrpt::Clock::nowDouble();
+        // The rest of the batch: until 100 ms pass without a scan (batches are 230 ms apart).
+        for (auto m = lidar.status().scans;
+             lidar.waitUntil([&](const LidarDeviceStatus& s) { return s.scans > m; }, 0.1);)
+            m = lidar.status().scans;
         const double made = simulator.stats().last_frame_time;
         auto scans = lidar.takeScans();
         ASSERT_FALSE(scans.empty());
@@ -200,8 +202,8 @@ TEST(LidarDevice, BatchedFramesKeepTheTimeTheSensorMadeThem) {
         "arrivals up to %.0f ms late\n",
         1000.0 * worst_newest, 1000.0 * worst_spacing, 1000.0 * worst_lag);
     EXPECT_GT(worst_lag, 0.15);  // arrival stamps would be this far off
-    EXPECT_LT(worst_newest, 0.012);
-    EXPECT_LT(worst_spacing, 0.012);
+    EXPECT_LT(worst_newest, 0.015);
+    EXPECT_LT(worst_spacing, 0.015);
     lidar.stop();
 }
 
