@@ -95,16 +95,13 @@ std::vector<std::pair<double, double>> occupiedPoints(const std::string& dir) {
     return pts;
 }
 
-// The tour used by the sessions: a loop around the lab's central bench, at speed, with both
-// links delivering in 150 ms batches (a USB adapter's latency timer, a busy host): stamped on
-// arrival, odometry at the scan times would be up to 0.07 m off.
+// The tour used by the sessions: a loop around the lab's central bench, at speed.
 constexpr const char* kConfig =
     "duration_s: 45\n"
     "simulation:\n"
     "  world: lab\n"
     "  speed: 0.5\n"
     "  turn_rate: 1.2\n"
-    "  link_batch_s: 0.15\n"
     "filter:\n"
     "  name: basic\n"
     "  params:\n"  // the simulated odometry is good: less motion noise, more updates

@@ -284,9 +284,9 @@ void ScipSimulator::Impl::serve(int fd) {
         if (streaming) {
             const auto now = Clock::now();
             if (now >= next_frame) {
+                held_made = mrpt::Clock::nowDouble();
                 held += frame();
                 ++held_frames;
-                held_made = mrpt::Clock::nowDouble();
                 const auto period = std::chrono::duration_cast<Clock::duration>(
                     std::chrono::duration<double>(opt.model.period() * (skip + 1)));
                 next_frame += period;
@@ -383,6 +383,8 @@ std::string ScipSimulator::Impl::handle(const std::string& line) {
 }
 
 std::string ScipSimulator::Impl::frame() {
+    // The scan's time is when its ranges are taken: before casting them, however long that takes.
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - epoch);
     const auto angles = mrptBeamAngles(opt.model, first, last);
     std::vector<double> metres(angles.size(), 1.0);
     if (opt.ranges) opt.ranges(angles, metres);
@@ -394,7 +396,6 @@ std::string ScipSimulator::Impl::frame() {
             v < opt.model.dmin_mm || v > opt.model.dmax_mm ? 0u : static_cast<std::uint32_t>(v));
         if (intensity) mm.push_back(mm.back() ? 1000u : 0u);
     }
-    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - epoch);
     return scip::mdFrame(stream_echo, static_cast<std::uint32_t>(ms.count()), mm);
 }
 
