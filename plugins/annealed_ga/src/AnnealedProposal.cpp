@@ -35,6 +35,10 @@ AnnealedProposal::AnnealedProposal(const ProposalParams& params)
             .asDiagonal();
 }
 
+bool AnnealedProposal::failed(const MatchResult& m) const {
+    return !(m.quality >= p_.min_quality) || !std::isfinite(m.log_l);
+}
+
 double AnnealedProposal::scheduleAlpha(double quality, std::size_t k) const {
     switch (p_.schedule) {
         case AlphaSchedule::Constant:
@@ -119,7 +123,7 @@ void AnnealedProposal::propose(const filter::StepContext& ctx, filter::Particle&
                               ? icp_.match(*ctx.observation, p.map, *ctx.points, x_pred)
                               : matcher_.match(*ctx.observation, p.map, *ctx.points, x_pred);
     info.match_quality = m.quality;
-    info.match_failed = !(m.quality >= p_.min_quality) || !std::isfinite(m.log_l);
+    info.match_failed = failed(m);
     info.has_match = !info.match_failed;
     info.match = m.pose;
     info.region_linear = p_.grid_lrange;
@@ -177,7 +181,7 @@ bool AnnealedProposal::refine(const filter::StepContext& ctx, const filter::Part
     // is not traded for the likelihood field's cell steps.
     const auto prior = [&](const Pose2& x) { return ctx.motion->logDensity(x, p.pose, ctx.u); };
     const MatchResult m = matcher_.match(*ctx.observation, p.map, *ctx.points, pose, prior);
-    if (!(m.quality >= p_.min_quality) || !std::isfinite(m.log_l)) return false;
+    if (failed(m)) return false;
     pose = m.pose;
     return true;
 }

@@ -43,6 +43,9 @@ class AnnealedProposal : public filter::Proposal {
     const ProposalParams& params() const { return p_; }
 
    private:
+    /// E5's failure test, for updates and refined skipped scans alike: quality below q_min, or
+    /// no finite likelihood.
+    bool failed(const MatchResult& m) const;
     /// Motion-model covariance in world coordinates around x' (E14's Sigma_u).
     static Eigen::Matrix3d motionCovWorld(const filter::StepContext& ctx, const Pose2& prev);
 
