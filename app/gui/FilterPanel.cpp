@@ -58,6 +58,7 @@ FilterPanel::FilterPanel(std::shared_ptr<const plugin::FilterRegistry> registry,
             [this](int) { onFilterChanged(); });
     connect(restart, &QPushButton::clicked, this, &FilterPanel::restartRequested);
     connect(compare, &QPushButton::clicked, this, &FilterPanel::compareRequested);
+    selectFilter(run::kDefaultFilter);  // when its plugin was found; else the first filter
     onFilterChanged();
 }
 

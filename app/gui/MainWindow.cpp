@@ -184,7 +184,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
         restoreGeometry(s.value("window/geometry").toByteArray());
         restoreState(s.value("window/state").toByteArray());
         recent_ = s.value("recent").toStringList().mid(0, kMaxRecent);
-        filter_panel_->selectFilter(s.value("filter/name", "basic").toString());
+        filter_panel_->selectFilter(s.value("filter/name", run::kDefaultFilter).toString());
         filter_panel_->setParticles(s.value("filter/particles", 30).toInt());
         filter_panel_->setSeed(s.value("filter/seed", 1).toInt());
         const int speed = speed_->findData(s.value("run/speed", 0.0).toDouble());

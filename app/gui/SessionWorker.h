@@ -11,6 +11,7 @@
 
 #include <rbpf/filter/Engine.h>
 #include <rbpf/plugin/FilterRegistry.h>
+#include <rbpf/run/MapConfig.h>
 #include <rbpf/run/Runner.h>
 
 #include <QElapsedTimer>
@@ -36,7 +37,7 @@ namespace rbpf::gui {
 
 /// Which filter a session runs, and how.
 struct SessionConfig {
-    std::string filter = "basic";
+    std::string filter = run::kDefaultFilter;
     filter::EngineConfig engine;
     /// Copied into every Frame of the run, so the GUI can drop frames of a run it replaced.
     quint64 session = 0;

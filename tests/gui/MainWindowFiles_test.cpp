@@ -387,13 +387,13 @@ TEST(MainWindowFilesTest, SettingsComeBackInTheNextWindow) {
     ScopedSettings scoped(settings_dir.path());
     const QString aces = test::dataset("aces.clf.gz");
     const QString radish = QFileInfo(aces).absolutePath();
-    std::string filter = "basic";
+    std::string filter;
     QSize first_size;
     {
         auto w = showWindow(true);
         for (const auto& n : w->registry().names())
-            if (n != "basic") filter = n;  // a filter other than the default when there is one
-        w->resize(1234, 1000);             // not the default size (1400 x 900)
+            if (n != run::kDefaultFilter) filter = n;  // a filter other than the default
+        w->resize(1234, 1000);                         // not the default size (1400 x 900)
         QTest::qWait(50);
         first_size = w->size();
         EXPECT_NE(first_size, QSize(1400, 900));

@@ -147,14 +147,10 @@ TEST_F(MainWindowTest, OpenStepAndSeekBack) {
 }
 
 TEST_F(MainWindowTest, SwitchFilter) {
-    const auto names = window_->registry().names();
-    // annealed-ga when its plugin is built, otherwise any other registered filter.
-    std::string other = "annealed-ga";
-    if (!window_->registry().contains(other)) {
-        for (const auto& n : names)
-            if (n != "basic") other = n;
-    }
-    ASSERT_TRUE(window_->registry().contains(other)) << "only the basic filter is registered";
+    // A new window (no settings) starts on the paper's filter; switch to the basic RBPF.
+    ASSERT_TRUE(window_->registry().contains(run::kDefaultFilter));
+    EXPECT_EQ(window_->filterPanel()->filterName().toStdString(), run::kDefaultFilter);
+    const std::string other = "basic";
     open(test::dataset("aces.clf.gz"));
     stepTo(3);
     ASSERT_TRUE(window_->filterPanel()->selectFilter(QString::fromStdString(other)));

@@ -10,10 +10,13 @@
 
 namespace rbpf::run {
 
+/// The filter `rbpf map`, `rbpf live` and the GUI run when none is named: the paper's filter.
+inline constexpr char kDefaultFilter[] = "annealed-ga";
+
 /// Everything `rbpf map` runs from: defaults <- YAML file <- command-line flags <- --set.
 /// Filter parameters are kept as text until the filter's specs are known (resolveParams).
 struct MapConfig {
-    std::string filter = "basic";
+    std::string filter = kDefaultFilter;
     std::size_t particles = 30;
     std::uint64_t seed = 1;
     io::SourceOptions source;
