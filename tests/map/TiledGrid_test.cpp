@@ -4,6 +4,7 @@
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 using rbpf::Pose2;
@@ -146,4 +147,31 @@ TEST(TiledGrid, ConvertsToMrptWithSameResolutionAndCells) {
     EXPECT_NEAR(m->getPos(centre(10), centre(-3)), 1.0 / (1.0 + std::exp(2.0)), 0.02);
     EXPECT_NEAR(m->getPos(centre(-40), centre(50)), 1.0 / (1.0 + std::exp(-2.0)), 0.02);
     EXPECT_NEAR(m->getPos(centre(11), centre(-3)), 0.5, 0.01);
+}
+
+TEST(TiledGrid, ConvertsEveryCellOfAScannedGridToMrpt) {
+    // A fan of beams around (1, 1) and a lone cell far off: the MRPT box spans tiles that are
+    // allocated, cut by the box's edges, and never written between them.
+    TiledGrid g(kRes);
+    std::vector<float> ranges(181);
+    for (std::size_t k = 0; k < ranges.size(); ++k)
+        ranges[k] = 1.0f + 3.0f * static_cast<float>(k % 7) / 7.0f;
+    const std::vector<unsigned char> valid(ranges.size(), 1);
+    g.insertScan({1.0, 1.0, 0.3}, Pose2{}, ranges, valid, -M_PI / 2, M_PI / 180, 30.0, 30.0, {});
+    g.addLogOdds(-150, 170, 1.5, 3.5);
+    const auto m = g.toMrpt();
+    ASSERT_TRUE(m);
+    using Cell = mrpt::maps::COccupancyGridMap2D::cellType;
+    int known = 0, unknown = 0;
+    for (int j = 0; j < static_cast<int>(m->getSizeY()); ++j)
+        for (int i = 0; i < static_cast<int>(m->getSizeX()); ++i) {
+            const int cx = g.cellX(m->idx2x(i)), cy = g.cellY(m->idx2y(j));
+            const auto p_free = static_cast<float>(1.0 / (1.0 + std::exp(g.logOdds(cx, cy))));
+            const Cell expected = mrpt::maps::COccupancyGridMap2D::p2l(p_free);
+            ASSERT_EQ(m->getRow(j)[i], expected) << "MRPT cell " << i << ", " << j;
+            ++(g.raw(cx, cy) != 0 ? known : unknown);
+        }
+    std::printf("%d known and %d unknown cells compared\n", known, unknown);
+    EXPECT_GT(known, 1000);
+    EXPECT_GT(unknown, 10000);
 }

@@ -277,11 +277,26 @@ std::shared_ptr<mrpt::maps::COccupancyGridMap2D> TiledGrid::toMrpt() const {
     const int w = static_cast<int>(out->getSizeX()), h = static_cast<int>(out->getSizeY());
     const int off_x = cellX(out->getXMin() + 0.5 * resolution_);
     const int off_y = cellY(out->getYMin() + 0.5 * resolution_);
-    for (int j = 0; j < h; ++j) {
-        auto* row = out->getRow(j);
-        for (int i = 0; i < w; ++i)
-            row[i] = lut[static_cast<std::size_t>(raw(off_x + i, off_y + j) + 32768)];
-    }
+    // setSize filled every cell with p = 0.5, which is what unallocated tiles hold; only the
+    // allocated tiles are converted, a row of a tile at a time (most of an outdoor map's box
+    // is unexplored).
+    for (int ty = 0; ty < nty_; ++ty)
+        for (int tx = 0; tx < ntx_; ++tx) {
+            const Tile* t = tiles_[static_cast<std::size_t>(ty) * ntx_ + tx].get();
+            if (!t) continue;
+            const int tile_cx = (tx0_ + tx) * kTileSize, tile_cy = (ty0_ + ty) * kTileSize;
+            const int i0 = std::max(0, tile_cx - off_x),
+                      i1 = std::min(w, tile_cx + kTileSize - off_x);
+            const int j0 = std::max(0, tile_cy - off_y),
+                      j1 = std::min(h, tile_cy + kTileSize - off_y);
+            for (int j = j0; j < j1; ++j) {
+                auto* row = out->getRow(j);
+                const std::int16_t* src =
+                    &t->cells[static_cast<std::size_t>(index(off_x + i0, off_y + j))];
+                for (int i = i0; i < i1; ++i)
+                    row[i] = lut[static_cast<std::size_t>(src[i - i0] + 32768)];
+            }
+        }
     return out;
 }
 
