@@ -29,6 +29,15 @@ int runEval(const std::vector<std::string>& argv) {
         throw IoError::at(*estimate, 0,
                           "no pose has a reference pose in " + *reference + " within " +
                               std::to_string(tolerance) + " s (see --tolerance)");
+    // Relations name poses by time; when the estimate stamps many poses alike, none can be
+    // placed (a log that stamps every scan alike): say so rather than print an empty row.
+    for (const auto& rel : report.relations)
+        if (rel.error.count == 0 && rel.error.ambiguous > 0)
+            throw IoError::at(rel.file, 0,
+                              std::to_string(rel.error.ambiguous) +
+                                  " relations name a timestamp that several poses of " + *estimate +
+                                  " share, so none can be scored (the ATE, without "
+                                  "--relations, pairs such logs by scan order)");
     const std::string text = args.flag("json") ? eval::toJson(report) : eval::toText(report);
     std::fputs(text.c_str(), stdout);
     return 0;

@@ -72,6 +72,9 @@ QString ScorePanel::text() const {
                      .arg(ate_->max, 0, 'f', 3)
                      .arg(ate_->matched)
                      .arg(ate_->unmatched);
+            if (ate_->pairing == eval::Pairing::Order)
+                t += tr("Paired by scan order: %1 reference poses share a timestamp\n")
+                         .arg(ate_->reference_repeats);
         } else {
             t += tr("ATE: no estimate pose matched yet\n");
         }
@@ -89,6 +92,13 @@ QString ScorePanel::text() const {
                      .arg(relative_->rotation_mean_deg, 0, 'f', 2)
                      .arg(relative_->rotation_std_deg, 0, 'f', 2)
                      .arg(relative_->count);
+            if (relative_->ambiguous > 0)
+                t += tr("; %1 not scored (their timestamps are shared by several poses)")
+                         .arg(relative_->ambiguous);
+        } else if (relative_ && relative_->ambiguous > 0) {
+            t += tr("Relative error: none can be scored: %1 relations name timestamps that "
+                    "several poses share")
+                     .arg(relative_->ambiguous);
         } else {
             t += tr("Relative error: no relation covered yet");
         }

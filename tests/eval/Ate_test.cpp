@@ -119,3 +119,42 @@ TEST(Ate, NothingMatchedGivesNaN) {
 TEST(Ate, AlignSE2RejectsSizeMismatch) {
     EXPECT_THROW(alignSE2({{0, 0, 0}}, {}), std::invalid_argument);
 }
+
+TEST(Ate, DistinctReferenceTimesPairByTime) {
+    const auto reference = path(kReference);
+    const auto r = computeAte(reference, reference);
+    EXPECT_EQ(r.pairing, rbpf::eval::Pairing::Time);
+    EXPECT_EQ(r.reference_repeats, 0u);
+}
+
+TEST(Ate, RepeatedReferenceTimesPairByScanOrder) {
+    // Every pose stamped 0 (freiburg-campus): nearest-in-time would pair every estimate pose
+    // with the first reference pose; the i-th with the i-th is the only pairing left.
+    auto reference = path(kReference);
+    for (auto& p : reference) p.t = 0.0;
+    const Pose2 t{2.0, -1.0, 0.5};
+    const auto r = computeAte(moved(t, reference), reference);
+    EXPECT_EQ(r.pairing, rbpf::eval::Pairing::Order);
+    EXPECT_EQ(r.reference_repeats, 5u);
+    EXPECT_EQ(r.matched, 5u);
+    EXPECT_NEAR(r.rmse, 0.0, 1e-12);
+    // A prefix of the scans (a run in progress) pairs with the first reference poses.
+    auto prefix = moved(t, reference);
+    prefix.resize(3);
+    const auto p = computeAte(prefix, reference);
+    EXPECT_EQ(p.matched, 3u);
+    EXPECT_NEAR(p.rmse, 0.0, 1e-12);
+}
+
+TEST(Ate, ScanOrderPairsOnlyPosesWhoseTimesAgree) {
+    // Reference times 0, 0, 1, 2, 3; the estimate lacks the scan at 1, so from there on its
+    // i-th pose is not the reference's i-th, and the times say so.
+    auto reference = path(kReference);
+    const double times[] = {0.0, 0.0, 1.0, 2.0, 3.0};
+    for (std::size_t i = 0; i < reference.size(); ++i) reference[i].t = times[i];
+    std::vector<TimedPose> estimate = {reference[0], reference[1], reference[3], reference[4]};
+    const auto r = computeAte(estimate, reference);
+    EXPECT_EQ(r.pairing, rbpf::eval::Pairing::Order);
+    EXPECT_EQ(r.matched, 2u);
+    EXPECT_EQ(r.unmatched, 2u);
+}

@@ -133,3 +133,20 @@ TEST(EvalCli, NoCommonTimestampsExitsTwo) {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("matched 1  unmatched 0"), std::string::npos) << r.out;
 }
+
+// freiburg-campus stamps every scan 0 (and infinite-corridor nearly every one 4294970000):
+// the ATE pairs scans by order and says so; its relations cannot name poses, an error.
+TEST(EvalCli, LogWithOneTimestampForAllScans) {
+    TempDir dir;
+    const std::string ref = quote(kRadish + "freiburg-campus.ref.txt");
+    CliRun r = rbpfEval(dir, "--estimate " + ref + " --reference " + ref);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("rmse 0.000000"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("matched 2008  unmatched 0"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("paired by scan order: 2008 reference poses"), std::string::npos) << r.out;
+    const std::string rel = kRadish + "freiburg-campus.relations";
+    r = rbpfEval(dir, "--estimate " + ref + " --reference " + ref + " --relations " + quote(rel));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(rel), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("none can be scored"), std::string::npos) << r.err;
+}

@@ -21,6 +21,8 @@ TEST(EvalReport, JsonHasTheAgreedShape) {
     report.ate.max = 1.0;
     report.ate.matched = 7;
     report.ate.unmatched = 1;
+    report.ate.pairing = rbpf::eval::Pairing::Order;
+    report.ate.reference_repeats = 6;
     EvalReport::Relations rel;
     rel.file = "a.relations";
     rel.error.translation_mean = 0.1;
@@ -29,6 +31,7 @@ TEST(EvalReport, JsonHasTheAgreedShape) {
     rel.error.rotation_std_deg = 4.0;
     rel.error.count = 3;
     rel.error.unmatched = 2;
+    rel.error.ambiguous = 5;
     report.relations.push_back(rel);
     EXPECT_EQ(rbpf::eval::toJson(report),
               "{\n"
@@ -40,7 +43,9 @@ TEST(EvalReport, JsonHasTheAgreedShape) {
               "    \"median\": 0.125,\n"
               "    \"max\": 1,\n"
               "    \"matched\": 7,\n"
-              "    \"unmatched\": 1\n"
+              "    \"unmatched\": 1,\n"
+              "    \"pairing\": \"order\",\n"
+              "    \"reference_repeats\": 6\n"
               "  },\n"
               "  \"relations\": [\n"
               "    {\n"
@@ -54,7 +59,8 @@ TEST(EvalReport, JsonHasTheAgreedShape) {
               "        \"std\": 4\n"
               "      },\n"
               "      \"count\": 3,\n"
-              "      \"unmatched\": 2\n"
+              "      \"unmatched\": 2,\n"
+              "      \"ambiguous\": 5\n"
               "    }\n"
               "  ]\n"
               "}\n");

@@ -70,3 +70,16 @@ TEST(RelativeError, NoMatchedRelationGivesNaN) {
     EXPECT_EQ(r.unmatched, 1u);
     EXPECT_TRUE(std::isnan(r.translation_mean));
 }
+
+TEST(RelativeError, RelationsAtTimesSeveralPosesShareAreAmbiguousNotScored) {
+    // Poses 0 and 1 are both stamped 1.0 (as in logs that stamp scans alike); 2 and 3 are not.
+    const std::vector<TimedPose> est = {
+        {1.0, {0, 0, 0}}, {1.0, {5, 0, 0}}, {2.0, {1, 0, 0}}, {3.0, {2, 0, 0}}};
+    const auto r = computeRelativeError(est, {{1.0, 2.0, {1, 0, 0}},     // pose at 1.0: which?
+                                              {2.0, 3.0, {1, 0, 0}},     // exact: error 0
+                                              {3.0, 1.0, {-2, 0, 0}}});  // ambiguous again
+    EXPECT_EQ(r.count, 1u);
+    EXPECT_EQ(r.ambiguous, 2u);
+    EXPECT_EQ(r.unmatched, 0u);
+    EXPECT_NEAR(r.translation_mean, 0.0, 1e-12);
+}

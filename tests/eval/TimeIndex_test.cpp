@@ -48,3 +48,16 @@ TEST(TimeIndex, MatchByTimestampLeavesOutUnmatchedPoses) {
     EXPECT_EQ(m[2].estimate, 4u);
     EXPECT_EQ(m[2].reference, 3u);
 }
+
+TEST(TimeIndex, CountsPosesThatShareATimestamp) {
+    const TimeIndex distinct(atTimes({3.0, 1.0, 2.0}));
+    EXPECT_EQ(distinct.repeated(), 0u);
+    EXPECT_EQ(distinct.countAt(2.0), 1u);
+    EXPECT_EQ(distinct.countAt(2.5), 0u);
+    // Two poses at 1, three at 4 (unsorted), one at 2.
+    const TimeIndex shared(atTimes({4.0, 1.0, 2.0, 4.0, 1.0, 4.0}));
+    EXPECT_EQ(shared.repeated(), 5u);
+    EXPECT_EQ(shared.countAt(4.0), 3u);
+    EXPECT_EQ(shared.countAt(1.0), 2u);
+    EXPECT_EQ(shared.countAt(2.0), 1u);
+}

@@ -35,8 +35,16 @@ Pose2 alignSE2(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
 
 AteResult computeAte(const std::vector<TimedPose>& estimate,
                      const std::vector<TimedPose>& reference, double tolerance) {
-    const std::vector<Match> matches = matchByTimestamp(estimate, reference, tolerance);
     AteResult r;
+    r.reference_repeats = TimeIndex(reference).repeated();
+    std::vector<Match> matches;
+    if (r.reference_repeats == 0) {
+        matches = matchByTimestamp(estimate, reference, tolerance);
+    } else {
+        r.pairing = Pairing::Order;
+        for (std::size_t i = 0; i < std::min(estimate.size(), reference.size()); ++i)
+            if (std::fabs(estimate[i].t - reference[i].t) <= tolerance) matches.push_back({i, i});
+    }
     r.matched = matches.size();
     r.unmatched = estimate.size() - matches.size();
     if (matches.empty()) {

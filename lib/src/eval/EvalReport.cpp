@@ -34,6 +34,8 @@ std::string toJson(const EvalReport& report) {
     w.key("max").value(report.ate.max);
     w.key("matched").value(count(report.ate.matched));
     w.key("unmatched").value(count(report.ate.unmatched));
+    w.key("pairing").value(report.ate.pairing == Pairing::Order ? "order" : "time");
+    w.key("reference_repeats").value(count(report.ate.reference_repeats));
     w.endObject();
     w.key("relations").beginArray();
     for (const auto& rel : report.relations) {
@@ -49,6 +51,7 @@ std::string toJson(const EvalReport& report) {
         w.endObject();
         w.key("count").value(count(rel.error.count));
         w.key("unmatched").value(count(rel.error.unmatched));
+        w.key("ambiguous").value(count(rel.error.ambiguous));
         w.endObject();
     }
     w.endArray();
@@ -66,16 +69,24 @@ std::string toText(const EvalReport& report) {
                   report.ate.rmse, report.ate.mean, report.ate.median, report.ate.max,
                   report.ate.matched, report.ate.unmatched);
     out += line;
+    if (report.ate.pairing == Pairing::Order) {
+        std::snprintf(line, sizeof line,
+                      "  paired by scan order: %zu reference poses share their timestamp with "
+                      "another, so time cannot pair them\n",
+                      report.ate.reference_repeats);
+        out += line;
+    }
     if (report.relations.empty()) return out;
     out += "\nrelative error (Kummerle 2009)\n";
-    std::snprintf(line, sizeof line, "%12s %12s %12s %12s %8s %9s  %s\n", "trans mean m",
-                  "trans std m", "rot mean deg", "rot std deg", "count", "unmatched", "relations");
+    std::snprintf(line, sizeof line, "%12s %12s %12s %12s %8s %9s %9s  %s\n", "trans mean m",
+                  "trans std m", "rot mean deg", "rot std deg", "count", "unmatched", "ambiguous",
+                  "relations");
     out += line;
     for (const auto& rel : report.relations) {
-        std::snprintf(line, sizeof line, "%12.6f %12.6f %12.6f %12.6f %8zu %9zu  ",
+        std::snprintf(line, sizeof line, "%12.6f %12.6f %12.6f %12.6f %8zu %9zu %9zu  ",
                       rel.error.translation_mean, rel.error.translation_std,
                       rel.error.rotation_mean_deg, rel.error.rotation_std_deg, rel.error.count,
-                      rel.error.unmatched);
+                      rel.error.unmatched, rel.error.ambiguous);
         out += line + rel.file + "\n";
     }
     return out;

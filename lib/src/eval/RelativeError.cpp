@@ -37,6 +37,10 @@ RelativeErrorResult computeRelativeError(const std::vector<TimedPose>& estimate,
             ++r.unmatched;
             continue;
         }
+        if (index.countAt(estimate[*i].t) > 1 || index.countAt(estimate[*j].t) > 1) {
+            ++r.ambiguous;
+            continue;
+        }
         const Pose2 e = relationError(estimate[*i].pose, estimate[*j].pose, rel.delta);
         trans.push_back(std::hypot(e.x, e.y));
         rot.push_back(std::fabs(e.theta) * kDegPerRad);

@@ -10,6 +10,17 @@ TimeIndex::TimeIndex(const std::vector<TimedPose>& poses) {
     for (std::size_t i = 0; i < poses.size(); ++i) sorted_.emplace_back(poses[i].t, i);
     std::stable_sort(sorted_.begin(), sorted_.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t k = 0; k < sorted_.size(); ++k)
+        if ((k > 0 && sorted_[k - 1].first == sorted_[k].first) ||
+            (k + 1 < sorted_.size() && sorted_[k + 1].first == sorted_[k].first))
+            ++repeated_;
+}
+
+std::size_t TimeIndex::countAt(double t) const {
+    const auto less = [](const auto& e, double v) { return e.first < v; };
+    const auto greater = [](double v, const auto& e) { return v < e.first; };
+    return static_cast<std::size_t>(std::upper_bound(sorted_.begin(), sorted_.end(), t, greater) -
+                                    std::lower_bound(sorted_.begin(), sorted_.end(), t, less));
 }
 
 std::optional<std::size_t> TimeIndex::nearest(double t, double tolerance) const {

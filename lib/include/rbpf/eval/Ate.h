@@ -7,6 +7,12 @@
 
 namespace rbpf::eval {
 
+/// How estimate poses were paired with reference poses.
+enum class Pairing {
+    Time,   ///< each estimate pose with the reference pose nearest in time
+    Order,  ///< the i-th with the i-th, where their times agree: the reference's times repeat
+};
+
 /// Absolute trajectory error of position after the best SE(2) alignment (metres).
 /// Statistics are NaN when nothing matched.
 struct AteResult {
@@ -17,6 +23,8 @@ struct AteResult {
     std::size_t matched = 0;    ///< estimate poses paired with a reference pose
     std::size_t unmatched = 0;  ///< estimate poses with no reference pose within the tolerance
     Pose2 alignment;            ///< applied to the estimate: reference ~ alignment (+) estimate
+    Pairing pairing = Pairing::Time;
+    std::size_t reference_repeats = 0;  ///< reference poses sharing their timestamp with another
 };
 
 /// The rigid SE(2) transform T minimising sum |T(a_i) - b_i|^2 over paired positions
@@ -25,7 +33,11 @@ struct AteResult {
 Pose2 alignSE2(const std::vector<Pose2>& a, const std::vector<Pose2>& b);
 
 /// ATE of `estimate` against `reference`, pairing poses by nearest timestamp within
-/// `tolerance` seconds (the radish .ref.txt timestamps equal the scan timestamps).
+/// `tolerance` seconds (the radish .ref.txt timestamps equal the scan timestamps). When
+/// reference poses share timestamps (some CARMEN logs stamp every scan alike: freiburg-campus
+/// 0, infinite-corridor 4294970000), time cannot tell them apart: both trajectories are then
+/// taken as one pose per scan of the same log, and the i-th poses are paired where their
+/// timestamps agree within `tolerance`.
 AteResult computeAte(const std::vector<TimedPose>& estimate,
                      const std::vector<TimedPose>& reference, double tolerance = 1e-3);
 

@@ -17,9 +17,14 @@ class TimeIndex {
     /// Index of the pose nearest in time to `t` when |t_pose - t| <= tolerance (seconds);
     /// on a tie the earlier one. std::nullopt when none is that close.
     std::optional<std::size_t> nearest(double t, double tolerance) const;
+    /// Poses whose timestamp equals another pose's (0 when time tells every pose apart).
+    std::size_t repeated() const { return repeated_; }
+    /// Poses stamped exactly `t`.
+    std::size_t countAt(double t) const;
 
    private:
     std::vector<std::pair<double, std::size_t>> sorted_;  ///< (timestamp, index)
+    std::size_t repeated_ = 0;
 };
 
 /// One estimate pose paired with one reference pose.
