@@ -78,6 +78,20 @@
 #   N = 30, seeds 1-20 (16 s CPU per run): the default 0.180 / 0.161, 0.110 / 0.087 (0); alpha = 0
 #   0.268 / 0.150, 0.205 / 0.084 (2). With 30 particles this filter's median is 0.161 m, above
 #   GMapping-30's 0.131 m; the target asks that of 8.
+# Fifth sweep, 2026-12-14 (/tmp/s6, -j 2), intel N = 8, seeds 1-20, same columns:
+#   motion noise srr/srt/str/stt halved (0.05/0.1/0.05/0.1): 0.959 / 0.217, 0.980 / 0.101 (2);
+#   at 0.3 of the defaults: 1.375 / 0.245, 1.529 / 0.152 (4).
+#   E5 climbed from x' and from 3 or 7 motion-model draws, the best log L + log p_mot kept (a
+#   throwaway build): 4 starts 1.646 / 0.245, 1.725 / 0.096 (6), 14.2 s; 8 starts (seeds 1-19)
+#   0.836 / 0.223, 0.697 / 0.093 (5), 25.1 s. From one motion draw instead of x' (GMapping's
+#   start): 1.062 / 0.283, 0.890 / 0.144 (5).
+#   A heavier uniform floor, lf_z_max 3: 1.048 / 0.207, 1.089 / 0.112 (3); lf_z_max 1: 2.167 /
+#   0.178, 2.437 / 0.091 (6).
+#   As before, what sharpens the median makes more seeds diverge.
+#   Then the CARMEN reader: intel's ODOM timestamps step back 4 times (scans 297, 603, 629,
+#   727), and ODOM interpolation gave those scans headings up to 0.55 rad off. Each scan now
+#   takes its FLASER line's own odometry. The default after that fix: 1.122 / 0.217, 1.146 /
+#   0.096 (2: seeds 11 and 15); every figure above this block used the old odometry.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.

@@ -119,6 +119,40 @@ TEST(CarmenSource, UsesLaserOdometryFieldsWithoutOdomLines) {
     EXPECT_FLOAT_EQ(steps[0].scan.max_range, static_cast<float>(kCarmenDefaultMaxRange));
 }
 
+// freiburg-campus stamps every line 0: ODOM cannot be placed in time, so each scan takes its
+// laser line's own odometry fields (a time lookup would give every scan the same record).
+TEST(CarmenSource, OdomLinesWithRepeatedTimesGiveWayToTheLaserLinesOdometry) {
+    test::TempDir dir;
+    const std::string path = dir.file("sametime.clf");
+    test::writeText(path,
+                    "ODOM 0 0 0 0 0 0 0 nohost 0\n"
+                    "FLASER 3 1 2 3 0 0 0 0 0 0 0 nohost 0\n"
+                    "ODOM 1 0 0.1 0 0 0 0 nohost 0\n"
+                    "FLASER 3 1 2 3 1 0 0.1 1 0 0.1 0 nohost 0\n"
+                    "ODOM 2 0.5 0.3 0 0 0 0 nohost 0\n"
+                    "FLASER 3 1 2 3 2 0.5 0.3 2 0.5 0.3 0 nohost 0\n");
+    const auto steps = readAll(path);
+    ASSERT_EQ(steps.size(), 3u);
+    for (std::size_t i = 0; i < steps.size(); ++i) ASSERT_TRUE(steps[i].has_odometry) << i;
+    EXPECT_DOUBLE_EQ(steps[0].odometry.x, 0.0);
+    EXPECT_DOUBLE_EQ(steps[1].odometry.x, 1.0);
+    EXPECT_DOUBLE_EQ(steps[1].odometry.theta, 0.1);
+    EXPECT_DOUBLE_EQ(steps[2].odometry.x, 2.0);
+    EXPECT_DOUBLE_EQ(steps[2].odometry.y, 0.5);
+    EXPECT_DOUBLE_EQ(steps[2].odometry.theta, 0.3);
+    // A bad ODOM line is still an error naming its line, though its record is not used.
+    test::writeText(path,
+                    "ODOM 0 0 0 0 0 0 0 nohost 0\n"
+                    "FLASER 3 1 2 3 0 0 0 0 0 0 0 nohost 0\n"
+                    "ODOM 1 x 0.1 0 0 0 0 nohost 0\n");
+    try {
+        readAll(path);
+        ADD_FAILURE() << "no error for the bad ODOM line";
+    } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find(":3"), std::string::npos) << e.what();
+    }
+}
+
 TEST(CarmenSource, ReadsRobotLaserAndRearLaser) {
     test::TempDir dir;
     const std::string path = dir.file("robot.log");

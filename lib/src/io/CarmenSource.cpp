@@ -34,17 +34,32 @@ bool isLaser(const std::string& t) { return t == "FLASER" || t == "RLASER" || t 
 
 CarmenSource::CarmenSource(const std::string& path, const SourceOptions& options)
     : path_(path), options_(options), in_(path) {
-    // First pass: only the message names, for progress and the odometry policy.
+    // First pass: the message names, for progress and the odometry policy.
     std::string line;
     std::vector<std::string> tok;
+    bool odom_times_increase = true;
+    double last_odom_t = 0.0;
     while (in_.readLine(line)) {
         std::size_t s = line.find_first_not_of(" \t");
         if (s == std::string::npos || line[s] == '#') continue;
         const std::size_t e = line.find_first_of(" \t", s);
         const std::string type = line.substr(s, e == std::string::npos ? e : e - s);
         if (isLaser(type)) ++total_scans_;
-        if (type == "ODOM") has_odom_lines_ = true;
+        if (type == "ODOM") {
+            // Interpolating ODOM at scan times needs its timestamps to increase: intel's step
+            // back 4 times, freiburg-campus stamps every line 0, infinite-corridor nearly every
+            // line 4294970000.
+            split(line, tok);
+            const auto t = tok.size() > 7 ? parseReal(tok[7]) : std::nullopt;
+            if (t) {  // a bad field is reported, with its line, when the log is read
+                if (has_odom_lines_ && !(*t > last_odom_t)) odom_times_increase = false;
+                last_odom_t = *t;
+            }
+            has_odom_lines_ = true;
+        }
     }
+    // Otherwise each laser line's own odometry fields (CARMEN's odometry at that scan) are used.
+    has_odom_lines_ = has_odom_lines_ && odom_times_increase;
     in_.rewind();
 }
 
@@ -66,11 +81,12 @@ void CarmenSource::need(const std::vector<std::string>& tok, std::size_t n) cons
 
 void CarmenSource::pushScan(const std::string& label, Scan scan, const Pose2& odometry) {
     flagBeams(scan, options_);
+    Step step;
     if (!has_odom_lines_) {
-        interp_.addOdometry({scan.timestamp, odometry});
+        step.has_odometry = true;  // the laser line's own, not looked up by time
+        step.odometry = odometry;
         ++odometry_records_;
     }
-    Step step;
     step.timestamp = scan.timestamp;
     step.observation = makeObservation(scan, label);
     step.scan = std::move(scan);
@@ -112,6 +128,7 @@ void CarmenSource::parseLine(const std::vector<std::string>& tok) {
         // ODOM x y theta tv rv accel ipc_ts host logger_ts
         need(tok, 10);
         const TimedPose rec{number(tok, 7), pose(1)};
+        if (!has_odom_lines_) return;  // timestamps that repeat: laser lines' odometry instead
         interp_.addOdometry(rec);
         ++odometry_records_;
         return;

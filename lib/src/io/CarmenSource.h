@@ -46,7 +46,7 @@ class CarmenSource : public FileSource {
     std::size_t total_scans_ = 0;
     std::size_t returned_ = 0;
     std::size_t odometry_records_ = 0;
-    bool has_odom_lines_ = false;
+    bool has_odom_lines_ = false;  ///< ODOM lines with increasing times, interpolated at scans
     Laser front_, rear_;
     std::deque<std::string> labels_;  // label per pending scan, in order
     std::string last_label_;

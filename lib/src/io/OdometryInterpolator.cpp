@@ -14,6 +14,7 @@ void OdometryInterpolator::addScan(Step step) { pending_.push_back(std::move(ste
 
 bool OdometryInterpolator::hasReady() const {
     if (pending_.empty()) return false;
+    if (pending_.front().has_odometry) return true;  // it came with its own
     if (finished_ || pending_.size() > max_pending_) return true;
     return !odometry_.empty() && odometry_.back().t >= pending_.front().timestamp;
 }
@@ -35,6 +36,7 @@ std::optional<Step> OdometryInterpolator::pop() {
     Step step = std::move(pending_.front());
     pending_.pop_front();
     step.index = next_index_++;
+    if (step.has_odometry) return step;
     step.has_odometry = !odometry_.empty();
     if (step.has_odometry) {
         step.odometry = poseAt(step.timestamp);

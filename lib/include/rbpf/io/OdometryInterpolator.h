@@ -20,7 +20,8 @@ class OdometryInterpolator {
 
     /// An odometry record; records older than the newest one are ignored.
     void addOdometry(const TimedPose& record);
-    /// A step whose timestamp and scan are set; its odometry is filled on release.
+    /// A step whose timestamp and scan are set; its odometry is filled on release, unless it
+    /// came with its own (has_odometry set), which it keeps.
     void addScan(Step step);
     /// End of input: every waiting scan becomes ready.
     void finish() { finished_ = true; }
