@@ -113,6 +113,24 @@ TEST(LogSummary, DescribesAces) {
     EXPECT_EQ(s.beams, 440u * 180u);
     EXPECT_GE(s.invalid_fraction, 0.0);
     EXPECT_LT(s.invalid_fraction, 0.5);
+    EXPECT_EQ(s.time_repeats, 0u);
+    EXPECT_EQ(s.time_steps_back, 0u);
+}
+
+// Logs whose scans share timestamps, and one whose timestamps step back, say so.
+TEST(LogSummary, CountsScanTimesThatRepeatOrStepBack) {
+    const LogSummary campus = summarizeLog(test::datasets() + "/radish/freiburg-campus.clf.gz");
+    EXPECT_EQ(campus.scans, 2008u);
+    EXPECT_EQ(campus.time_repeats, 2007u);
+    EXPECT_EQ(campus.time_steps_back, 0u);
+    const LogSummary intel = summarizeLog(test::datasets() + "/radish/intel.clf.gz");
+    EXPECT_EQ(intel.time_repeats, 0u);
+    EXPECT_EQ(intel.time_steps_back, 4u);
+    EXPECT_NE(formatText(intel).find("timestamps:        0 scans repeat the previous scan's, 4 "
+                                     "step back"),
+              std::string::npos)
+        << formatText(intel);
+    EXPECT_NE(formatJson(campus).find("\"time_repeats\": 2007,"), std::string::npos);
 }
 
 TEST(LogSummary, InfoCommandPrintsTextAndJson) {
@@ -121,6 +139,7 @@ TEST(LogSummary, InfoCommandPrintsTextAndJson) {
     std::string out;
     ASSERT_EQ(rbpf("info '" + in + "'", &out, dir.file("")), 0) << out;
     EXPECT_NE(out.find("scans:             440"), std::string::npos) << out;
+    EXPECT_NE(out.find("timestamps:        increasing"), std::string::npos) << out;
     ASSERT_EQ(rbpf("info '" + in + "' --json", &out, dir.file("")), 0) << out;
     EXPECT_NE(out.find("\"scans\": 440,"), std::string::npos) << out;
     EXPECT_NE(out.find("\"format\": \"carmen\""), std::string::npos) << out;

@@ -28,6 +28,8 @@ LogSummary summarizeLog(const std::string& path, const SourceOptions& options) {
     while (auto step = source->next()) {
         const Scan& scan = step->scan;
         if (s.scans == 0) s.first_time = step->timestamp;
+        if (s.scans > 0 && step->timestamp == s.last_time) ++s.time_repeats;
+        if (s.scans > 0 && step->timestamp < s.last_time) ++s.time_steps_back;
         s.last_time = step->timestamp;
         ++s.scans;
         const std::string label = file ? file->lastSensorLabel() : std::string();
@@ -107,6 +109,14 @@ std::string counts(const std::vector<std::size_t>& v, const char* sep) {
     return out;
 }
 
+std::string timeOrder(const LogSummary& s) {
+    if (s.time_repeats + s.time_steps_back == 0) return "increasing";
+    std::string t = std::to_string(s.time_repeats) + " scans repeat the previous scan's, " +
+                    std::to_string(s.time_steps_back) + " step back";
+    if (s.time_repeats > 0) t += " (scores pair such logs by scan order)";
+    return t;
+}
+
 }  // namespace
 
 std::string formatText(const LogSummary& s) {
@@ -118,6 +128,7 @@ std::string formatText(const LogSummary& s) {
       << "duration:          " << num(s.duration) << " s (" << num(s.first_time, 16) << " .. "
       << num(s.last_time, 16) << ")\n"
       << "scan rate:         " << num(s.scan_rate, 4) << " Hz\n"
+      << "timestamps:        " << timeOrder(s) << "\n"
       << "invalid beams:     " << num(100.0 * s.invalid_fraction, 4) << " % (" << s.invalid_beams
       << " of " << s.beams << ")\n"
       << "odometry path:     " << num(s.odometry_path_length) << " m\n";
@@ -138,7 +149,9 @@ std::string formatJson(const LogSummary& s) {
       << ",\n  \"first_time\": " << num(s.first_time, 16)
       << ",\n  \"last_time\": " << num(s.last_time, 16)
       << ",\n  \"duration_s\": " << num(s.duration, 10)
-      << ",\n  \"scan_rate_hz\": " << num(s.scan_rate, 10) << ",\n  \"beams\": " << s.beams
+      << ",\n  \"scan_rate_hz\": " << num(s.scan_rate, 10)
+      << ",\n  \"time_repeats\": " << s.time_repeats
+      << ",\n  \"time_steps_back\": " << s.time_steps_back << ",\n  \"beams\": " << s.beams
       << ",\n  \"invalid_beams\": " << s.invalid_beams
       << ",\n  \"invalid_fraction\": " << num(s.invalid_fraction, 10)
       << ",\n  \"odometry_path_length_m\": " << num(s.odometry_path_length, 10)

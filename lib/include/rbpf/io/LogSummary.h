@@ -28,8 +28,10 @@ struct LogSummary {
     std::size_t odometry_records = 0;  ///< raw records (ODOM lines, odometry obs., actions)
     double first_time = 0.0;           ///< seconds
     double last_time = 0.0;
-    double duration = 0.0;   ///< seconds
-    double scan_rate = 0.0;  ///< Hz, (scans-1)/duration; 0 when undefined
+    double duration = 0.0;            ///< seconds
+    double scan_rate = 0.0;           ///< Hz, (scans-1)/duration; 0 when undefined
+    std::size_t time_repeats = 0;     ///< scans stamped the same as the scan before
+    std::size_t time_steps_back = 0;  ///< scans stamped earlier than the scan before
     std::vector<SensorSummary> sensors;
     std::size_t beams = 0;
     std::size_t invalid_beams = 0;
