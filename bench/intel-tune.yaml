@@ -92,6 +92,9 @@
 #   727), and ODOM interpolation gave those scans headings up to 0.55 rad off. Each scan now
 #   takes its FLASER line's own odometry. The default after that fix: 1.122 / 0.217, 1.146 /
 #   0.096 (2: seeds 11 and 15); every figure above this block used the old odometry.
+#   After it, E5 climbing log L + log p_mot instead of log L (a throwaway build, for
+#   infinite-corridor, where the default is 21.3 / 8.75 / 7.37 m ATE on seeds 1-3 against 4.27 m
+#   for odometry): corridor 7.88 / 7.39 / 21.87 m, intel seeds 1-3 0.264 / 0.238 / 6.26 m.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
