@@ -17,6 +17,9 @@
 # With tighter ICP thresholds (thresholdDist 0.3 m, thresholdAng 0.05 rad, smallest 0.05 m;
 # a throwaway build) intel seeds 1-10 were worse still: 6.888 / 7.426 (8). Hill climbing scores
 # better on every log, so it is the default.
+# intel again after the CARMEN odometry fix (each scan's FLASER odometry; 2026-12-14, seeds
+# 1-10): hill 0.251 / 0.224, 0.173 / 0.102 (0), 5.0 s; icp 7.154 / 7.345, 7.434 / 8.321 (8),
+# 5.8 s. aces and freiburg-101 are unchanged by that fix.
 name: matcher
 description: >-
   annealed-ga (mode P, N = 8) with E5's hill climbing (default) against MRPT's ICP on the
