@@ -89,5 +89,18 @@ TEST(OdometryInterpolator, IgnoresRecordsGoingBackInTime) {
     EXPECT_EQ(it.odometryCount(), 1u);
 }
 
+TEST(OdometryInterpolator, OfRecordsSharingATimeTheLatestCounts) {
+    // Every message stamped 0, each scan read after its own odometry.
+    OdometryInterpolator it;
+    for (int k = 0; k < 3; ++k) {
+        it.addOdometry({0.0, {static_cast<double>(k), 0.0, 0.1 * k}});
+        it.addScan(scanAt(0.0));
+        const auto s = it.pop();
+        ASSERT_TRUE(s && s->has_odometry) << k;
+        EXPECT_DOUBLE_EQ(s->odometry.x, k) << k;
+        EXPECT_DOUBLE_EQ(s->odometry.theta, 0.1 * k) << k;
+    }
+}
+
 }  // namespace
 }  // namespace rbpf::io

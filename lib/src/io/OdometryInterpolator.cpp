@@ -20,9 +20,12 @@ bool OdometryInterpolator::hasReady() const {
 }
 
 Pose2 OdometryInterpolator::poseAt(double t) const {
-    if (t <= odometry_.front().t) return odometry_.front().pose;
+    // Of records that share a time, the latest read counts (logs that stamp every message
+    // alike, such as freiburg-campus converted to a rawlog, pair each scan with the odometry
+    // read just before it).
+    if (t < odometry_.front().t) return odometry_.front().pose;
     if (t >= odometry_.back().t) return odometry_.back().pose;
-    // First record strictly after t; its predecessor is at or before t.
+    // First record strictly after t; its predecessor is the latest at or before t.
     const auto b = std::upper_bound(odometry_.begin(), odometry_.end(), t,
                                     [](double v, const TimedPose& r) { return v < r.t; });
     const auto a = b - 1;
