@@ -72,7 +72,7 @@ QString ScorePanel::text() const {
                      .arg(ate_->max, 0, 'f', 3)
                      .arg(ate_->matched)
                      .arg(ate_->unmatched);
-            if (ate_->pairing == eval::Pairing::Order)
+            if (ate_->pairing() == eval::Pairing::Order)
                 t += tr("Paired by scan order: %1 reference poses share a timestamp\n")
                          .arg(ate_->reference_repeats);
         } else {

@@ -123,7 +123,7 @@ TEST(Ate, AlignSE2RejectsSizeMismatch) {
 TEST(Ate, DistinctReferenceTimesPairByTime) {
     const auto reference = path(kReference);
     const auto r = computeAte(reference, reference);
-    EXPECT_EQ(r.pairing, rbpf::eval::Pairing::Time);
+    EXPECT_EQ(r.pairing(), rbpf::eval::Pairing::Time);
     EXPECT_EQ(r.reference_repeats, 0u);
 }
 
@@ -134,7 +134,7 @@ TEST(Ate, RepeatedReferenceTimesPairByScanOrder) {
     for (auto& p : reference) p.t = 0.0;
     const Pose2 t{2.0, -1.0, 0.5};
     const auto r = computeAte(moved(t, reference), reference);
-    EXPECT_EQ(r.pairing, rbpf::eval::Pairing::Order);
+    EXPECT_EQ(r.pairing(), rbpf::eval::Pairing::Order);
     EXPECT_EQ(r.reference_repeats, 5u);
     EXPECT_EQ(r.matched, 5u);
     EXPECT_NEAR(r.rmse, 0.0, 1e-12);
@@ -154,7 +154,7 @@ TEST(Ate, ScanOrderPairsOnlyPosesWhoseTimesAgree) {
     for (std::size_t i = 0; i < reference.size(); ++i) reference[i].t = times[i];
     std::vector<TimedPose> estimate = {reference[0], reference[1], reference[3], reference[4]};
     const auto r = computeAte(estimate, reference);
-    EXPECT_EQ(r.pairing, rbpf::eval::Pairing::Order);
+    EXPECT_EQ(r.pairing(), rbpf::eval::Pairing::Order);
     EXPECT_EQ(r.matched, 2u);
     EXPECT_EQ(r.unmatched, 2u);
 }

@@ -21,7 +21,6 @@ TEST(EvalReport, JsonHasTheAgreedShape) {
     report.ate.max = 1.0;
     report.ate.matched = 7;
     report.ate.unmatched = 1;
-    report.ate.pairing = rbpf::eval::Pairing::Order;
     report.ate.reference_repeats = 6;
     EvalReport::Relations rel;
     rel.file = "a.relations";

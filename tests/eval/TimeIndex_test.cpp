@@ -39,7 +39,7 @@ TEST(TimeIndex, EmptyIndexMatchesNothing) {
 TEST(TimeIndex, MatchByTimestampLeavesOutUnmatchedPoses) {
     const auto reference = atTimes({0.0, 1.0004, 2.0, 3.0});
     const auto estimate = atTimes({0.0, 1.0, 1.5, 2.002, 3.0, 10.0});
-    const auto m = matchByTimestamp(estimate, reference, 1e-3);
+    const auto m = matchByTimestamp(estimate, TimeIndex(reference), 1e-3);
     ASSERT_EQ(m.size(), 3u);
     EXPECT_EQ(m[0].estimate, 0u);
     EXPECT_EQ(m[0].reference, 0u);

@@ -36,12 +36,12 @@ Pose2 alignSE2(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
 AteResult computeAte(const std::vector<TimedPose>& estimate,
                      const std::vector<TimedPose>& reference, double tolerance) {
     AteResult r;
-    r.reference_repeats = TimeIndex(reference).repeated();
+    const TimeIndex reference_index(reference);
+    r.reference_repeats = reference_index.repeated();
     std::vector<Match> matches;
-    if (r.reference_repeats == 0) {
-        matches = matchByTimestamp(estimate, reference, tolerance);
+    if (r.pairing() == Pairing::Time) {
+        matches = matchByTimestamp(estimate, reference_index, tolerance);
     } else {
-        r.pairing = Pairing::Order;
         for (std::size_t i = 0; i < std::min(estimate.size(), reference.size()); ++i)
             if (std::fabs(estimate[i].t - reference[i].t) <= tolerance) matches.push_back({i, i});
     }

@@ -34,7 +34,7 @@ std::string toJson(const EvalReport& report) {
     w.key("max").value(report.ate.max);
     w.key("matched").value(count(report.ate.matched));
     w.key("unmatched").value(count(report.ate.unmatched));
-    w.key("pairing").value(report.ate.pairing == Pairing::Order ? "order" : "time");
+    w.key("pairing").value(report.ate.pairing() == Pairing::Order ? "order" : "time");
     w.key("reference_repeats").value(count(report.ate.reference_repeats));
     w.endObject();
     w.key("relations").beginArray();
@@ -69,7 +69,7 @@ std::string toText(const EvalReport& report) {
                   report.ate.rmse, report.ate.mean, report.ate.median, report.ate.max,
                   report.ate.matched, report.ate.unmatched);
     out += line;
-    if (report.ate.pairing == Pairing::Order) {
+    if (report.ate.pairing() == Pairing::Order) {
         std::snprintf(line, sizeof line,
                       "  paired by scan order: %zu reference poses share their timestamp with "
                       "another, so time cannot pair them\n",

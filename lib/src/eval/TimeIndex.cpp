@@ -43,9 +43,8 @@ std::optional<std::size_t> TimeIndex::nearest(double t, double tolerance) const 
     return best;
 }
 
-std::vector<Match> matchByTimestamp(const std::vector<TimedPose>& estimate,
-                                    const std::vector<TimedPose>& reference, double tolerance) {
-    const TimeIndex index(reference);
+std::vector<Match> matchByTimestamp(const std::vector<TimedPose>& estimate, const TimeIndex& index,
+                                    double tolerance) {
     std::vector<Match> matches;
     matches.reserve(estimate.size());
     for (std::size_t i = 0; i < estimate.size(); ++i)

@@ -23,8 +23,10 @@ struct AteResult {
     std::size_t matched = 0;    ///< estimate poses paired with a reference pose
     std::size_t unmatched = 0;  ///< estimate poses with no reference pose within the tolerance
     Pose2 alignment;            ///< applied to the estimate: reference ~ alignment (+) estimate
-    Pairing pairing = Pairing::Time;
     std::size_t reference_repeats = 0;  ///< reference poses sharing their timestamp with another
+
+    /// By time unless reference poses share timestamps.
+    Pairing pairing() const { return reference_repeats > 0 ? Pairing::Order : Pairing::Time; }
 };
 
 /// The rigid SE(2) transform T minimising sum |T(a_i) - b_i|^2 over paired positions

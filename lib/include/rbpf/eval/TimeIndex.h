@@ -36,6 +36,6 @@ struct Match {
 /// Pairs each estimate pose with the reference pose nearest in time within `tolerance` (s),
 /// in estimate order; estimate poses with no such reference pose are left out.
 std::vector<Match> matchByTimestamp(const std::vector<TimedPose>& estimate,
-                                    const std::vector<TimedPose>& reference, double tolerance);
+                                    const TimeIndex& reference, double tolerance);
 
 }  // namespace rbpf::eval
