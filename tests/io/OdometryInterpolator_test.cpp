@@ -78,15 +78,29 @@ TEST(OdometryInterpolator, WithoutOdometryReleasesAtFinishOrWhenTheBufferIsFull)
     EXPECT_EQ(n, 3);
 }
 
-TEST(OdometryInterpolator, IgnoresRecordsGoingBackInTime) {
+TEST(OdometryInterpolator, ARecordSteppingBackInTimeStartsANewTimeLine) {
+    // intel's clock steps back 0.114 s at ODOM line 594; the scans on either side of the step
+    // each pair with the records of their own time line.
     OdometryInterpolator it;
+    it.addOdometry({4.0, {0.0, 0.0, 0.0}});
     it.addOdometry({5.0, {1.0, 0.0, 0.0}});
-    it.addOdometry({4.0, {9.0, 0.0, 0.0}});
-    it.addScan(scanAt(4.5));
-    const auto s = it.pop();
-    ASSERT_TRUE(s);
-    EXPECT_DOUBLE_EQ(s->odometry.x, 1.0);
-    EXPECT_EQ(it.odometryCount(), 1u);
+    it.addScan(scanAt(5.5));
+    EXPECT_FALSE(it.hasReady()) << "waits for a record at or after 5.5";
+    it.addOdometry({4.2, {9.0, 0.0, 0.5}});
+    const auto before = it.pop();
+    ASSERT_TRUE(before && before->has_odometry);
+    EXPECT_DOUBLE_EQ(before->odometry.x, 1.0) << "the old time line's last record";
+    it.addScan(scanAt(4.2));
+    const auto at = it.pop();
+    ASSERT_TRUE(at && at->has_odometry);
+    EXPECT_DOUBLE_EQ(at->odometry.x, 9.0);
+    EXPECT_DOUBLE_EQ(at->odometry.theta, 0.5);
+    it.addOdometry({4.4, {11.0, 0.0, 0.5}});
+    it.addScan(scanAt(4.3));
+    const auto between = it.pop();
+    ASSERT_TRUE(between && between->has_odometry);
+    EXPECT_NEAR(between->odometry.x, 10.0, 1e-9) << "interpolated on the new time line";
+    EXPECT_EQ(it.odometryCount(), 4u);
 }
 
 TEST(OdometryInterpolator, OfRecordsSharingATimeTheLatestCounts) {

@@ -5,9 +5,19 @@
 namespace rbpf::io {
 
 void OdometryInterpolator::addOdometry(const TimedPose& record) {
-    if (!odometry_.empty() && record.t < odometry_.back().t) return;
-    odometry_.push_back(record);
     ++odometry_count_;
+    if (!odometry_.empty() && record.t < odometry_.back().t) {
+        // The log's clock stepped back (intel's ODOM lines do, 4 times). The scans read so far
+        // belong to the old time line: they take their odometry from it now, and the new
+        // record starts a new one, so the scans that follow pair with the records around them.
+        for (Step& s : pending_)
+            if (!s.has_odometry) {
+                s.odometry = poseAt(s.timestamp);
+                s.has_odometry = true;
+            }
+        odometry_.clear();
+    }
+    odometry_.push_back(record);
 }
 
 void OdometryInterpolator::addScan(Step step) { pending_.push_back(std::move(step)); }

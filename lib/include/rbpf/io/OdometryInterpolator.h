@@ -18,7 +18,8 @@ class OdometryInterpolator {
    public:
     explicit OdometryInterpolator(std::size_t max_pending = 5000) : max_pending_(max_pending) {}
 
-    /// An odometry record; records older than the newest one are ignored.
+    /// An odometry record. One older than the newest starts a new time line: the scans still
+    /// waiting take their odometry from the old one first.
     void addOdometry(const TimedPose& record);
     /// A step whose timestamp and scan are set; its odometry is filled on release, unless it
     /// came with its own (has_odometry set), which it keeps.
