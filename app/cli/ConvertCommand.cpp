@@ -27,7 +27,15 @@ io::RawlogLayout chooseLayout(const Args& args, io::LogFormat input) {
 }  // namespace
 
 int runConvert(const std::vector<std::string>& argv) {
-    const Args args(argv, {"format"}, {});
+    const Args args(argv, {"format"}, {"help"});
+    if (args.flag("help")) {
+        std::fputs(
+            "usage: rbpf convert IN OUT [--format obs|sf]\n"
+            "  CARMEN or rawlog IN to an MRPT rawlog OUT: observations-only (obs) or sensory\n"
+            "  frames (sf); by default CARMEN becomes sf and a rawlog the other layout\n",
+            stdout);
+        return 0;
+    }
     if (args.positional().size() != 2)
         throw ConfigError("usage: rbpf convert IN OUT [--format obs|sf]");
     const std::string& in = args.positional()[0];

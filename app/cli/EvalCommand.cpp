@@ -8,9 +8,23 @@
 
 namespace rbpf::cli {
 
-// rbpf eval --estimate T.txt --reference R.txt [--relations REL]... [--tolerance S] [--json]
+namespace {
+
+constexpr const char* kEvalUsage =
+    "usage: rbpf eval --estimate T.txt --reference R.txt [--relations REL]... [--tolerance S]\n"
+    "                 [--json]\n"
+    "  ATE (RMSE after the best SE(2) alignment) of T.txt against R.txt, poses paired by time\n"
+    "  within S seconds (default 0.001), or by scan order when the reference repeats times;\n"
+    "  with --relations, the Kummerle 2009 relative error over each relation file\n";
+
+}  // namespace
+
 int runEval(const std::vector<std::string>& argv) {
-    const Args args(argv, {"estimate", "reference", "relations", "tolerance"}, {"json"});
+    const Args args(argv, {"estimate", "reference", "relations", "tolerance"}, {"json", "help"});
+    if (args.flag("help")) {
+        std::fputs(kEvalUsage, stdout);
+        return 0;
+    }
     if (!args.positional().empty())
         throw ConfigError("unexpected argument '" + args.positional().front() +
                           "' (usage: rbpf eval --estimate T.txt --reference R.txt "

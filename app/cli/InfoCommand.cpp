@@ -9,7 +9,15 @@
 namespace rbpf::cli {
 
 int runInfo(const std::vector<std::string>& argv) {
-    const Args args(argv, {}, {"json"});
+    const Args args(argv, {}, {"json", "help"});
+    if (args.flag("help")) {
+        std::fputs(
+            "usage: rbpf info INPUT [--json]\n"
+            "  what a log (MRPT rawlog or CARMEN) holds: scan and odometry counts, duration,\n"
+            "  sensors, rates, timestamps, beam layout\n",
+            stdout);
+        return 0;
+    }
     if (args.positional().size() != 1) throw ConfigError("usage: rbpf info INPUT [--json]");
     const io::LogSummary summary = io::summarizeLog(args.positional()[0]);
     const std::string text = args.flag("json") ? io::formatJson(summary) : io::formatText(summary);
