@@ -150,9 +150,13 @@ void SessionWorker::play() {
         running_ = true;
         emit playingChanged(true);
     }
-    play_clock_.start();
-    play_log_start_ = last_step_ ? last_step_->timestamp : 0.0;
+    startPacing();
     timer_->start(0);
+}
+
+void SessionWorker::startPacing() {
+    play_clock_.start();
+    if (speed_ > 0.0) pacing_.start(last_step_ ? last_step_->timestamp : 0.0, 0.0, speed_);
 }
 
 void SessionWorker::pause() {
@@ -216,10 +220,7 @@ void SessionWorker::seek(quint64 steps) {
 
 void SessionWorker::setSpeed(double factor) {
     speed_ = factor;
-    if (running_) {
-        play_clock_.start();
-        play_log_start_ = last_step_ ? last_step_->timestamp : 0.0;
-    }
+    if (running_) startPacing();
 }
 
 void SessionWorker::shutdown() {
@@ -249,12 +250,11 @@ void SessionWorker::tick() {
     }
     emitFrame(false);
     int delay_ms = 0;
-    if (speed_ > 0.0 && last_step_) {
-        // Real-time pacing: Step i is due (t_i - t_start) / speed after play started.
-        const double due_s = (last_step_->timestamp - play_log_start_) / speed_;
-        const double now_s = static_cast<double>(play_clock_.elapsed()) / 1000.0;
-        delay_ms = static_cast<int>(std::clamp((due_s - now_s) * 1000.0, 0.0, 10000.0));
-    }
+    if (speed_ > 0.0 && last_step_)
+        delay_ms =
+            static_cast<int>(pacing_.wait(last_step_->timestamp,
+                                          static_cast<double>(play_clock_.elapsed()) / 1000.0) *
+                             1000.0);
     timer_->start(delay_ms);
 }
 

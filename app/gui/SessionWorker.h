@@ -12,6 +12,7 @@
 #include <rbpf/filter/Engine.h>
 #include <rbpf/plugin/FilterRegistry.h>
 #include <rbpf/run/MapConfig.h>
+#include <rbpf/run/PlaybackClock.h>
 #include <rbpf/run/Runner.h>
 
 #include <QElapsedTimer>
@@ -104,6 +105,7 @@ class SessionWorker : public QObject {
     void createRunner();
     void emitFrame(bool force);
     void stopRunning();
+    void startPacing();
     void fail(const std::exception& e);
     void finishLive(std::string reason);
 
@@ -125,7 +127,7 @@ class SessionWorker : public QObject {
     QTimer* timer_ = nullptr;
     QElapsedTimer since_emit_;
     QElapsedTimer play_clock_;
-    double play_log_start_ = 0.0;
+    run::PlaybackClock pacing_;  ///< real-time pacing, on play_clock_'s seconds
     std::atomic<bool> frame_in_flight_{false};
 
     // Live session (empty otherwise).

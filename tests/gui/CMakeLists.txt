@@ -27,6 +27,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowTest.IntelMidRunScoresAgainstGroundTruth
               MainWindowTest.LargestLogKeepsTheWindowResponsive
               MainWindowTest.RealTimePacingFollowsTheSpeed
+              MainWindowTest.RealTimePacingPlaysOnWhereTheLogsClockJumps
               MainWindowTest.SelectedParticleShowsItsMatchRegionAndGaussian
               LiveWindowTest.SimulatedRobotDrivenByKeysAndPadStopsOnRelease
               LiveWindowTest.TourFromTheMenuEndsTheSessionAndSavesTheMap

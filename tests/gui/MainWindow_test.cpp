@@ -407,6 +407,22 @@ TEST_F(MainWindowTest, RealTimePacingFollowsTheSpeed) {
     EXPECT_GE(logged, 0.5 * 5.0 * 3.0);
 }
 
+TEST_F(MainWindowTest, RealTimePacingPlaysOnWhereTheLogsClockJumps) {
+    // infinite-corridor's clock steps back at scan 1, then jumps from -0.913 to 4294970000 s
+    // (and stays there): paced by the raw times, scan 2 would wait the 10 s cap, and every scan
+    // after it as well.
+    open(test::dataset("infinite-corridor.clf.gz"));
+    stepTo(1);
+    window_->setSpeed(1.0);
+    window_->play();
+    QTest::qWait(3000);
+    window_->pause();
+    ASSERT_TRUE(test::waitFor(
+        [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 15000));
+    std::printf("x1 on infinite-corridor: %zu steps in 3 s\n", window_->processedSteps());
+    EXPECT_GE(window_->processedSteps(), 20u);
+}
+
 // Counts the pixels of `image` within 40 (sum of channel differences) of `colour`.
 static int pixelsNear(const QImage& image, const QColor& colour) {
     int n = 0;

@@ -1,1 +1,2 @@
 rbpf_add_test(run_runner_test Runner_test.cpp)
+rbpf_add_test(run_playback_clock_test PlaybackClock_test.cpp)

@@ -1,6 +1,7 @@
 target_sources(rbpf_core PRIVATE
   MapConfig.cpp
   MapOutputs.cpp
+  PlaybackClock.cpp
   Report.cpp
   ResourceUsage.cpp
   Runner.cpp
