@@ -95,6 +95,29 @@
 #   After it, E5 climbing log L + log p_mot instead of log L (a throwaway build, for
 #   infinite-corridor, where the default is 21.3 / 8.75 / 7.37 m ATE on seeds 1-3 against 4.27 m
 #   for odometry): corridor 7.88 / 7.39 / 21.87 m, intel seeds 1-3 0.264 / 0.238 / 6.26 m.
+# Sixth sweep, 2026-12-16 (/tmp/s7, -j 1, beside another bench), intel N = 8, same columns; the
+# default on seeds 1-20 is 1.122 / 0.217, 1.146 / 0.096 (2), on seeds 21-40 1.631 / 0.211, 1.795 /
+# 0.105 (4). Throwaway builds (an environment variable), all removed again:
+#   The Gaussian's covariance scaled by s^2 in E9 (sampling and its density in E10): s = 0.5 seeds
+#   1-20 0.709 / 0.181, 0.729 / 0.089 (1), seeds 21-40 1.146 / 0.180, 1.244 / 0.084 (4); s = 0.25
+#   2.659 / 0.241 (7); s = 0.1 1.126 / 0.193 (3). On aces, seeds 1-10, s = 0.5 gave 1.168 / 0.533
+#   (2) against the default's 0.632 / 0.409 (1); freiburg-101 0.077 / 0.079 against 0.087 / 0.085.
+#   s = 0.5 with alpha = 0: 3.026 / 0.205 (6).
+#   Weight increments tempered by g (GMapping's 1/(ogain N) is 0.04 at N = 8): g 0.04 0.890 /
+#   0.185, 1.029 / 0.094 (1), 138 GA rounds against about 620; g 0.1 0.446 / 0.226, 0.411 / 0.110
+#   (1); with s = 0.5, g 0.04 0.792 / 0.188 (1), g 0.2 0.816 / 0.209 (2).
+# The floor: intel.clf.gz with each FLASER line's two pose triples replaced by that scan's
+# reference pose and the ODOM lines dropped, so the odometry is exact (ATE 0). Seeds 1-5 (mean /
+# median ATE, median loop): the default 0.268 / 0.275, 0.119; with motion noise 0.01 for srr, srt,
+# str and stt 0.140 / 0.087, 0.049 (seeds at 0.06-0.39 m). With that tight motion model: lf_std_hit
+# 0.05 0.366 / 0.181 (seed 1 1.15 m), 0.10 0.441 / 0.175, 0.15 0.166 / 0.154; lf_decimation 1
+# 0.117 / 0.103, 0.052; lf_subcell 0.120 / 0.102, 0.053; lf_hit_means 0.151 / 0.126, 0.052;
+# lf_free_check 0.164 / 0.190, 0.081. So even given the reference as its odometry, the filter at
+# its defaults ends 0.27 m from it: log L moves by tens of nats per degree of heading, which the
+# motion prior (a few nats) cannot hold, and the per-step sample spread (Gaussian sigma about
+# 0.019 m and 0.55 deg on intel, most of the heading part E7's floor s_a / sqrt(12) = 0.41 deg)
+# adds up along the path. The gap to GMapping-30's 0.131 m lies in the observation model and
+# the map, not in the odometry the filter is given.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
