@@ -6,6 +6,8 @@
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
+#include <unistd.h>
+
 #include <exception>
 #include <fstream>
 
@@ -192,7 +194,15 @@ std::vector<ParamSpec> mrptRbpfParams() {
         real("thrun_alfa2", 4.0 * kDegToRad, 0.0, 100.0, "Thrun model alfa2_rot_trans"),
         real("thrun_alfa3", 0.01, 0.0, 100.0, "Thrun model alfa3_trans_trans"),
         real("thrun_alfa4", 0.0001 / kDegToRad, 0.0, 100.0, "Thrun model alfa4_trans_rot"),
+        integer("max_map_mb", 0, 0, 100000000,
+                "stop the run when the particles' grids (dense, one each) hold more than this "
+                "many MB; 0: half of this machine's memory"),
     };
+}
+
+double physicalMemoryBytes() {
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
 }
 
 MrptRbpfConfig makeMrptRbpfConfig(const filter::EngineConfig& config) {
@@ -209,6 +219,8 @@ MrptRbpfConfig makeMrptRbpfConfig(const filter::EngineConfig& config) {
     }
     c.options.PF_options.sampleSize = static_cast<unsigned int>(config.particles);
     c.motion = motionFromParams(ps);
+    const auto mb = static_cast<double>(ps.getInt("max_map_mb"));
+    c.max_map_bytes = mb > 0.0 ? mb * 1024.0 * 1024.0 : 0.5 * physicalMemoryBytes();
     return c;
 }
 

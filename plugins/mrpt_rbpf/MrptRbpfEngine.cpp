@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 
@@ -169,6 +170,7 @@ filter::StepStats MrptRbpfEngine::process(const io::Step& step) {
         throw RuntimeError("mrpt-rbpf: MRPT failed on step " + std::to_string(step.index) + ": " +
                            mrptMessage(e.what()));
     }
+    checkMapMemory(step.index);
 
     const auto& path = builder_->mapPDF.m_particles[0].d->robotPath;
     steps_.push_back(
@@ -213,6 +215,28 @@ std::shared_ptr<const filter::Snapshot> MrptRbpfEngine::snapshot() const {
         s->particles.push_back(v);
     }
     return s;
+}
+
+void MrptRbpfEngine::checkMapMemory(std::size_t step) const {
+    if (!(config_.max_map_bytes > 0.0)) return;
+    const filter::MemoryStats m = memory();
+    if (m.map_bytes_total <= config_.max_map_bytes) return;
+    std::size_t w = 0, h = 0;
+    for (const auto& p : builder_->mapPDF.m_particles)
+        if (const auto g = p.d->mapTillNow.mapByClass<mrpt::maps::COccupancyGridMap2D>(0);
+            g && static_cast<std::size_t>(g->getSizeX()) * g->getSizeY() > w * h) {
+            w = g->getSizeX();
+            h = g->getSizeY();
+        }
+    constexpr double kMb = 1024.0 * 1024.0;
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "mrpt-rbpf: step %zu: MRPT's grids hold %.0f MB (%zu particles, one dense grid "
+                  "each, the largest %zu x %zu cells), over the limit of %.0f MB (parameter "
+                  "max_map_mb; 0 is half of this machine's memory)",
+                  step, m.map_bytes_total / kMb, particleCount(), w, h,
+                  config_.max_map_bytes / kMb);
+    throw RuntimeError(text);
 }
 
 filter::MemoryStats MrptRbpfEngine::memory() const {

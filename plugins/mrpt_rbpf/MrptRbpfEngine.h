@@ -43,6 +43,8 @@ class MrptRbpfEngine : public filter::Engine {
     const MrptRbpfConfig& config() const { return config_; }
 
    private:
+    /// RuntimeError naming the step and the sizes when the grids exceed max_map_bytes.
+    void checkMapMemory(std::size_t step) const;
     struct StepRecord {
         double t;
         Pose2 odometry;

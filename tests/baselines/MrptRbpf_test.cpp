@@ -273,3 +273,43 @@ TEST(MrptRbpfEngine, RunsAsConfiguredByTheShippedIni) {
     ASSERT_NE(mrpt_engine, nullptr);
     EXPECT_EQ(mrpt_engine->updates(), resampled);
 }
+
+TEST(MrptRbpfEngine, StopsWhenTheGridsOutgrowMaxMapMb) {
+    EXPECT_GT(mr::physicalMemoryBytes(), 0.0);
+    EXPECT_DOUBLE_EQ(mr::makeMrptRbpfConfig(configWith(4, {})).max_map_bytes,
+                     0.5 * mr::physicalMemoryBytes())
+        << "0: half of this machine's memory";
+    // The grids grow as aces is explored; a limit between the sizes at the first and the last
+    // step stops the run at the first step past it.
+    const auto steps = firstSteps(200);
+    constexpr double kMb = 1024.0 * 1024.0;
+    std::vector<double> bytes;
+    {
+        auto engine = mr::makeMrptRbpfEngine(configWith(4, {}));
+        for (const auto& s : steps) {
+            engine->process(s);
+            bytes.push_back(engine->memory().map_bytes_total);
+        }
+    }
+    const double limit_mb = std::ceil(0.5 * (bytes.front() + bytes.back()) / kMb);
+    ASSERT_LT(bytes.front(), limit_mb * kMb);
+    ASSERT_GT(bytes.back(), limit_mb * kMb) << "the grids did not grow: no limit to test";
+    std::size_t first_over = 0;
+    while (bytes[first_over] <= limit_mb * kMb) ++first_over;
+
+    auto engine = mr::makeMrptRbpfEngine(
+        configWith(4, {{"max_map_mb", std::to_string(static_cast<long>(limit_mb))}}));
+    std::size_t i = 0;
+    try {
+        for (; i < steps.size(); ++i) engine->process(steps[i]);
+        FAIL() << "no RuntimeError";
+    } catch (const rbpf::RuntimeError& e) {
+        EXPECT_EQ(i, first_over);
+        const std::string what = e.what();
+        EXPECT_NE(what.find("step " + std::to_string(steps[i].index) + ":"), std::string::npos)
+            << what;
+        EXPECT_NE(what.find("max_map_mb"), std::string::npos) << what;
+        EXPECT_NE(what.find(std::to_string(static_cast<long>(limit_mb)) + " MB"), std::string::npos)
+            << what;
+    }
+}
