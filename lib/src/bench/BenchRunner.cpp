@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <deque>
 #include <filesystem>
@@ -64,6 +65,13 @@ int exitCode(int status) {
     if (WIFEXITED(status)) return WEXITSTATUS(status);
     if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
     return -1;
+}
+
+std::string signalText(int signal) {
+    std::string text = "killed by signal " + std::to_string(signal) + " (" + strsignal(signal);
+    // What sends SIGKILL to a run unasked is usually the kernel's out-of-memory killer.
+    if (signal == SIGKILL) text += "; the kernel's out-of-memory killer sends it, see dmesg";
+    return text + ")";
 }
 
 std::string joinCommand(const std::vector<std::string>& args) {
@@ -309,6 +317,10 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
             } else {
                 r.ok = false;
                 r.error = fileTail((fs::path(r.dir) / "stderr.txt").string());
+                if (got >= 0 && WIFSIGNALED(status)) {
+                    const std::string why = signalText(WTERMSIG(status));
+                    r.error = r.error.empty() ? why : why + "; " + r.error;
+                }
             }
             running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
             ++done;

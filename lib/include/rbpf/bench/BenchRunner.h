@@ -24,7 +24,8 @@ struct BenchOptions {
 };
 
 /// One run's outcome and metrics (NaN where not measured). A failed run keeps its exit code
-/// and the tail of its stderr.
+/// (128 + the signal for a run killed by one) and the tail of its stderr, after the signal's
+/// name when it was killed.
 struct RunResult {
     std::string dataset, label, filter;
     std::size_t particles = 0;
