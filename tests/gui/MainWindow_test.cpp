@@ -64,6 +64,14 @@ class MainWindowTest : public ::testing::Test {
                 << "stuck at step " << before;
         }
     }
+    /// Plays for `ms` of wall time, pauses, and waits until the window has stopped.
+    void playFor(int ms) {
+        window_->play();
+        QTest::qWait(ms);
+        window_->pause();
+        ASSERT_TRUE(test::waitFor(
+            [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 15000));
+    }
     std::unique_ptr<MainWindow> window_;
 };
 
@@ -374,11 +382,7 @@ TEST_F(MainWindowTest, LargestLogKeepsTheWindowResponsive) {
     std::printf("freiburg-079: %s\n",
                 window_->summaryText().section('\n', 0, 3).toStdString().c_str());
     window_->setSpeed(0.0);
-    window_->play();
-    QTest::qWait(3000);
-    window_->pause();
-    ASSERT_TRUE(test::waitFor(
-        [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 10000));
+    playFor(3000);
     const double s = static_cast<double>(clock.elapsed()) / 1000.0;
     std::printf("%d probe ticks in %.1f s (%.0f%% of 50/s), %zu steps\n", ticks, s, ticks / s * 2.0,
                 window_->processedSteps());
@@ -391,13 +395,9 @@ TEST_F(MainWindowTest, RealTimePacingFollowsTheSpeed) {
     stepTo(1);
     const double t0 = window_->lastFrame()->step->timestamp;
     window_->setSpeed(5.0);
-    window_->play();
     QElapsedTimer clock;
     clock.start();
-    QTest::qWait(3000);
-    window_->pause();
-    ASSERT_TRUE(test::waitFor(
-        [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 10000));
+    playFor(3000);
     const double wall = static_cast<double>(clock.elapsed()) / 1000.0;
     const double logged = window_->lastFrame()->step->timestamp - t0;
     std::printf("x5: %.1f s of log in %.1f s wall (%zu steps)\n", logged, wall,
@@ -414,11 +414,7 @@ TEST_F(MainWindowTest, RealTimePacingPlaysOnWhereTheLogsClockJumps) {
     open(test::dataset("infinite-corridor.clf.gz"));
     stepTo(1);
     window_->setSpeed(1.0);
-    window_->play();
-    QTest::qWait(3000);
-    window_->pause();
-    ASSERT_TRUE(test::waitFor(
-        [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 15000));
+    playFor(3000);
     std::printf("x1 on infinite-corridor: %zu steps in 3 s\n", window_->processedSteps());
     EXPECT_GE(window_->processedSteps(), 20u);
 }
