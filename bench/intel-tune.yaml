@@ -113,11 +113,19 @@
 # 0.05 0.366 / 0.181 (seed 1 1.15 m), 0.10 0.441 / 0.175, 0.15 0.166 / 0.154; lf_decimation 1
 # 0.117 / 0.103, 0.052; lf_subcell 0.120 / 0.102, 0.053; lf_hit_means 0.151 / 0.126, 0.052;
 # lf_free_check 0.164 / 0.190, 0.081. So even given the reference as its odometry, the filter at
-# its defaults ends 0.27 m from it: log L moves by tens of nats per degree of heading, which the
-# motion prior (a few nats) cannot hold, and the per-step sample spread (Gaussian sigma about
-# 0.019 m and 0.55 deg on intel, most of the heading part E7's floor s_a / sqrt(12) = 0.41 deg)
-# adds up along the path. The gap to GMapping-30's 0.131 m lies in the observation model and
-# the map, not in the odometry the filter is given.
+# its defaults ends 0.27 m from it. At the default motion noise it follows its scan matcher
+# rather than the exact odometry (tight noise: 0.087 m), every pose drawn around the match
+# carries the Gaussian's spread (sigma about 0.019 m and 0.55 deg on intel, most of the heading
+# part E7's floor s_a / sqrt(12) = 0.41 deg), and with tight noise the likelihood settings still
+# move the median from 0.10 to 0.19 m. The gap to GMapping-30's 0.131 m lies in what the filter
+# makes of each scan, not in the odometry it is given.
+# A bias found on the way: on maps built from the reference poses, the hill-climb optimum from
+# each reference pose lies 8.6 mm ahead of it on intel (7.8 mm on infinite-corridor), heading
+# unbiased (-0.013 deg). Beams ending just beyond a wall cell clear its near side, so walls sit
+# a fraction of a cell away from where they were seen from. Sparing the 1 or 2 cells around each
+# endpoint from the beam's miss updates (a throwaway build) cut it to 4.3 / 3.1 mm, but intel
+# seeds 1-20 gave 1.035 / 0.205 and 0.505 / 0.191 (2 over 1 m each), seeds 21-40 with 2 cells
+# 2.085 / 0.269 (4), aces seeds 1-10 1.002 / 0.721 (3), freiburg-101 0.072 / 0.072: not better.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
