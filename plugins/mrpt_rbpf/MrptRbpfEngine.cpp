@@ -106,6 +106,11 @@ Pose2 MrptRbpfEngine::lastPose(std::size_t i) const {
     return path.empty() ? Pose2{} : toPose2(path.back());
 }
 
+std::shared_ptr<mrpt::maps::COccupancyGridMap2D> MrptRbpfEngine::gridOf(std::size_t i) const {
+    return builder_->mapPDF.m_particles[i]
+        .d->mapTillNow.mapByClass<mrpt::maps::COccupancyGridMap2D>(0);
+}
+
 Pose2 MrptRbpfEngine::poseAt(const std::vector<Pose2>& path, const StepRecord& r) const {
     const Pose2 base = r.path_index < path.size() ? path[r.path_index] : Pose2{};
     return base.oplus(r.odometry.ominus(r.anchor_odometry));
@@ -189,7 +194,7 @@ std::shared_ptr<const filter::Snapshot> MrptRbpfEngine::snapshot() const {
     const auto& ps = builder_->mapPDF.m_particles;
     const std::size_t best = bestIndex();
     s->best_index = best;
-    const auto grid = ps[best].d->mapTillNow.mapByClass<mrpt::maps::COccupancyGridMap2D>(0);
+    const auto grid = gridOf(best);
     if (grid) s->map = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(*grid);
 
     std::vector<Pose2> path;
@@ -222,8 +227,8 @@ void MrptRbpfEngine::checkMapMemory(std::size_t step) const {
     const filter::MemoryStats m = memory();
     if (m.map_bytes_total <= config_.max_map_bytes) return;
     std::size_t w = 0, h = 0;
-    for (const auto& p : builder_->mapPDF.m_particles)
-        if (const auto g = p.d->mapTillNow.mapByClass<mrpt::maps::COccupancyGridMap2D>(0);
+    for (std::size_t i = 0; i < particleCount(); ++i)
+        if (const auto g = gridOf(i);
             g && static_cast<std::size_t>(g->getSizeX()) * g->getSizeY() > w * h) {
             w = g->getSizeX();
             h = g->getSizeY();
@@ -242,8 +247,8 @@ void MrptRbpfEngine::checkMapMemory(std::size_t step) const {
 filter::MemoryStats MrptRbpfEngine::memory() const {
     // Every MRPT particle owns a full grid (no sharing).
     double total = 0.0;
-    for (const auto& p : builder_->mapPDF.m_particles) {
-        const auto grid = p.d->mapTillNow.mapByClass<mrpt::maps::COccupancyGridMap2D>(0);
+    for (std::size_t i = 0; i < particleCount(); ++i) {
+        const auto grid = gridOf(i);
         if (grid)
             total += static_cast<double>(grid->getSizeX()) * grid->getSizeY() *
                      sizeof(mrpt::maps::COccupancyGridMap2D::cellType);

@@ -53,6 +53,8 @@ class MrptRbpfEngine : public filter::Engine {
     };
     std::size_t bestIndex() const;
     Pose2 lastPose(std::size_t i) const;
+    /// Particle i's occupancy grid (nullptr when its map has none).
+    std::shared_ptr<mrpt::maps::COccupancyGridMap2D> gridOf(std::size_t i) const;
     Pose2 poseAt(const std::vector<Pose2>& path, const StepRecord& r) const;
 
     std::unique_ptr<mrpt::slam::CMetricMapBuilderRBPF> builder_;
