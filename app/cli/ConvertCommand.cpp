@@ -24,20 +24,21 @@ io::RawlogLayout chooseLayout(const Args& args, io::LogFormat input) {
                                                        : io::RawlogLayout::SensoryFrames;
 }
 
+constexpr const char* kConvertUsage = "usage: rbpf convert IN OUT [--format obs|sf]";
+
 }  // namespace
 
 int runConvert(const std::vector<std::string>& argv) {
     const Args args(argv, {"format"}, {"help"});
     if (args.flag("help")) {
-        std::fputs(
-            "usage: rbpf convert IN OUT [--format obs|sf]\n"
+        std::printf(
+            "%s\n"
             "  CARMEN or rawlog IN to an MRPT rawlog OUT: observations-only (obs) or sensory\n"
             "  frames (sf); by default CARMEN becomes sf and a rawlog the other layout\n",
-            stdout);
+            kConvertUsage);
         return 0;
     }
-    if (args.positional().size() != 2)
-        throw ConfigError("usage: rbpf convert IN OUT [--format obs|sf]");
+    if (args.positional().size() != 2) throw ConfigError(kConvertUsage);
     const std::string& in = args.positional()[0];
     const std::string& out = args.positional()[1];
     std::error_code ec;

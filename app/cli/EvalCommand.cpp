@@ -11,8 +11,9 @@ namespace rbpf::cli {
 namespace {
 
 constexpr const char* kEvalUsage =
-    "usage: rbpf eval --estimate T.txt --reference R.txt [--relations REL]... [--tolerance S]\n"
-    "                 [--json]\n"
+    "usage: rbpf eval --estimate T.txt --reference R.txt [--relations REL]... [--tolerance S] "
+    "[--json]";
+constexpr const char* kEvalHelp =
     "  ATE (RMSE after the best SE(2) alignment) of T.txt against R.txt, poses paired by time\n"
     "  within S seconds (default 0.001), or by scan order when the reference repeats times;\n"
     "  with --relations, the Kummerle 2009 relative error over each relation file\n";
@@ -22,13 +23,12 @@ constexpr const char* kEvalUsage =
 int runEval(const std::vector<std::string>& argv) {
     const Args args(argv, {"estimate", "reference", "relations", "tolerance"}, {"json", "help"});
     if (args.flag("help")) {
-        std::fputs(kEvalUsage, stdout);
+        std::printf("%s\n%s", kEvalUsage, kEvalHelp);
         return 0;
     }
     if (!args.positional().empty())
-        throw ConfigError("unexpected argument '" + args.positional().front() +
-                          "' (usage: rbpf eval --estimate T.txt --reference R.txt "
-                          "[--relations REL]... [--tolerance S] [--json])");
+        throw ConfigError("unexpected argument '" + args.positional().front() + "' (" + kEvalUsage +
+                          ")");
     const auto estimate = args.value("estimate");
     if (!estimate) throw ConfigError("missing option --estimate T.txt");
     const auto reference = args.value("reference");
