@@ -70,7 +70,7 @@ class MainWindowTest : public ::testing::Test {
         QTest::qWait(ms);
         window_->pause();
         ASSERT_TRUE(test::waitFor(
-            [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 15000));
+            [&] { return !window_->isPlaying() && !window_->lastFrame()->playing; }, 10000));
     }
     std::unique_ptr<MainWindow> window_;
 };
