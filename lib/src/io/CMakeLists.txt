@@ -4,6 +4,7 @@ target_sources(rbpf_core PRIVATE
   GzStream.cpp
   LogFormat.cpp
   LogSummary.cpp
+  MrptTime.cpp
   OdometryInterpolator.cpp
   OpenSource.cpp
   RawlogSource.cpp

@@ -1,6 +1,7 @@
 #include "RawlogSource.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/io/MrptTime.h>
 #include <rbpf/io/ScanNormalization.h>
 
 #include <mrpt/obs/CActionCollection.h>
@@ -22,7 +23,7 @@ void RawlogSource::handleObservation(const mrpt::obs::CObservation& obs) {
     if (const auto* odo = dynamic_cast<const mrpt::obs::CObservationOdometry*>(&obs)) {
         if (odometry_kind_ == OdometryKind::None) odometry_kind_ = OdometryKind::Observations;
         if (odometry_kind_ != OdometryKind::Observations) return;
-        interp_.addOdometry({mrpt::Clock::toDouble(odo->timestamp),
+        interp_.addOdometry({toSeconds(odo->timestamp),
                              {odo->odometry.x(), odo->odometry.y(), odo->odometry.phi()}});
         ++odometry_records_;
         return;
@@ -58,7 +59,7 @@ void RawlogSource::handleActions(const mrpt::obs::CActionCollection& acts) {
     accumulated_ = accumulated_.oplus({inc.x(), inc.y(), inc.phi()});
     ++odometry_records_;
     if (move->timestamp != INVALID_TIMESTAMP)
-        interp_.addOdometry({mrpt::Clock::toDouble(move->timestamp), accumulated_});
+        interp_.addOdometry({toSeconds(move->timestamp), accumulated_});
     else
         untimed_odometry_ = accumulated_;
 }

@@ -1,3 +1,4 @@
+#include <rbpf/io/MrptTime.h>
 #include <rbpf/io/ScanNormalization.h>
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -44,7 +45,7 @@ Scan normalizeObservation(mrpt::obs::CObservation2DRangeScan& obs, const SourceO
         obs.rightToLeft = true;
     }
     Scan scan;
-    scan.timestamp = mrpt::Clock::toDouble(obs.timestamp);
+    scan.timestamp = toSeconds(obs.timestamp);
     scan.sensor_pose = {obs.sensorPose.x(), obs.sensorPose.y(), obs.sensorPose.yaw()};
     scan.max_range = obs.maxRange;
     if (n >= 2) {
