@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 using rbpf::TimedPose;
-using rbpf::eval::matchByTimestamp;
+using rbpf::eval::Pairing;
+using rbpf::eval::ReferencePairing;
 using rbpf::eval::TimeIndex;
 
 namespace {
@@ -36,10 +37,12 @@ TEST(TimeIndex, EmptyIndexMatchesNothing) {
     EXPECT_EQ(index.nearest(0.0, 1e9), std::nullopt);
 }
 
-TEST(TimeIndex, MatchByTimestampLeavesOutUnmatchedPoses) {
+TEST(ReferencePairing, ByTimeLeavesOutUnmatchedPoses) {
     const auto reference = atTimes({0.0, 1.0004, 2.0, 3.0});
     const auto estimate = atTimes({0.0, 1.0, 1.5, 2.002, 3.0, 10.0});
-    const auto m = matchByTimestamp(estimate, TimeIndex(reference), 1e-3);
+    const ReferencePairing pairing(reference, 1e-3);
+    EXPECT_EQ(pairing.pairing(), Pairing::Time);
+    const auto m = pairing.match(estimate);
     ASSERT_EQ(m.size(), 3u);
     EXPECT_EQ(m[0].estimate, 0u);
     EXPECT_EQ(m[0].reference, 0u);
@@ -60,4 +63,17 @@ TEST(TimeIndex, CountsPosesThatShareATimestamp) {
     EXPECT_EQ(shared.countAt(4.0), 3u);
     EXPECT_EQ(shared.countAt(1.0), 2u);
     EXPECT_EQ(shared.countAt(2.0), 1u);
+}
+
+TEST(ReferencePairing, RepeatedTimesPairByPositionWhereTheTimesAgree) {
+    // Every scan of freiburg-campus is stamped 0; the last two here carry times of their own.
+    const auto reference = atTimes({0.0, 0.0, 0.0, 5.0, 6.0});
+    const ReferencePairing pairing(reference, 1e-3);
+    EXPECT_EQ(pairing.pairing(), Pairing::Order);
+    EXPECT_EQ(pairing.find(1, 0.0), std::optional<std::size_t>(1));
+    EXPECT_EQ(pairing.find(2, 0.0), std::optional<std::size_t>(2));
+    EXPECT_EQ(pairing.find(4, 6.0), std::optional<std::size_t>(4));
+    // By time the pose at 6 s is reference 4 wherever it sits; by order it must sit there.
+    EXPECT_EQ(pairing.find(3, 6.0), std::nullopt);
+    EXPECT_EQ(pairing.find(5, 0.0), std::nullopt);  // past the reference's end
 }

@@ -1,5 +1,6 @@
 #include "TestFiles.h"
 
+#include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/io/LogFormat.h>
 #include <rbpf/io/LogSummary.h>
 #include <rbpf/io/Source.h>
@@ -68,6 +69,85 @@ TEST(Convert, CarmenToSensoryFramesToObservationsKeepsScansAndOdometry) {
     const auto original = readAll(in);
     expectSameSteps(original, readAll(sf));
     expectSameSteps(original, readAll(obs));
+}
+
+// infinite-corridor's clock starts at -0.446 s: MRPT's own Clock::toDouble would read those
+// first scans back at about 1.8e12 s.
+TEST(Convert, TimesBefore1970SurviveARawlog) {
+    test::TempDir dir;
+    const std::string in = test::datasets() + "/radish/infinite-corridor.clf.gz";
+    const std::string obs = dir.file("corridor-obs.rawlog");
+    std::string out;
+    ASSERT_EQ(rbpf("convert '" + in + "' '" + obs + "' --format obs", &out, dir.file("")), 0)
+        << out;
+    const auto original = readAll(in);
+    ASSERT_LT(original.front().timestamp, 0.0);
+    expectSameSteps(original, readAll(obs));
+}
+
+// The scans unchanged and each one's odometry its pose in the reference: paired by time on
+// intel, by scan order on freiburg-campus (every scan stamped 0).
+TEST(Convert, OdometryFromAReferenceIsThatReference) {
+    test::TempDir dir;
+    for (const std::string name : {"intel", "freiburg-campus"}) {
+        SCOPED_TRACE(name);
+        const std::string in = test::datasets() + "/radish/" + name + ".clf.gz";
+        const std::string ref = test::datasets() + "/radish/" + name + ".ref.txt";
+        const std::string exact = dir.file(name + "-exact.rawlog");
+        std::string out;
+        ASSERT_EQ(rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "'", &out,
+                       dir.file("")),
+                  0)
+            << out;
+        EXPECT_NE(out.find(", odometry from " + ref), std::string::npos) << out;
+        const auto original = readAll(in);
+        auto expected = original;
+        const auto poses = eval::readTrajectory(ref);
+        ASSERT_EQ(poses.size(), expected.size());
+        for (std::size_t i = 0; i < expected.size(); ++i) {
+            ASSERT_NEAR(poses[i].t, expected[i].timestamp, 1e-3);
+            expected[i].odometry = poses[i].pose;
+        }
+        const auto converted = readAll(exact);
+        expectSameSteps(expected, converted);
+        // The log's own odometry differs, so the test sees the replacement.
+        EXPECT_GT(std::hypot(original.back().odometry.x - converted.back().odometry.x,
+                             original.back().odometry.y - converted.back().odometry.y),
+                  0.5);
+    }
+}
+
+TEST(Convert, AReferenceWithoutAScansPoseIsAnError) {
+    test::TempDir dir;
+    const std::string in = dir.file("tiny.log");
+    test::writeText(in, "FLASER 3 1 2 3 0 0 0 1 0 0 5 h 5\nFLASER 3 1 2 3 0 0 0 2 0 0 6 h 6\n");
+    const std::string ref = dir.file("ref.txt");
+    test::writeText(ref, "5 1 2 0.5\n5.5 1 2 0.5\n");
+    const std::string exact = dir.file("exact.rawlog");
+    std::string out;
+    EXPECT_EQ(rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "'", &out,
+                   dir.file("")),
+              2)
+        << out;
+    EXPECT_NE(out.find(ref + ": no pose for scan 2 (t = 6 s) within 0.001 s"), std::string::npos)
+        << out;
+    EXPECT_FALSE(std::filesystem::exists(exact));
+    // A wider tolerance finds 5.5 s for the scan at 6 s.
+    ASSERT_EQ(
+        rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "' --tolerance 0.6",
+             &out, dir.file("")),
+        0)
+        << out;
+    EXPECT_EQ(readAll(exact).size(), 2u);
+    EXPECT_EQ(rbpf("convert '" + in + "' '" + exact + "' --tolerance 1", &out, dir.file("")), 1)
+        << out;
+    EXPECT_NE(out.find("--tolerance: only with --odometry-from"), std::string::npos) << out;
+    test::writeText(ref, "5 1 2\n");
+    EXPECT_EQ(rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "'", &out,
+                   dir.file("")),
+              2)
+        << out;
+    EXPECT_NE(out.find(ref + ":1"), std::string::npos) << out;
 }
 
 TEST(Convert, ExplicitFormatAndErrorsGiveTheDocumentedExitCodes) {

@@ -1,5 +1,4 @@
 #include <rbpf/eval/Ate.h>
-#include <rbpf/eval/TimeIndex.h>
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -36,15 +35,9 @@ Pose2 alignSE2(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
 AteResult computeAte(const std::vector<TimedPose>& estimate,
                      const std::vector<TimedPose>& reference, double tolerance) {
     AteResult r;
-    const TimeIndex reference_index(reference);
-    r.reference_repeats = reference_index.repeated();
-    std::vector<Match> matches;
-    if (r.pairing() == Pairing::Time) {
-        matches = matchByTimestamp(estimate, reference_index, tolerance);
-    } else {
-        for (std::size_t i = 0; i < std::min(estimate.size(), reference.size()); ++i)
-            if (std::fabs(estimate[i].t - reference[i].t) <= tolerance) matches.push_back({i, i});
-    }
+    const ReferencePairing pairing(reference, tolerance);
+    r.reference_repeats = pairing.repeated();
+    const std::vector<Match> matches = pairing.match(estimate);
     r.matched = matches.size();
     r.unmatched = estimate.size() - matches.size();
     if (matches.empty()) {

@@ -43,12 +43,21 @@ std::optional<std::size_t> TimeIndex::nearest(double t, double tolerance) const 
     return best;
 }
 
-std::vector<Match> matchByTimestamp(const std::vector<TimedPose>& estimate, const TimeIndex& index,
-                                    double tolerance) {
+ReferencePairing::ReferencePairing(const std::vector<TimedPose>& reference, double tolerance)
+    : reference_(reference), index_(reference), tolerance_(tolerance) {}
+
+std::optional<std::size_t> ReferencePairing::find(std::size_t position, double t) const {
+    if (pairing() == Pairing::Time) return index_.nearest(t, tolerance_);
+    if (position < reference_.size() && std::fabs(reference_[position].t - t) <= tolerance_)
+        return position;
+    return std::nullopt;
+}
+
+std::vector<Match> ReferencePairing::match(const std::vector<TimedPose>& poses) const {
     std::vector<Match> matches;
-    matches.reserve(estimate.size());
-    for (std::size_t i = 0; i < estimate.size(); ++i)
-        if (const auto j = index.nearest(estimate[i].t, tolerance)) matches.push_back({i, *j});
+    matches.reserve(poses.size());
+    for (std::size_t i = 0; i < poses.size(); ++i)
+        if (const auto j = find(i, poses[i].t)) matches.push_back({i, *j});
     return matches;
 }
 

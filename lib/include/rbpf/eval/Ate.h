@@ -1,17 +1,12 @@
 #pragma once
 
 #include <rbpf/core/Pose2.h>
+#include <rbpf/eval/TimeIndex.h>
 
 #include <cstddef>
 #include <vector>
 
 namespace rbpf::eval {
-
-/// How estimate poses were paired with reference poses.
-enum class Pairing {
-    Time,   ///< each estimate pose with the reference pose nearest in time
-    Order,  ///< the i-th with the i-th, where their times agree: the reference's times repeat
-};
 
 /// Absolute trajectory error of position after the best SE(2) alignment (metres).
 /// Statistics are NaN when nothing matched.
@@ -34,12 +29,9 @@ struct AteResult {
 /// empty input gives the identity.
 Pose2 alignSE2(const std::vector<Pose2>& a, const std::vector<Pose2>& b);
 
-/// ATE of `estimate` against `reference`, pairing poses by nearest timestamp within
-/// `tolerance` seconds (the radish .ref.txt timestamps equal the scan timestamps). When
-/// reference poses share timestamps (some CARMEN logs stamp every scan alike: freiburg-campus
-/// 0, infinite-corridor 4294970000), time cannot tell them apart: both trajectories are then
-/// taken as one pose per scan of the same log, and the i-th poses are paired where their
-/// timestamps agree within `tolerance`.
+/// ATE of `estimate` against `reference`, its poses paired as ReferencePairing says (by
+/// nearest timestamp within `tolerance` seconds, the radish .ref.txt timestamps being the scan
+/// timestamps, or by scan order when the reference's times repeat).
 AteResult computeAte(const std::vector<TimedPose>& estimate,
                      const std::vector<TimedPose>& reference, double tolerance = 1e-3);
 
