@@ -176,6 +176,81 @@ TEST(BenchCli, TinySpecProducesEveryFileAndRecordsFailures) {
     }
 }
 
+// freiburg-101 twice, as recorded and with its reference as the odometry, through `basic` with
+// one particle and no motion noise, which follows whatever odometry it is given.
+TEST(BenchCli, ReferenceOdometryDatasetsRunOnTheReferencePoses) {
+    const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_reference_odometry_test";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream spec(dir / "exact.yaml");
+    spec << "datasets_dir: " << RBPF_DATASETS_DIR
+         << "\n"
+            "datasets:\n"
+            "  - radish: freiburg-101\n"
+            "  - name: exact\n"
+            "    radish: freiburg-101\n"
+            "    odometry: reference\n"
+            "filters:\n"
+            "  - label: dead-reckoning\n"
+            "    filter: basic\n"
+            "    params: {srr: 0, srt: 0, str: 0, stt: 0, sigma0: 1e-6, sigma0_theta: 1e-6}\n"
+            "particles: [1]\n"
+            "map_args: [--set, output.octomap=false]\n";
+    spec.close();
+    const auto r =
+        runCommand(rbpf::test::rbpfExe() + " bench " + shellQuote((dir / "exact.yaml").string()) +
+                   " --out " + shellQuote((dir / "out").string()) + " --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string command = readFile(dir / "out" / "datasets" / "exact" / "command.txt");
+    EXPECT_NE(command.find(" convert "), std::string::npos) << command;
+    EXPECT_NE(command.find("--odometry-from"), std::string::npos) << command;
+    EXPECT_NE(command.find("freiburg-101.ref.txt"), std::string::npos) << command;
+    const auto rows = lines(readFile(dir / "out" / "results.csv"));
+    ASSERT_EQ(rows.size(), 3u);
+    const auto header = rows[0];
+    const auto column = [&](const std::string& row, const std::string& name) {
+        std::vector<std::string> cells, names;
+        std::istringstream h(header), c(row);
+        for (std::string x; std::getline(h, x, ',');) names.push_back(x);
+        for (std::string x; std::getline(c, x, ',');) cells.push_back(x);
+        for (std::size_t i = 0; i < names.size() && i < cells.size(); ++i)
+            if (names[i] == name) return std::stod(cells[i]);
+        ADD_FAILURE() << name << " not in " << row;
+        return -1.0;
+    };
+    for (const auto& row : {rows[1], rows[2]}) {
+        ASSERT_NE(row.find(",ok,"), std::string::npos) << row;
+        if (row.rfind("\"exact\",", 0) == 0)
+            EXPECT_LT(column(row, "ate_rmse_m"), 1e-3) << row;
+        else
+            EXPECT_GT(column(row, "ate_rmse_m"), 0.1) << row;
+    }
+    fs::remove_all(dir);
+}
+
+TEST(BenchCli, ReferenceOdometryNeedsAReferenceAndARecordedLog) {
+    const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_bad_odometry_test";
+    fs::create_directories(dir);
+    std::ofstream(dir / "my.clf") << "FLASER 3 1 2 3 0 0 0 1 0 0 5 h 5\n";
+    const std::pair<const char*, const char*> cases[] = {
+        {"  - name: x\n    log: my.clf\n    odometry: reference\n",
+         "dataset 'x': odometry: reference needs a reference trajectory"},
+        {"  - name: x\n    sim: {world: lab}\n    odometry: reference\n", "datasets[0].odometry"},
+        {"  - name: x\n    log: my.clf\n    odometry: wheels\n", "datasets[0].odometry"},
+    };
+    for (const auto& [dataset, message] : cases) {
+        std::ofstream bad(dir / "bad.yaml");
+        bad << "datasets:\n" << dataset << "filters: [basic]\nparticles: [3]\n";
+        bad.close();
+        const auto r =
+            runCommand(rbpf::test::rbpfExe() + " bench " + shellQuote((dir / "bad.yaml").string()) +
+                       " --out " + shellQuote((dir / "bad-out").string()));
+        EXPECT_EQ(r.exit_code, 1) << dataset << r.output;
+        EXPECT_NE(r.output.find(message), std::string::npos) << dataset << r.output;
+    }
+    fs::remove_all(dir);
+}
+
 TEST(BenchCli, BadSpecIsAConfigErrorNamingTheKey) {
     const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_bad_spec_test";
     fs::create_directories(dir);

@@ -96,29 +96,35 @@ struct Job {
     std::vector<std::string> args;
 };
 
-// Generates one simulated dataset, synchronously; returns the failure text or "".
+// Generates one dataset, synchronously: a simulated world (kept once made), or a recorded log
+// with the reference as its odometry (always remade: a copy cut short would look whole).
+// Returns the failure text or "".
 std::string generate(const DatasetSpec& d, const BenchOptions& options) {
     const fs::path dir = fs::path(d.log).parent_path();
-    if (fs::exists(dir / "sim.yaml") && fs::exists(d.log) && fs::exists(d.truth_map)) return {};
+    if (d.simulated && fs::exists(dir / "sim.yaml") && fs::exists(d.log) && fs::exists(d.truth_map))
+        return {};
     fs::create_directories(dir);
-    std::vector<std::string> args{options.exe, "sim"};
-    args.insert(args.end(), d.sim_args.begin(), d.sim_args.end());
-    args.push_back("--out");
-    args.push_back(dir.string());
+    const std::string tool = d.simulated ? "sim" : "convert";
+    std::vector<std::string> args{options.exe, tool};
+    if (d.simulated) {
+        args.insert(args.end(), d.sim_args.begin(), d.sim_args.end());
+        args.insert(args.end(), {"--out", dir.string()});
+    } else {
+        args.insert(args.end(), {d.source_log, d.log, "--odometry-from", d.reference});
+    }
     {
         std::ofstream cmd(dir / "command.txt");
         cmd << joinCommand(args) << "\n";
     }
-    const pid_t pid =
-        spawn(args, (dir / "sim-stdout.txt").string(), (dir / "sim-stderr.txt").string());
+    const std::string err = (dir / (tool + "-stderr.txt")).string();
+    const pid_t pid = spawn(args, (dir / (tool + "-stdout.txt")).string(), err);
     int status = 0;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
     const int code = exitCode(status);
     if (code == 0 && fs::exists(d.log)) return {};
-    fs::remove(dir / "sim.yaml");
-    return "rbpf sim failed (exit " + std::to_string(code) +
-           "): " + fileTail((dir / "sim-stderr.txt").string());
+    if (d.simulated) fs::remove(dir / "sim.yaml");
+    return "rbpf " + tool + " failed (exit " + std::to_string(code) + "): " + fileTail(err);
 }
 
 }  // namespace
@@ -231,7 +237,8 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
 
     std::vector<std::string> dataset_error(spec.datasets.size());
     for (std::size_t i = 0; i < spec.datasets.size(); ++i)
-        if (spec.datasets[i].simulated && !options.rescore_only)
+        if ((spec.datasets[i].simulated || spec.datasets[i].reference_odometry) &&
+            !options.rescore_only)
             dataset_error[i] = generate(spec.datasets[i], options);
 
     std::vector<RunResult> results;

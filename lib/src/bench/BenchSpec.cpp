@@ -98,8 +98,9 @@ BenchSpec loadBenchSpec(const std::string& path) {
         const yaml& d = doc["datasets"].asSequence()[i];
         const std::string key = "datasets[" + std::to_string(i) + "]";
         if (!d.isMap()) ctx.fail(key, "must be a mapping");
-        ctx.onlyKeys(d, key + ".",
-                     {"name", "sim", "radish", "log", "reference", "relations", "loops", "map"});
+        ctx.onlyKeys(
+            d, key + ".",
+            {"name", "sim", "radish", "log", "reference", "relations", "loops", "map", "odometry"});
         DatasetSpec ds;
         const int kinds = d.has("sim") + d.has("radish") + d.has("log");
         if (kinds != 1) ctx.fail(key, "needs exactly one of sim, radish, log");
@@ -118,6 +119,14 @@ BenchSpec loadBenchSpec(const std::string& path) {
             ds.local_relations = file("relations");
             ds.loop_relations = file("loops");
             ds.truth_map = file("map");
+        }
+        if (d.has("odometry")) {
+            const std::string o = ctx.scalar(d["odometry"], key + ".odometry");
+            if (o != "log" && o != "reference")
+                ctx.fail(key + ".odometry", "must be log or reference, not '" + o + "'");
+            if (ds.simulated && o == "reference")
+                ctx.fail(key + ".odometry", "reference needs a recorded log, not sim");
+            ds.reference_odometry = o == "reference";
         }
         if (d.has("name"))
             ds.name = ctx.scalar(d["name"], key + ".name");
@@ -219,6 +228,15 @@ void resolveDatasets(BenchSpec& spec, const std::string& out_dir, const std::str
             d.reference = opt(".ref.txt");
             d.local_relations = opt(".relations");
             d.loop_relations = opt(".loops");
+        }
+        if (d.reference_odometry) {
+            if (d.reference.empty())
+                throw ConfigError("dataset '" + d.name +
+                                  "': odometry: reference needs a reference trajectory");
+            d.source_log = d.log;
+            d.log = (fs::absolute(fs::path(out_dir) / "datasets" / d.name) /
+                     "reference-odometry.rawlog")
+                        .string();
         }
     }
 }

@@ -20,6 +20,10 @@ struct DatasetSpec {
     std::string local_relations;        ///< empty: none
     std::string loop_relations;         ///< empty: none
     std::string truth_map;              ///< map_server YAML of the exact map; empty: none
+    /// `odometry: reference`: `log` is a copy of `source_log` made by `rbpf convert
+    /// --odometry-from reference` into OUT/datasets/<name>, so the filters run on exact odometry.
+    bool reference_odometry = false;
+    std::string source_log;  ///< the recorded log, when reference_odometry
 };
 
 /// One filter configuration; `label` names it in paths, tables and plots.
@@ -58,8 +62,9 @@ BenchSpec loadBenchSpec(const std::string& path);
 
 /// Fills the paths of radish and explicit datasets: radish names against `datasets_dir` (the
 /// --datasets option; else the spec's datasets_dir; else $RBPF_DATASETS_DIR), simulated ones
-/// under `out_dir`/datasets/<name>. Throws ConfigError naming the dataset when a radish log is
-/// not found or no datasets folder is known.
+/// under `out_dir`/datasets/<name>, as are the exact-odometry copies of `odometry: reference`.
+/// Throws ConfigError naming the dataset when a radish log is not found, no datasets folder is
+/// known, or `odometry: reference` has no reference.
 void resolveDatasets(BenchSpec& spec, const std::string& out_dir, const std::string& datasets_dir);
 
 }  // namespace rbpf::bench
