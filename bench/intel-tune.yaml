@@ -107,7 +107,8 @@
 #   0.185, 1.029 / 0.094 (1), 138 GA rounds against about 620; g 0.1 0.446 / 0.226, 0.411 / 0.110
 #   (1); with s = 0.5, g 0.04 0.792 / 0.188 (1), g 0.2 0.816 / 0.209 (2).
 # The floor: intel.clf.gz with each FLASER line's two pose triples replaced by that scan's
-# reference pose and the ODOM lines dropped, so the odometry is exact (ATE 0). Seeds 1-5 (mean /
+# reference pose and the ODOM lines dropped, so the odometry is exact (ATE 0). (Now repeatable:
+# bench/intel-floor.yaml, `odometry: reference`, gives the same figures.) Seeds 1-5 (mean /
 # median ATE, median loop): the default 0.268 / 0.275, 0.119; with motion noise 0.01 for srr, srt,
 # str and stt 0.140 / 0.087, 0.049 (seeds at 0.06-0.39 m). With that tight motion model: lf_std_hit
 # 0.05 0.366 / 0.181 (seed 1 1.15 m), 0.10 0.441 / 0.175, 0.15 0.166 / 0.154; lf_decimation 1

@@ -1,0 +1,39 @@
+# Issue 3's floor: what annealed-ga makes of intel's scans when its odometry is exact (the
+# reference poses, `odometry: reference`), beside the log as recorded.
+# Run: rbpf bench bench/intel-floor.yaml --out /tmp/intel-floor -j 2 --quiet (30 runs, about
+# 5 s CPU each: 1.5 min with -j 2).
+# Result, 2026-12-16 at e77c768 (mean / median ATE, mean / median loop error in m, runs over 1 m):
+#   intel          annealed-ga P 0.227 / 0.206, 0.148 / 0.097 (0); tight motion 12.397 / 12.429
+#                  (5: the log's odometry is not that good); alpha=0 2.546 / 0.184 (1).
+#   intel-exact    annealed-ga P 0.268 / 0.275, 0.116 / 0.119 (0); tight motion 0.140 / 0.087,
+#                  0.109 / 0.049 (0; seeds 0.06, 0.10, 0.39, 0.07, 0.09); alpha=0 0.208 / 0.220,
+#                  0.105 / 0.086 (0).
+# The intel-exact rows are, to the digit, those of the hand-made CARMEN copy of the sixth sweep
+# (bench/intel-tune.yaml, "The floor"). At its defaults the filter, given exact odometry, ends no
+# nearer the reference than with intel's own; it follows its scan matcher. Only a motion model
+# as tight as the exact odometry deserves brings the median under GMapping-30's 0.131 m.
+name: intel-floor
+description: >-
+  annealed-ga (mode P) on intel at N = 8, as recorded and with the reference as its odometry:
+  the default, a tight motion model (0.01 for srr, srt, str and stt) and GMapping's proposal
+  (alpha = 0).
+datasets_dir: ../../shared/datasets
+datasets:
+  - radish: intel
+  - name: intel-exact
+    radish: intel
+    odometry: reference
+filters:
+  - label: annealed-ga P
+    filter: annealed-ga
+    params: {mode: P, threads: 1}
+  - label: tight motion
+    filter: annealed-ga
+    params: {mode: P, srr: 0.01, srt: 0.01, str: 0.01, stt: 0.01, threads: 1}
+  - label: alpha=0
+    filter: annealed-ga
+    params: {mode: P, alpha_schedule: constant, alpha: 0, threads: 1}
+particles: [8]
+seeds: [1, 2, 3, 4, 5]
+map_args: [--set, output.octomap=false]
+target: {metric: ate_rmse_m, at_most: 0.131}
