@@ -195,8 +195,9 @@ std::vector<ParamSpec> mrptRbpfParams() {
         real("thrun_alfa3", 0.01, 0.0, 100.0, "Thrun model alfa3_trans_trans"),
         real("thrun_alfa4", 0.0001 / kDegToRad, 0.0, 100.0, "Thrun model alfa4_trans_rot"),
         integer("max_map_mb", 0, 0, 100000000,
-                "stop the run when the particles' grids (dense, one each) hold more than this "
-                "many MB; 0: half of this machine's memory"),
+                "stop the run when the particles' grids (dense, one each) could hold more than "
+                "this many MB after the next resampling (every particle a copy of the largest); "
+                "0: half of this machine's memory"),
     };
 }
 

@@ -222,10 +222,23 @@ std::shared_ptr<const filter::Snapshot> MrptRbpfEngine::snapshot() const {
     return s;
 }
 
+double MrptRbpfEngine::gridBytes(std::size_t i) const {
+    const auto grid = gridOf(i);
+    return grid ? static_cast<double>(grid->getSizeX()) * grid->getSizeY() *
+                      sizeof(mrpt::maps::COccupancyGridMap2D::cellType)
+                : 0.0;
+}
+
+double MrptRbpfEngine::worstCaseMapBytes() const {
+    double largest = 0.0;
+    for (std::size_t i = 0; i < particleCount(); ++i) largest = std::max(largest, gridBytes(i));
+    return std::max(memory().map_bytes_total, largest * static_cast<double>(particleCount()));
+}
+
 void MrptRbpfEngine::checkMapMemory(std::size_t step) const {
     if (!(config_.max_map_bytes > 0.0)) return;
-    const filter::MemoryStats m = memory();
-    if (m.map_bytes_total <= config_.max_map_bytes) return;
+    const double worst = worstCaseMapBytes();
+    if (worst <= config_.max_map_bytes) return;
     std::size_t w = 0, h = 0;
     for (std::size_t i = 0; i < particleCount(); ++i)
         if (const auto g = gridOf(i);
@@ -234,12 +247,13 @@ void MrptRbpfEngine::checkMapMemory(std::size_t step) const {
             h = g->getSizeY();
         }
     constexpr double kMb = 1024.0 * 1024.0;
-    char text[400];
+    char text[480];
     std::snprintf(text, sizeof text,
                   "mrpt-rbpf: step %zu: MRPT's grids hold %.0f MB (%zu particles, one dense grid "
-                  "each, the largest %zu x %zu cells), over the limit of %.0f MB (parameter "
-                  "max_map_mb; 0 is half of this machine's memory)",
-                  step, m.map_bytes_total / kMb, particleCount(), w, h,
+                  "each, the largest %zu x %zu cells); copied to every particle by a resampling "
+                  "they would hold %.0f MB, over the limit of %.0f MB (parameter max_map_mb; 0 is "
+                  "half of this machine's memory)",
+                  step, memory().map_bytes_total / kMb, particleCount(), w, h, worst / kMb,
                   config_.max_map_bytes / kMb);
     throw RuntimeError(text);
 }
@@ -247,12 +261,7 @@ void MrptRbpfEngine::checkMapMemory(std::size_t step) const {
 filter::MemoryStats MrptRbpfEngine::memory() const {
     // Every MRPT particle owns a full grid (no sharing).
     double total = 0.0;
-    for (std::size_t i = 0; i < particleCount(); ++i) {
-        const auto grid = gridOf(i);
-        if (grid)
-            total += static_cast<double>(grid->getSizeX()) * grid->getSizeY() *
-                     sizeof(mrpt::maps::COccupancyGridMap2D::cellType);
-    }
+    for (std::size_t i = 0; i < particleCount(); ++i) total += gridBytes(i);
     filter::MemoryStats m;
     m.map_bytes_total = total;
     const std::size_t n = particleCount();

@@ -41,9 +41,14 @@ class MrptRbpfEngine : public filter::Engine {
     std::size_t particleCount() const;
     /// The effective MRPT options (BETA as configured, not the internal 0).
     const MrptRbpfConfig& config() const { return config_; }
+    /// What the grids could hold one step on: MRPT's resampling deep-copies grids, so every
+    /// particle may hold a copy of the largest (the particle count times its bytes, or the
+    /// current total when that is more). The run stops when this exceeds max_map_bytes.
+    double worstCaseMapBytes() const;
 
    private:
-    /// RuntimeError naming the step and the sizes when the grids exceed max_map_bytes.
+    /// RuntimeError naming the step and the sizes when worstCaseMapBytes() exceeds
+    /// max_map_bytes.
     void checkMapMemory(std::size_t step) const;
     struct StepRecord {
         double t;
@@ -55,6 +60,8 @@ class MrptRbpfEngine : public filter::Engine {
     Pose2 lastPose(std::size_t i) const;
     /// Particle i's occupancy grid (nullptr when its map has none).
     std::shared_ptr<mrpt::maps::COccupancyGridMap2D> gridOf(std::size_t i) const;
+    /// Bytes of particle i's grid (0 when it has none).
+    double gridBytes(std::size_t i) const;
     Pose2 poseAt(const std::vector<Pose2>& path, const StepRecord& r) const;
 
     std::unique_ptr<mrpt::slam::CMetricMapBuilderRBPF> builder_;

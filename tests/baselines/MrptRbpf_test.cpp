@@ -279,23 +279,27 @@ TEST(MrptRbpfEngine, StopsWhenTheGridsOutgrowMaxMapMb) {
     EXPECT_DOUBLE_EQ(mr::makeMrptRbpfConfig(configWith(4, {})).max_map_bytes,
                      0.5 * mr::physicalMemoryBytes())
         << "0: half of this machine's memory";
-    // The grids grow as aces is explored; a limit between the sizes at the first and the last
-    // step stops the run at the first step past it.
+    // The grids grow as aces is explored; a limit between the worst cases at the first and the
+    // last step stops the run at the first step past it. The worst case is every particle
+    // holding a copy of the largest grid, as one resampling could leave them.
     const auto steps = firstSteps(200);
     constexpr double kMb = 1024.0 * 1024.0;
-    std::vector<double> bytes;
+    std::vector<double> worst;
     {
-        auto engine = mr::makeMrptRbpfEngine(configWith(4, {}));
+        const auto config = configWith(4, {});
+        mr::MrptRbpfEngine engine(mr::makeMrptRbpfConfig(config), config.seed);
         for (const auto& s : steps) {
-            engine->process(s);
-            bytes.push_back(engine->memory().map_bytes_total);
+            engine.process(s);
+            worst.push_back(engine.worstCaseMapBytes());
+            ASSERT_GE(worst.back(), engine.memory().map_bytes_total);
+            ASSERT_LE(worst.back(), engine.memory().map_bytes_total * 4.0);
         }
     }
-    const double limit_mb = std::ceil(0.5 * (bytes.front() + bytes.back()) / kMb);
-    ASSERT_LT(bytes.front(), limit_mb * kMb);
-    ASSERT_GT(bytes.back(), limit_mb * kMb) << "the grids did not grow: no limit to test";
+    const double limit_mb = std::ceil(0.5 * (worst.front() + worst.back()) / kMb);
+    ASSERT_LT(worst.front(), limit_mb * kMb);
+    ASSERT_GT(worst.back(), limit_mb * kMb) << "the grids did not grow: no limit to test";
     std::size_t first_over = 0;
-    while (bytes[first_over] <= limit_mb * kMb) ++first_over;
+    while (worst[first_over] <= limit_mb * kMb) ++first_over;
 
     auto engine = mr::makeMrptRbpfEngine(
         configWith(4, {{"max_map_mb", std::to_string(static_cast<long>(limit_mb))}}));
@@ -309,7 +313,54 @@ TEST(MrptRbpfEngine, StopsWhenTheGridsOutgrowMaxMapMb) {
         EXPECT_NE(what.find("step " + std::to_string(steps[i].index) + ":"), std::string::npos)
             << what;
         EXPECT_NE(what.find("max_map_mb"), std::string::npos) << what;
+        EXPECT_NE(what.find("copied to every particle by a resampling"), std::string::npos) << what;
         EXPECT_NE(what.find(std::to_string(static_cast<long>(limit_mb)) + " MB"), std::string::npos)
             << what;
+    }
+}
+
+// Particles scattered metres apart (a 5 m motion-noise floor, never resampled) grow grids of
+// different sizes. The limit lies between what they hold and what they would hold were every
+// particle a copy of the largest: the run stops there, before a resampling could make the copies
+// (intel, N = 15, seed 3 went from 43 MB to 3230 MB of grids in one step, and the kernel killed
+// the run in the next).
+TEST(MrptRbpfEngine, StopsBeforeAResamplingCouldCopyTheLargestGridToEveryParticle) {
+    const auto config = configWith(6, {{"pf_algorithm", "pfStandardProposal"},
+                                       {"beta", "0"},
+                                       {"gauss_min_std_xy", "5"},
+                                       {"max_map_mb", "100000"}});
+    const auto steps = firstSteps(60);
+    constexpr double kMb = 1024.0 * 1024.0;
+    std::vector<double> total, worst;
+    {
+        mr::MrptRbpfEngine engine(mr::makeMrptRbpfConfig(config), config.seed);
+        for (const auto& s : steps) {
+            engine.process(s);
+            total.push_back(engine.memory().map_bytes_total);
+            worst.push_back(engine.worstCaseMapBytes());
+        }
+    }
+    // Between the final total and the final worst case, in whole MB.
+    const double limit_mb = std::floor(0.5 * (total.back() + worst.back()) / kMb);
+    ASSERT_GT(limit_mb * kMb, total.back()) << "the grids are alike: nothing to test";
+    ASSERT_LT(limit_mb * kMb, worst.back());
+    std::size_t first_over = 0;
+    while (worst[first_over] <= limit_mb * kMb) ++first_over;
+    ASSERT_LE(total[first_over], limit_mb * kMb);
+
+    auto limited = configWith(6, {{"pf_algorithm", "pfStandardProposal"},
+                                  {"beta", "0"},
+                                  {"gauss_min_std_xy", "5"},
+                                  {"max_map_mb", std::to_string(static_cast<long>(limit_mb))}});
+    mr::MrptRbpfEngine engine(mr::makeMrptRbpfConfig(limited), limited.seed);
+    std::size_t i = 0;
+    try {
+        for (; i < steps.size(); ++i) engine.process(steps[i]);
+        FAIL() << "no RuntimeError";
+    } catch (const rbpf::RuntimeError& e) {
+        EXPECT_EQ(i, first_over);
+        EXPECT_NE(std::string(e.what()).find("copied to every particle by a resampling"),
+                  std::string::npos)
+            << e.what();
     }
 }
