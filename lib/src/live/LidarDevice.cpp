@@ -66,11 +66,17 @@ void LidarDeviceParams::validate(const std::string& key_path) const {
     if (!(open_timeout_s > 0)) throw ConfigError(k + "open_timeout_s: must be > 0");
     if (!(reconnect_period_s > 0)) throw ConfigError(k + "reconnect_period_s: must be > 0");
     if (label.empty()) throw ConfigError(k + "label: empty");
-    if (const auto fov = mrpt.find("FOV"); cls == "CSickLaserSerial" && fov != mrpt.end()) {
-        const double deg = toDouble(fov->second, k + "mrpt.FOV");
-        if (deg != 180.0 && deg != 100.0)
-            throw ConfigError(k + "mrpt.FOV: must be 180 or 100 (deg), got '" + fov->second + "'");
-    }
+    sickFovDeg(key_path);
+}
+
+double LidarDeviceParams::sickFovDeg(const std::string& key_path) const {
+    const auto fov = mrpt.find("FOV");
+    if (mrptClass(key_path) != "CSickLaserSerial" || fov == mrpt.end()) return 180.0;
+    const double deg = toDouble(fov->second, key_path + ".mrpt.FOV");
+    if (deg != 180.0 && deg != 100.0)
+        throw ConfigError(key_path + ".mrpt.FOV: must be 180 or 100 (deg), got '" + fov->second +
+                          "'");
+    return deg;
 }
 
 std::string LidarDeviceParams::toIni() const {
@@ -280,11 +286,7 @@ void LidarDevice::Impl::run() {
         // CSickLaserSerial (MRPT 2.5.8) always reports a 180 deg aperture; with FOV = 100 its
         // beams really span 100 deg, so the aperture is set from the configured FOV.
         const bool lms2xx = params.mrptClass() == "CSickLaserSerial";
-        const auto fov_key = params.mrpt.find("FOV");
-        const double lms2xx_fov_rad =
-            (lms2xx && fov_key != params.mrpt.end() ? toDouble(fov_key->second, "lidar.mrpt.FOV")
-                                                    : 180.0) *
-            M_PI / 180.0;
+        const double lms2xx_fov_rad = params.sickFovDeg() * M_PI / 180.0;
         // A new driver has a new time base (CHokuyoURG syncs again, from its 11th scan).
         DeviceClock sensor_clock;
         std::uint64_t scans_here = 0;

@@ -45,6 +45,10 @@ struct LidarDeviceParams {
     /// The MRPT class the driver name maps to (CHokuyoURG, ...). ConfigError naming
     /// "<key_path>.driver" for an unknown one.
     std::string mrptClass(const std::string& key_path = "lidar") const;
+    /// The beams' real span for sick-serial: mrpt.FOV, 180 or 100 (deg), 180 without it (MRPT
+    /// 2.5.8's CSickLaserSerial reports 180 either way); 180 for the other drivers. ConfigError
+    /// naming "<key_path>.mrpt.FOV" for any other value.
+    double sickFovDeg(const std::string& key_path = "lidar") const;
     /// The ini text (section [LIDAR]) MRPT's loadConfig reads.
     std::string toIni() const;
     void validate(const std::string& key_path = "lidar") const;
