@@ -1,8 +1,9 @@
 #include "JsonReader.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 
-#include <cstdlib>
+#include <cstring>
 #include <limits>
 
 namespace rbpf::bench {
@@ -106,12 +107,16 @@ class Parser {
             v.type = JsonValue::Type::Bool;
             return v;
         }
-        const char* begin = s_.c_str() + pos_;
-        char* end = nullptr;
-        v.num = std::strtod(begin, &end);
-        if (end == begin) fail("unexpected character");
+        // A number: the characters JSON's number grammar uses, read by the one rule every
+        // reader of user text follows (rbpf/core/NumberText.h).
+        std::size_t end = pos_;
+        while (end < s_.size() && std::strchr("+-0123456789.eE", s_[end]) != nullptr) ++end;
+        if (end == pos_) fail("unexpected character");
+        const auto num = parseFinite(s_.substr(pos_, end - pos_));
+        if (!num) fail("bad number '" + s_.substr(pos_, end - pos_) + "'");
+        v.num = *num;
         v.type = JsonValue::Type::Number;
-        pos_ += static_cast<std::size_t>(end - begin);
+        pos_ = end;
         return v;
     }
     std::string string() {
