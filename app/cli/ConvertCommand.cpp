@@ -45,6 +45,9 @@ class OdometryFromReference {
           poses_(eval::readTrajectory(path_)),
           pairing_(poses_, tolerance),
           tolerance_(tolerance) {}
+    // pairing_ refers to poses_.
+    OdometryFromReference(const OdometryFromReference&) = delete;
+    OdometryFromReference& operator=(const OdometryFromReference&) = delete;
 
     void apply(io::Step& step) const {
         const auto i = pairing_.find(step.index, step.timestamp);

@@ -250,9 +250,9 @@ void MrptRbpfEngine::checkMapMemory(std::size_t step) const {
     char text[480];
     std::snprintf(text, sizeof text,
                   "mrpt-rbpf: step %zu: MRPT's grids hold %.0f MB (%zu particles, one dense grid "
-                  "each, the largest %zu x %zu cells); copied to every particle by a resampling "
-                  "they would hold %.0f MB, over the limit of %.0f MB (parameter max_map_mb; 0 is "
-                  "half of this machine's memory)",
+                  "each, the largest %zu x %zu cells); a resampling that copied the largest to "
+                  "every particle would make that %.0f MB, over the limit of %.0f MB (parameter "
+                  "max_map_mb; 0 is half of this machine's memory)",
                   step, memory().map_bytes_total / kMb, particleCount(), w, h, worst / kMb,
                   config_.max_map_bytes / kMb);
     throw RuntimeError(text);

@@ -313,7 +313,9 @@ TEST(MrptRbpfEngine, StopsWhenTheGridsOutgrowMaxMapMb) {
         EXPECT_NE(what.find("step " + std::to_string(steps[i].index) + ":"), std::string::npos)
             << what;
         EXPECT_NE(what.find("max_map_mb"), std::string::npos) << what;
-        EXPECT_NE(what.find("copied to every particle by a resampling"), std::string::npos) << what;
+        EXPECT_NE(what.find("a resampling that copied the largest to every particle"),
+                  std::string::npos)
+            << what;
         EXPECT_NE(what.find(std::to_string(static_cast<long>(limit_mb)) + " MB"), std::string::npos)
             << what;
     }
@@ -359,8 +361,9 @@ TEST(MrptRbpfEngine, StopsBeforeAResamplingCouldCopyTheLargestGridToEveryParticl
         FAIL() << "no RuntimeError";
     } catch (const rbpf::RuntimeError& e) {
         EXPECT_EQ(i, first_over);
-        EXPECT_NE(std::string(e.what()).find("copied to every particle by a resampling"),
-                  std::string::npos)
+        EXPECT_NE(
+            std::string(e.what()).find("a resampling that copied the largest to every particle"),
+            std::string::npos)
             << e.what();
     }
 }
