@@ -127,6 +127,20 @@
 # endpoint from the beam's miss updates (a throwaway build) cut it to 4.3 / 3.1 mm, but intel
 # seeds 1-20 gave 1.035 / 0.205 and 0.505 / 0.191 (2 over 1 m each), seeds 21-40 with 2 cells
 # 2.085 / 0.269 (4), aces seeds 1-10 1.002 / 0.721 (3), freiburg-101 0.072 / 0.072: not better.
+# Seventh sweep, 2026-12-17 (/tmp/s8, -j 2, --set only), intel N = 8, same columns; the default
+# gives 1.122 / 0.217, 1.146 / 0.096 (2) on seeds 1-20 again, to the digit.
+#   GMapping's occupancy (a cell is full when over 10 % of its beams ended there: miss -0.094
+#   against hit 0.85): seeds 1-20 0.629 / 0.209, 0.640 / 0.114 (2: seeds 16, 18); with clamp 30,
+#   seeds 1-10 0.202 / 0.204; miss -0.2 with clamp 30, seeds 1-10 0.663 / 0.146 (2).
+#   Every beam with the likelihood tempered to match (lf_decimation 1), seeds 1-10: lambda 0.333
+#   1.146 / 0.275 (2); lambda 0.5 0.393 / 0.283 (1).
+#   resolution 0.025: seeds 1-20 0.516 / 0.164, 0.472 / 0.089 (3), seeds 21-40 2.227 / 0.210 (6),
+#   so 1.372 / 0.205 (9) over 40 seeds, 12 s CPU per run; with the K grid halved (s_l 0.0125,
+#   R_l 0.025) 1.712 / 0.203 (5); with match_lstep 0.025 2.208 / 0.199 (6); resolution 0.03
+#   2.719 / 0.259 (6). On aces and freiburg-101 (seeds 1-10) resolution 0.025 gave 0.423 / 0.415
+#   and 0.084 / 0.081 against 0.632 / 0.409 and 0.087 / 0.085.
+#   lf_max_corr_dist 0.5: 0.820 / 0.220 (2); 0.15: 6.151 / 6.723 (13). occ_log_odds_hit 1.5:
+#   1.490 / 0.221 (4). alpha_max 0.3: 0.889 / 0.192 (2); alpha_min 0.1: 1.654 / 0.284 (4).
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
