@@ -5,3 +5,6 @@ add_dependencies(bench_cli_test rbpf rbpf_plugin_annealed_ga)
 rbpf_add_test(bench_runner_test BenchRunner_test.cpp)
 rbpf_add_test(bench_json_reader_test JsonReader_test.cpp)
 target_include_directories(bench_json_reader_test PRIVATE "${CMAKE_SOURCE_DIR}/lib/src/bench")
+rbpf_add_test(bench_shipped_specs_test ShippedSpecs_test.cpp)
+target_compile_definitions(bench_shipped_specs_test PRIVATE
+  RBPF_BENCH_SPEC_DIR="${CMAKE_SOURCE_DIR}/bench")
