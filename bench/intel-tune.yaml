@@ -141,6 +141,8 @@
 #   and 0.084 / 0.081 against 0.632 / 0.409 and 0.087 / 0.085.
 #   lf_max_corr_dist 0.5: 0.820 / 0.220 (2); 0.15: 6.151 / 6.723 (13). occ_log_odds_hit 1.5:
 #   1.490 / 0.221 (4). alpha_max 0.3: 0.889 / 0.192 (2); alpha_min 0.1: 1.654 / 0.284 (4).
+#   grid_angular_step 0.0125 (ALGORITHM.md's lower end; E7's heading floor 0.21 deg against 0.41),
+#   seeds 1-40: 2.062 / 0.225, 2.356 / 0.106 (10), against the default's 1.377 / 0.21 (6).
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
