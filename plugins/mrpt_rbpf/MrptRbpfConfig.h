@@ -30,8 +30,9 @@ struct MrptRbpfConfig {
     /// How each Step's odometry increment becomes a CActionRobotMovement2D.
     mrpt::obs::CActionRobotMovement2D::TMotionModelOptions motion;
     std::string source;  ///< "parameters" or the .ini path and section, for reports
-    /// The run stops (RuntimeError) once the particles' grids hold more than this many bytes:
-    /// MRPT's grids are dense, so a particle that wanders off grows its grid to the whole box.
+    /// The run stops (RuntimeError) once the particles' grids could hold more than this many
+    /// bytes after the next resampling (MrptRbpfEngine::worstCaseMapBytes): MRPT's grids are
+    /// dense, so a particle that wanders off grows its grid to the whole box.
     double max_map_bytes = 0.0;
 };
 

@@ -229,23 +229,29 @@ double MrptRbpfEngine::gridBytes(std::size_t i) const {
                 : 0.0;
 }
 
+std::size_t MrptRbpfEngine::largestGrid() const {
+    std::size_t largest = 0;
+    double most = -1.0;
+    for (std::size_t i = 0; i < particleCount(); ++i)
+        if (const double b = gridBytes(i); b > most) {
+            most = b;
+            largest = i;
+        }
+    return largest;
+}
+
 double MrptRbpfEngine::worstCaseMapBytes() const {
-    double largest = 0.0;
-    for (std::size_t i = 0; i < particleCount(); ++i) largest = std::max(largest, gridBytes(i));
-    return std::max(memory().map_bytes_total, largest * static_cast<double>(particleCount()));
+    if (particleCount() == 0) return 0.0;
+    return std::max(memory().map_bytes_total,
+                    gridBytes(largestGrid()) * static_cast<double>(particleCount()));
 }
 
 void MrptRbpfEngine::checkMapMemory(std::size_t step) const {
     if (!(config_.max_map_bytes > 0.0)) return;
     const double worst = worstCaseMapBytes();
     if (worst <= config_.max_map_bytes) return;
-    std::size_t w = 0, h = 0;
-    for (std::size_t i = 0; i < particleCount(); ++i)
-        if (const auto g = gridOf(i);
-            g && static_cast<std::size_t>(g->getSizeX()) * g->getSizeY() > w * h) {
-            w = g->getSizeX();
-            h = g->getSizeY();
-        }
+    const auto largest = gridOf(largestGrid());
+    const std::size_t w = largest ? largest->getSizeX() : 0, h = largest ? largest->getSizeY() : 0;
     constexpr double kMb = 1024.0 * 1024.0;
     char text[480];
     std::snprintf(text, sizeof text,

@@ -62,6 +62,8 @@ class MrptRbpfEngine : public filter::Engine {
     std::shared_ptr<mrpt::maps::COccupancyGridMap2D> gridOf(std::size_t i) const;
     /// Bytes of particle i's grid (0 when it has none).
     double gridBytes(std::size_t i) const;
+    /// The particle with the largest grid (the first of equals; 0 with no particles).
+    std::size_t largestGrid() const;
     Pose2 poseAt(const std::vector<Pose2>& path, const StepRecord& r) const;
 
     std::unique_ptr<mrpt::slam::CMetricMapBuilderRBPF> builder_;
