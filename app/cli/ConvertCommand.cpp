@@ -2,13 +2,13 @@
 #include "Commands.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 #include <rbpf/eval/TimeIndex.h>
 #include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/io/LogFormat.h>
 #include <rbpf/io/RawlogWriter.h>
 #include <rbpf/io/Source.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -31,12 +31,6 @@ io::RawlogLayout chooseLayout(const Args& args, io::LogFormat input) {
 constexpr const char* kConvertUsage =
     "usage: rbpf convert IN OUT [--format obs|sf] [--odometry-from REF.txt [--tolerance S]]";
 
-std::string seconds(double t) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", t);
-    return text;
-}
-
 /// Replaces each step's odometry with its scan's pose in a reference trajectory.
 class OdometryFromReference {
    public:
@@ -53,8 +47,8 @@ class OdometryFromReference {
         const auto i = pairing_.find(step.index, step.timestamp);
         if (!i)
             throw IoError(path_ + ": no pose for scan " + std::to_string(step.index + 1) +
-                          " (t = " + seconds(step.timestamp) + " s) within " + seconds(tolerance_) +
-                          " s" +
+                          " (t = " + formatNumber(step.timestamp) + " s) within " +
+                          formatNumber(tolerance_) + " s" +
                           (pairing_.pairing() == eval::Pairing::Order
                                ? " at the same position (its times repeat, so poses pair by "
                                  "scan order)"

@@ -2,12 +2,11 @@
 #include "Commands.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 #include <rbpf/export/JsonWriter.h>
 #include <rbpf/plugin/FilterRegistry.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <sstream>
 #include <string>
 
 namespace rbpf::cli {
@@ -42,13 +41,6 @@ bool isNumeric(ParamSpec::Type t) {
     return t == ParamSpec::Type::Int || t == ParamSpec::Type::Double;
 }
 
-std::string number(double v) {
-    std::ostringstream o;
-    o.precision(10);
-    o << v;
-    return o.str();
-}
-
 // "range [0, 1]", "range [1, +inf)", "choices a|b", or "".
 std::string constraint(const ParamSpec& s) {
     if (s.type == ParamSpec::Type::Enum) {
@@ -57,8 +49,8 @@ std::string constraint(const ParamSpec& s) {
         return "choices " + c;
     }
     if (!isNumeric(s.type) || (s.min <= -kUnbounded && s.max >= kUnbounded)) return "";
-    const std::string lo = s.min <= -kUnbounded ? "(-inf" : "[" + number(s.min);
-    const std::string hi = s.max >= kUnbounded ? "+inf)" : number(s.max) + "]";
+    const std::string lo = s.min <= -kUnbounded ? "(-inf" : "[" + formatNumber(s.min, 10);
+    const std::string hi = s.max >= kUnbounded ? "+inf)" : formatNumber(s.max, 10) + "]";
     return "range " + lo + ", " + hi;
 }
 

@@ -1,10 +1,12 @@
-// The one rule for numbers and booleans in user text (rbpf/core/NumberText.h).
+// The one rule for numbers and booleans in user text, and the one way back
+// (rbpf/core/NumberText.h).
 #include <rbpf/core/NumberText.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+using rbpf::formatNumber;
 using rbpf::parseBoolean;
 using rbpf::parseFinite;
 using rbpf::parseInteger;
@@ -48,4 +50,18 @@ TEST(NumberText, BooleanWordsInAnyCase) {
         EXPECT_EQ(parseBoolean(no), false) << no;
     for (const char* bad : {"", "2", "y", "truee", " true"})
         EXPECT_FALSE(parseBoolean(bad).has_value()) << "'" << bad << "'";
+}
+
+TEST(NumberText, FormatNumberIsShortAndReadsBack) {
+    EXPECT_EQ(formatNumber(0.05), "0.05");
+    EXPECT_EQ(formatNumber(1121.51), "1121.51");
+    EXPECT_EQ(formatNumber(1e-9), "1e-09");
+    EXPECT_EQ(formatNumber(910.0), "910");
+    EXPECT_EQ(formatNumber(-0.446), "-0.446");
+    EXPECT_EQ(formatNumber(1844674407370.96), "1.84467e+12");  // 6 significant digits
+    EXPECT_EQ(formatNumber(1.0 / 3.0, 10), "0.3333333333");
+    EXPECT_EQ(formatNumber(0.9716, 10), "0.9716");
+    // What it prints parses back as the same value, to the digits asked for.
+    for (const double v : {0.1, 12.5, 81.83, 2.38 / 2.449489743, 1e5})
+        EXPECT_NEAR(parseFinite(formatNumber(v, 10)).value_or(-1.0), v, 1e-9 * std::fabs(v));
 }

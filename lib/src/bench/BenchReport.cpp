@@ -1,6 +1,7 @@
 #include <rbpf/bench/BenchReport.h>
 #include <rbpf/bench/Stats.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 
 #include <algorithm>
 #include <cmath>
@@ -188,11 +189,7 @@ std::string resultsCsv(const std::vector<RunResult>& results) {
         for (const auto& m : metrics()) {
             csv << ",";
             const double v = r.*(m.field);
-            if (std::isfinite(v)) {
-                char buf[64];
-                std::snprintf(buf, sizeof buf, "%.6g", v);
-                csv << buf;
-            }
+            if (std::isfinite(v)) csv << formatNumber(v);
         }
         csv << "," << (r.error.empty() ? std::string() : csvQuote(r.error)) << "\n";
     }

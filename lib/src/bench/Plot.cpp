@@ -1,12 +1,12 @@
 #include <rbpf/bench/Plot.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 namespace rbpf::bench {
@@ -21,11 +21,7 @@ double tickStep(double span, int target) {
     return (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p;
 }
 
-std::string label(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", std::abs(v) < 1e-12 ? 0.0 : v);
-    return buf;
-}
+std::string label(double v) { return formatNumber(std::abs(v) < 1e-12 ? 0.0 : v); }
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace rbpf {
@@ -48,6 +49,12 @@ std::optional<bool> parseBoolean(const std::string& text) {
     if (t == "true" || t == "yes" || t == "on" || t == "1") return true;
     if (t == "false" || t == "no" || t == "off" || t == "0") return false;
     return std::nullopt;
+}
+
+std::string formatNumber(double v, int significant) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*g", significant, v);
+    return text;
 }
 
 }  // namespace rbpf

@@ -71,12 +71,7 @@ std::string toText(const ParamValue& v) {
     struct Visitor {
         std::string operator()(bool b) const { return b ? "true" : "false"; }
         std::string operator()(std::int64_t i) const { return std::to_string(i); }
-        std::string operator()(double d) const {
-            std::ostringstream o;
-            o.precision(10);
-            o << d;
-            return o.str();
-        }
+        std::string operator()(double d) const { return formatNumber(d, 10); }
         std::string operator()(const std::string& s) const { return s; }
     };
     return std::visit(Visitor{}, v);

@@ -2,7 +2,8 @@
 
 // Numbers and booleans from user text (config values, command-line options, log fields), one
 // rule for every reader: the whole text is one value, nothing before or after it. The callers
-// turn an empty result into their own message naming the file, line, key or option.
+// turn an empty result into their own message naming the file, line, key or option. And the one
+// way back from a number to short text, for messages, listings and tables.
 
 #include <optional>
 #include <string>
@@ -17,5 +18,9 @@ std::optional<double> parseReal(const std::string& text);
 std::optional<long long> parseInteger(const std::string& text);
 /// true / false, yes / no, on / off (any case), 1 / 0.
 std::optional<bool> parseBoolean(const std::string& text);
+
+/// `v` in at most `significant` significant digits, trailing zeros dropped (printf's %g):
+/// 0.05, 1e-09, 910, 1121.51.
+std::string formatNumber(double v, int significant = 6);
 
 }  // namespace rbpf
