@@ -143,6 +143,37 @@
 #   1.490 / 0.221 (4). alpha_max 0.3: 0.889 / 0.192 (2); alpha_min 0.1: 1.654 / 0.284 (4).
 #   grid_angular_step 0.0125 (ALGORITHM.md's lower end; E7's heading floor 0.21 deg against 0.41),
 #   seeds 1-40: 2.062 / 0.225, 2.356 / 0.106 (10), against the default's 1.377 / 0.21 (6).
+# Eighth sweep, 2026-12-17 (/tmp/s9, -j 2), intel N = 8, seeds 1-40, same columns; the default in
+# the same session 1.377 / 0.212, 1.470 / 0.100 (6: seeds 11, 15, 21, 29, 34, 40), 5.9 s per run.
+#   Why seed 11 diverges (12.2 m). Scan 357 is an update after a skipped scan, 1.6 m on from the
+#   last update, while the robot turns into a part of the lab its map hardly holds: every
+#   climb ends at quality 0.13-0.17. Over those two scans the odometry says the robot turned
+#   5.6 deg; the reference says 17.1 deg. E1's heading sigma for that motion is about 19 deg,
+#   so 11.5 deg is well inside it. But log L over heading (at the best x, y within 0.4 m) is flat
+#   near -300 from -60 to 0 deg around x' and has one peak, -162, at +10 deg, about 6 deg wide.
+#   Five of the 8 particles were copies of one parent, so they climbed from the same x' to the
+#   same wrong match (-4.7 deg). Of the 4 motion-model draws, none fell in the peak. One draw at
+#   -38 deg scored log L -306; its E10 weight (about log L - log alpha) beat the next by 8, N_eff
+#   fell to 1.0007, and the GA (classes 1 / 0 / 7) copied that draw into every particle.
+#   Climbs from starts around x' as well (a throwaway build, removed again): x_{t-1} (+) (u +-
+#   k sigma) along each axis of E1, and the climb that does not fail and ends highest on log L +
+#   log p_mot is the match. With k 1 on every axis seed 11 comes out at 0.109 m.
+#   - k 1 in x, y and theta (7 climbs): 0.777 / 0.171, 0.799 / 0.090 (4), 17.1 s.
+#   - theta +-1 sigma only: 1.268 / 0.181, 1.198 / 0.095 (5), 10.0 s.
+#   - theta +-1 and +-2 sigma, x, y 1 sigma: 1.435 / 0.255, 1.475 / 0.110 (11).
+#   - theta +-0.5 and +-1 sigma, x, y 1 sigma: 0.720 / 0.203, 0.623 / 0.101 (3).
+#   - theta 1 sigma, x, y 0.5 sigma: 0.415 / 0.186, 0.308 / 0.093 (3), 18.4 s. On seeds 41-60
+#     it gave 0.516 / 0.176 (2), where the default gave 0.192 / 0.169 (0). On aces (seeds 1-10)
+#     1.737 / 0.617 (4) against 0.632 / 0.409 (1), and freiburg-101 0.086 / 0.084 against 0.087
+#     / 0.085.
+#   - The same, but only when the climb from x' has quality below 0.5: intel 1.148 / 0.198 (4),
+#     7.7 s; aces 0.741 / 0.463 (3).
+#   The median falls a little on intel, but the wider searches find aliases (aces' corridors)
+#   as often as they find a missed turn. Over 60 intel seeds the default diverges 6 times and
+#   the best variant 5.
+#   alpha_max 0.8 (more motion draws when the match is poor): 2.718 / 0.237 (13); alpha_max 1.0:
+#   1.617 / 0.201 (7). match_min_quality 0.2 (such a scan falls back to 8 motion draws): 1.349 /
+#   0.211 (5); 0.3: 2.451 / 0.206 (10).
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
