@@ -179,7 +179,10 @@
 #   the best variant 5.
 #   alpha_max 0.8 (more motion draws when the match is poor): 2.718 / 0.237 (13); alpha_max 1.0:
 #   1.617 / 0.201 (7). match_min_quality 0.2 (such a scan falls back to 8 motion draws): 1.349 /
-#   0.211 (5); 0.3: 2.451 / 0.206 (10).
+#   0.211 (5); 0.3: 2.451 / 0.206 (10). lambda 0.7 (ALGORITHM.md's "smaller if N_eff collapses
+#   every step"; the default's mean N_eff is 2.94 of 8): 0.479 / 0.205, 0.477 / 0.107 (3), but
+#   seeds 41-60 0.884 / 0.206 (2) against the default's 0.192 / 0.169 (0), and aces (seeds 1-10)
+#   1.982 / 0.869 (4) against 0.632 / 0.409 (1); lambda 0.5: 1.790 / 0.252 (9).
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
