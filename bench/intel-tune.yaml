@@ -157,10 +157,11 @@
 #   fell to 1.0007, and the GA (classes 1 / 0 / 7) copied that draw into every particle.
 #   All six diverging seeds of 1-40 first go wrong (a heading error over 15 deg in one step) the
 #   same way: mean match quality 0.05-0.15, N_eff 1.000-1.012, classes 1 / 0 / 7, one ancestor
-#   left, and odometry that under-reports the turn since the last update by 8-11.5 deg. Seeds 11,
-#   21, 34 and 40 fail at scan 357, seed 15 at 267 (24.4 deg against 35.2) and seed 29 at 257
-#   (22.2 against 32.5). Over scans 355-357, 19 of the 40 runs end over 8 deg off: the 14 that
-#   end under 1 m ATE by 8-17 deg, seeds 11, 21 and 34 by 49-50 deg (15 and 29 had gone before).
+#   left, and odometry that under-reports the turn since the last update by 10.3-11.5 deg.
+#   Seeds 11, 21, 34 and 40 fail at scan 357, seed 15 at 267 (24.4 deg against 35.2) and seed 29
+#   at 257 (22.2 against 32.5). Over scans 355-357, 19 of the 40 runs end over 8 deg off: the 14
+#   that end under 1 m ATE by 8-17 deg, seeds 11, 21 and 34 by 49-50 deg (15 and 29 had gone
+#   before).
 #   Climbs from starts around x' as well (a throwaway build, removed again): x_{t-1} (+) (u +-
 #   k sigma) along each axis of E1, and the climb that does not fail and ends highest on log L +
 #   log p_mot is the match. With k 1 on every axis seed 11 comes out at 0.109 m.
