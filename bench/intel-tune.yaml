@@ -184,6 +184,11 @@
 #   every step"; the default's mean N_eff is 2.94 of 8): 0.479 / 0.205, 0.477 / 0.107 (3), but
 #   seeds 41-60 0.884 / 0.206 (2) against the default's 0.192 / 0.169 (0), and aces (seeds 1-10)
 #   1.982 / 0.869 (4) against 0.632 / 0.409 (1); lambda 0.5: 1.790 / 0.252 (9).
+#   Fewer motion draws, so fewer far ones: alpha_schedule cooling (E13 c) 0.634 / 0.211, 0.638 /
+#   0.095 (2), but seeds 41-60 0.370 / 0.211 (1) and aces 1.983 / 0.584 (4); constant alpha 0.02
+#   0.497 / 0.199, 0.482 / 0.094 (2); constant alpha 0 0.953 / 0.194 (3). The geometric bridge
+#   (E14): 0.960 / 0.185, 1.034 / 0.096 (7). On intel fewer motion draws mean fewer collapses;
+#   on aces they mean more.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
