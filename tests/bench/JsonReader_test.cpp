@@ -42,4 +42,15 @@ TEST(JsonReader, BadNumbersNameTheSourceAndByte) {
     }
 }
 
+TEST(JsonReader, ANulByteAfterANumberIsAnError) {
+    const std::string text("[1\0]", 4);
+    try {
+        parseJson(text, "r.json");
+        FAIL() << "a NUL byte after 1 parsed";
+    } catch (const rbpf::IoError& e) {
+        EXPECT_NE(std::string(e.what()).find("r.json: invalid JSON at byte 2"), std::string::npos)
+            << e.what();
+    }
+}
+
 }  // namespace

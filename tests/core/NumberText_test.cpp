@@ -65,3 +65,15 @@ TEST(NumberText, FormatNumberIsShortAndReadsBack) {
     for (const double v : {0.1, 12.5, 81.83, 2.38 / 2.449489743, 1e5})
         EXPECT_NEAR(parseFinite(formatNumber(v, 10)).value_or(-1.0), v, 1e-9 * std::fabs(v));
 }
+
+TEST(NumberText, ANulByteIsNotTheEndOfTheText) {
+    // A corrupt file can hold NUL bytes; the value is the whole text, NUL and all.
+    const std::string one_nul("1.5\0", 4), nul_then_digits(
+                                               "15\0"
+                                               "9",
+                                               4);
+    EXPECT_FALSE(parseFinite(one_nul).has_value());
+    EXPECT_FALSE(parseReal(one_nul).has_value());
+    EXPECT_FALSE(parseInteger(nul_then_digits).has_value());
+    EXPECT_FALSE(parseInteger(std::string("7\0", 2)).has_value());
+}

@@ -110,7 +110,10 @@ class Parser {
         // A number: the characters JSON's number grammar uses, read by the one rule every
         // reader of user text follows (rbpf/core/NumberText.h).
         std::size_t end = pos_;
-        while (end < s_.size() && std::strchr("+-0123456789.eE", s_[end]) != nullptr) ++end;
+        // (strchr finds the terminating NUL too, so a NUL byte is tested for first.)
+        while (end < s_.size() && s_[end] != '\0' &&
+               std::strchr("+-0123456789.eE", s_[end]) != nullptr)
+            ++end;
         if (end == pos_) fail("unexpected character");
         const auto num = parseFinite(s_.substr(pos_, end - pos_));
         if (!num) fail("bad number '" + s_.substr(pos_, end - pos_) + "'");

@@ -15,6 +15,11 @@ bool startsClean(const std::string& text) {
     return !text.empty() && !std::isspace(static_cast<unsigned char>(text.front()));
 }
 
+// strtod and strtoll stop at a NUL byte as at the end; the value must reach the text's end.
+bool readToEnd(const std::string& text, const char* end) {
+    return end == text.c_str() + text.size();
+}
+
 }  // namespace
 
 std::optional<double> parseReal(const std::string& text) {
@@ -22,7 +27,7 @@ std::optional<double> parseReal(const std::string& text) {
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(text.c_str(), &end);
-    if (*end != '\0') return std::nullopt;
+    if (!readToEnd(text, end)) return std::nullopt;
     // ERANGE is overflow (+-HUGE_VAL) or underflow (a tiny value, kept).
     if (errno == ERANGE && std::isinf(v)) return std::nullopt;
     return v;
@@ -39,7 +44,7 @@ std::optional<long long> parseInteger(const std::string& text) {
     char* end = nullptr;
     errno = 0;
     const long long v = std::strtoll(text.c_str(), &end, 10);
-    if (*end != '\0' || errno == ERANGE) return std::nullopt;
+    if (!readToEnd(text, end) || errno == ERANGE) return std::nullopt;
     return v;
 }
 
