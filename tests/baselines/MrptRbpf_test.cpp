@@ -327,10 +327,13 @@ TEST(MrptRbpfEngine, StopsWhenTheGridsOutgrowMaxMapMb) {
 // (intel, N = 15, seed 3 went from 43 MB to 3230 MB of grids in one step, and the kernel killed
 // the run in the next).
 TEST(MrptRbpfEngine, StopsBeforeAResamplingCouldCopyTheLargestGridToEveryParticle) {
-    const auto config = configWith(6, {{"pf_algorithm", "pfStandardProposal"},
-                                       {"beta", "0"},
-                                       {"gauss_min_std_xy", "5"},
-                                       {"max_map_mb", "100000"}});
+    const auto scattered = [](const std::string& max_map_mb) {
+        return configWith(6, {{"pf_algorithm", "pfStandardProposal"},
+                              {"beta", "0"},
+                              {"gauss_min_std_xy", "5"},
+                              {"max_map_mb", max_map_mb}});
+    };
+    const auto config = scattered("100000");
     const auto steps = firstSteps(60);
     constexpr double kMb = 1024.0 * 1024.0;
     std::vector<double> total, worst;
@@ -350,10 +353,7 @@ TEST(MrptRbpfEngine, StopsBeforeAResamplingCouldCopyTheLargestGridToEveryParticl
     while (worst[first_over] <= limit_mb * kMb) ++first_over;
     ASSERT_LE(total[first_over], limit_mb * kMb);
 
-    auto limited = configWith(6, {{"pf_algorithm", "pfStandardProposal"},
-                                  {"beta", "0"},
-                                  {"gauss_min_std_xy", "5"},
-                                  {"max_map_mb", std::to_string(static_cast<long>(limit_mb))}});
+    const auto limited = scattered(std::to_string(static_cast<long>(limit_mb)));
     mr::MrptRbpfEngine engine(mr::makeMrptRbpfConfig(limited), limited.seed);
     std::size_t i = 0;
     try {
