@@ -157,6 +157,37 @@ TEST(KobukiDriver, OdometryFollowsStraightThenRotationInPlace) {
     EXPECT_EQ(obs->encoderLeftTicks, samples.back().left_ticks);
 }
 
+// The simulator's ground truth is where the base is now. A command must not rewrite the
+// motion it already reported: a stop read at a tick applies from that tick on.
+TEST(KobukiDriver, TruePoseNeverGoesBackWhenTheBaseStops) {
+    SimulatedKobuki sim;
+    sim.start();
+    KobukiDriver driver(paramsFor(sim));
+    driver.start();
+    ASSERT_TRUE(connected(driver));
+    double worst_step_back = 0.0;
+    for (int stop = 0; stop < 4; ++stop) {
+        driver.setVelocity(0.2, 0.0);
+        const double from = sim.truePose().x;
+        ASSERT_TRUE(eventually([&] { return sim.truePose().x >= from + 0.02; }, 2.0));
+        driver.stopMotion();
+        // Poll the truth as fast as we can until the stop has taken effect and a few ticks on.
+        double last = sim.truePose().x;
+        const auto ticks = sim.stats().ticks;
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+        bool stopped = false;
+        while ((!stopped || sim.stats().ticks < ticks + 5) &&
+               std::chrono::steady_clock::now() < deadline) {
+            const double x = sim.truePose().x;
+            worst_step_back = std::max(worst_step_back, last - x);
+            last = x;
+            if (!stopped && sim.lastCommand() == kobuki::BaseControl{}) stopped = true;
+        }
+        ASSERT_TRUE(stopped) << "the stop never reached the base";
+    }
+    EXPECT_EQ(worst_step_back, 0.0);
+}
+
 // A USB adapter or a busy host hands the packets over in batches: the samples keep the time
 // the base made them (its ms counter), so odometry between them is still its speed.
 TEST(KobukiDriver, BatchedPacketsKeepTheTimeTheBaseMadeThem) {

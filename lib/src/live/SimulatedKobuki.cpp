@@ -150,10 +150,12 @@ Bytes SimulatedKobuki::Impl::feedbackPayload() {
 }
 
 void SimulatedKobuki::Impl::tick() {
-    readCommands();
+    // Move under the command the base had since the last tick, then take the new commands:
+    // truePose() already reported that motion, and a command read now applies from now on.
     const auto now = std::chrono::steady_clock::now();
     base.step(std::chrono::duration<double>(now - last_step).count());
     last_step = now;
+    readCommands();
     const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now - epoch).count();
     timestamp_ms = static_cast<std::uint16_t>(opt.initial_timestamp_ms + ms);
     ++stats.ticks;
