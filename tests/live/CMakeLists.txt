@@ -7,7 +7,7 @@ rbpf_add_test(live_kobuki_driver_test KobukiDriver_test.cpp KobukiDriverParams_t
 find_package(mrpt-hwdrivers REQUIRED)
 rbpf_add_test(live_scip_test ScipSimulator_test.cpp)
 target_link_libraries(live_scip_test PRIVATE mrpt::hwdrivers)
-rbpf_add_test(live_source_test LiveSource_test.cpp)
+rbpf_add_test(live_source_test LiveSource_test.cpp SimulatedRobotParams_test.cpp)
 rbpf_add_test(live_cli_test LiveCli_test.cpp)
 rbpf_add_test(live_session_test LiveSession_test.cpp)
 rbpf_add_test(live_sick_test SickLmsSimulator_test.cpp)

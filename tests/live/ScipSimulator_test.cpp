@@ -275,6 +275,32 @@ TEST(LidarDevice, HokuyoOnASerialPtyMatchesTheWorldAndSurvivesAnUnplug) {
     fs::remove_all(dir);
 }
 
+// The baud rate and a host:port's TCP port are whole numbers in range, not the start of a
+// number cast to int.
+TEST(LidarDeviceParams, BaudAndTcpPortAreWholeNumbersInRange) {
+    const auto errorOf = [](const std::string& text) -> std::string {
+        try {
+            LidarDeviceParams::fromYaml(mrpt::containers::yaml::FromText(text));
+        } catch (const rbpf::ConfigError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    EXPECT_NE(errorOf("driver: sick-serial\nport: /dev/ttyUSB0\nbaud: 9600.5\n")
+                  .find("lidar.baud: '9600.5' is not an integer"),
+              std::string::npos);
+    EXPECT_NE(errorOf("driver: sick-serial\nport: /dev/ttyUSB0\nbaud: 1e12\n")
+                  .find("lidar.baud: '1e12' is not an integer"),
+              std::string::npos);
+    for (const char* port : {"10.0.0.5:70000", "10.0.0.5:10940x", "10.0.0.5:-1", "10.0.0.5:"})
+        EXPECT_NE(errorOf(std::string("driver: hokuyo\nport: \"") + port + "\"\n")
+                      .find("lidar.port: '" + std::string(port) + "' has no valid TCP port"),
+                  std::string::npos)
+            << port;
+    EXPECT_EQ(errorOf("driver: sick-serial\nport: /dev/ttyUSB0\nbaud: 500000\n"), "");
+    EXPECT_EQ(errorOf("driver: hokuyo\nport: 10.0.0.5:65535\n"), "");
+}
+
 TEST(LidarDeviceParams, BadKeysAndValuesNameTheKey) {
     const auto yaml = [](const std::string& text) {
         return mrpt::containers::yaml::FromText(text);

@@ -42,15 +42,11 @@ struct Ctx {
         return out;
     }
     std::uint64_t count(const std::string& text, const std::string& key, bool allow_zero) const {
-        try {
-            std::size_t used = 0;
-            const long long v = std::stoll(text, &used);
-            if (used != text.size() || v < (allow_zero ? 0 : 1)) throw std::invalid_argument(text);
-            return static_cast<std::uint64_t>(v);
-        } catch (const std::exception&) {
+        const auto v = parseInteger(text);
+        if (!v || *v < (allow_zero ? 0 : 1))
             fail(key, "'" + text + "' is not a " + (allow_zero ? "non-negative" : "positive") +
                           " integer");
-        }
+        return static_cast<std::uint64_t>(*v);
     }
     // A mapping of option -> value as command-line arguments; true -> a bare flag.
     std::vector<std::string> options(const yaml& node, const std::string& key) const {

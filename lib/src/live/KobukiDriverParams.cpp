@@ -2,10 +2,9 @@
 #include <rbpf/live/KobukiDriverParams.h>
 #include "ConfigValues.h"
 
-#include <cstdlib>
-
 namespace rbpf::live {
 namespace {
+using detail::forEachKey;
 using detail::toBool;
 using detail::toCount;
 using detail::toDouble;
@@ -30,34 +29,29 @@ void KobukiDriverParams::validate(const std::string& key_path) const {
 KobukiDriverParams KobukiDriverParams::fromYaml(const mrpt::containers::yaml& node,
                                                 const std::string& key_path) {
     KobukiDriverParams p;
-    if (node.isNullNode()) return p;
-    if (!node.isMap()) throw ConfigError(key_path + ": must be a mapping of keys");
-    for (const auto& kv : node.asMap()) {
-        const std::string key = kv.first.as<std::string>();
-        const std::string where = key_path + "." + key;
-        if (!kv.second.isScalar()) throw ConfigError(where + ": must be a scalar");
-        const std::string v = kv.second.as<std::string>();
-        if (key == "port")
-            p.port = v;
-        else if (key == "use_gyro_heading")
-            p.use_gyro_heading = toBool(v, where);
-        else if (key == "lost_timeout_s")
-            p.lost_timeout_s = toDouble(v, where);
-        else if (key == "reconnect_period_s")
-            p.reconnect_period_s = toDouble(v, where);
-        else if (key == "command_timeout_s")
-            p.command_timeout_s = toDouble(v, where);
-        else if (key == "max_queued_samples")
-            p.max_queued_samples = toCount(v, where);
-        else if (key == "battery_capacity_v")
-            p.battery_capacity_v = toDouble(v, where);
-        else if (key == "battery_low_v")
-            p.battery_low_v = toDouble(v, where);
-        else if (key == "battery_dangerous_v")
-            p.battery_dangerous_v = toDouble(v, where);
-        else
-            throw ConfigError(where + ": unknown key");
-    }
+    forEachKey(node, key_path,
+               [&p](const std::string& key, const std::string& v, const std::string& where) {
+                   if (key == "port")
+                       p.port = v;
+                   else if (key == "use_gyro_heading")
+                       p.use_gyro_heading = toBool(v, where);
+                   else if (key == "lost_timeout_s")
+                       p.lost_timeout_s = toDouble(v, where);
+                   else if (key == "reconnect_period_s")
+                       p.reconnect_period_s = toDouble(v, where);
+                   else if (key == "command_timeout_s")
+                       p.command_timeout_s = toDouble(v, where);
+                   else if (key == "max_queued_samples")
+                       p.max_queued_samples = toCount(v, where);
+                   else if (key == "battery_capacity_v")
+                       p.battery_capacity_v = toDouble(v, where);
+                   else if (key == "battery_low_v")
+                       p.battery_low_v = toDouble(v, where);
+                   else if (key == "battery_dangerous_v")
+                       p.battery_dangerous_v = toDouble(v, where);
+                   else
+                       throw ConfigError(where + ": unknown key");
+               });
     p.validate(key_path);
     return p;
 }

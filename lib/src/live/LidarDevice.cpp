@@ -14,7 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <cstdlib>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -22,17 +21,19 @@
 namespace rbpf::live {
 
 namespace {
+using detail::forEachKey;
 using detail::toDouble;
+using detail::toInteger;
 
 using Clock = std::chrono::steady_clock;
 using mrpt::hwdrivers::C2DRangeFinderAbstract;
 
-// "host:port" -> (host, port); port 0 when absent.
+// "host:port" -> (host, port); port 0 when absent or not a TCP port (1-65535).
 std::pair<std::string, unsigned> splitHostPort(const std::string& s) {
     const auto colon = s.rfind(':');
     if (colon == std::string::npos) return {s, 0};
-    return {s.substr(0, colon),
-            static_cast<unsigned>(std::strtoul(s.substr(colon + 1).c_str(), nullptr, 10))};
+    const auto tcp = parseInteger(s.substr(colon + 1));
+    return {s.substr(0, colon), tcp && *tcp >= 1 && *tcp <= 65535 ? unsigned(*tcp) : 0u};
 }
 
 bool isNetworkPort(const std::string& port) {
@@ -110,47 +111,46 @@ std::string LidarDeviceParams::toIni() const {
 LidarDeviceParams LidarDeviceParams::fromYaml(const mrpt::containers::yaml& node,
                                               const std::string& key_path) {
     LidarDeviceParams p;
-    if (node.isNullNode()) return p;
-    if (!node.isMap()) throw ConfigError(key_path + ": must be a mapping of keys");
-    for (const auto& kv : node.asMap()) {
-        const std::string key = kv.first.as<std::string>();
-        const std::string where = key_path + "." + key;
-        if (key == "mrpt") {
-            if (!kv.second.isMap()) throw ConfigError(where + ": must be a mapping of ini keys");
-            for (const auto& e : kv.second.asMap()) {
-                if (!e.second.isScalar())
-                    throw ConfigError(where + "." + e.first.as<std::string>() + ": not a scalar");
-                p.mrpt[e.first.as<std::string>()] = e.second.as<std::string>();
-            }
-            continue;
+    const auto mrpt_keys = [&p](const std::string& key, const mrpt::containers::yaml& value,
+                                const std::string& where) {
+        if (key != "mrpt") return false;
+        if (!value.isMap()) throw ConfigError(where + ": must be a mapping of ini keys");
+        for (const auto& e : value.asMap()) {
+            if (!e.second.isScalar())
+                throw ConfigError(where + "." + e.first.as<std::string>() + ": not a scalar");
+            p.mrpt[e.first.as<std::string>()] = e.second.as<std::string>();
         }
-        if (!kv.second.isScalar()) throw ConfigError(where + ": must be a scalar");
-        const std::string v = kv.second.as<std::string>();
-        if (key == "driver")
-            p.driver = v;
-        else if (key == "port")
-            p.port = v;
-        else if (key == "baud")
-            p.baud = static_cast<int>(toDouble(v, where));
-        else if (key == "pose_x")
-            p.pose.x = toDouble(v, where);
-        else if (key == "pose_y")
-            p.pose.y = toDouble(v, where);
-        else if (key == "pose_z")
-            p.pose_z = toDouble(v, where);
-        else if (key == "pose_yaw_deg")
-            p.pose.theta = toDouble(v, where) * M_PI / 180.0;
-        else if (key == "label")
-            p.label = v;
-        else if (key == "lost_timeout_s")
-            p.lost_timeout_s = toDouble(v, where);
-        else if (key == "open_timeout_s")
-            p.open_timeout_s = toDouble(v, where);
-        else if (key == "reconnect_period_s")
-            p.reconnect_period_s = toDouble(v, where);
-        else
-            throw ConfigError(where + ": unknown key");
-    }
+        return true;
+    };
+    forEachKey(
+        node, key_path,
+        [&p](const std::string& key, const std::string& v, const std::string& where) {
+            if (key == "driver")
+                p.driver = v;
+            else if (key == "port")
+                p.port = v;
+            else if (key == "baud")
+                p.baud = static_cast<int>(toInteger(v, where, 0, 10000000));
+            else if (key == "pose_x")
+                p.pose.x = toDouble(v, where);
+            else if (key == "pose_y")
+                p.pose.y = toDouble(v, where);
+            else if (key == "pose_z")
+                p.pose_z = toDouble(v, where);
+            else if (key == "pose_yaw_deg")
+                p.pose.theta = toDouble(v, where) * M_PI / 180.0;
+            else if (key == "label")
+                p.label = v;
+            else if (key == "lost_timeout_s")
+                p.lost_timeout_s = toDouble(v, where);
+            else if (key == "open_timeout_s")
+                p.open_timeout_s = toDouble(v, where);
+            else if (key == "reconnect_period_s")
+                p.reconnect_period_s = toDouble(v, where);
+            else
+                throw ConfigError(where + ": unknown key");
+        },
+        mrpt_keys);
     p.validate(key_path);
     return p;
 }

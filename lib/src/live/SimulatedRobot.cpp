@@ -5,8 +5,8 @@
 #include "ConfigValues.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <random>
 
 #include <unistd.h>
@@ -14,7 +14,9 @@
 namespace rbpf::live {
 
 namespace {
+using detail::forEachKey;
 using detail::toDouble;
+using detail::toInteger;
 
 }  // namespace
 
@@ -34,44 +36,40 @@ void SimulatedRobotParams::validate(const std::string& key_path) const {
 SimulatedRobotParams SimulatedRobotParams::fromYaml(const mrpt::containers::yaml& node,
                                                     const std::string& key_path) {
     SimulatedRobotParams p;
-    if (node.isNullNode()) return p;
-    if (!node.isMap()) throw ConfigError(key_path + ": must be a mapping of keys");
-    for (const auto& kv : node.asMap()) {
-        const std::string key = kv.first.as<std::string>();
-        const std::string where = key_path + "." + key;
-        if (!kv.second.isScalar()) throw ConfigError(where + ": must be a scalar");
-        const std::string v = kv.second.as<std::string>();
-        if (key == "world")
-            p.world = v;
-        else if (key == "world_seed")
-            p.world_seed = static_cast<std::uint64_t>(toDouble(v, where));
-        else if (key == "waypoints")
-            p.waypoints = sim::parseWaypointList(v, where);
-        else if (key == "laps")
-            p.laps = static_cast<int>(toDouble(v, where));
-        else if (key == "speed")
-            p.speed = toDouble(v, where);
-        else if (key == "turn_rate")
-            p.turn_rate = toDouble(v, where);
-        else if (key == "range_noise")
-            p.range_noise = toDouble(v, where);
-        else if (key == "noise_seed")
-            p.noise_seed = static_cast<std::uint64_t>(toDouble(v, where));
-        else if (key == "lidar_port")
-            p.lidar_port = static_cast<std::uint16_t>(toDouble(v, where));
-        else if (key == "lidar_x")
-            p.lidar_mount.x = toDouble(v, where);
-        else if (key == "lidar_y")
-            p.lidar_mount.y = toDouble(v, where);
-        else if (key == "lidar_yaw_deg")
-            p.lidar_mount.theta = toDouble(v, where) * M_PI / 180.0;
-        else if (key == "kobuki_link")
-            p.kobuki_link = v;
-        else if (key == "link_batch_s")
-            p.link_batch_s = toDouble(v, where);
-        else
-            throw ConfigError(where + ": unknown key");
-    }
+    forEachKey(node, key_path,
+               [&p](const std::string& key, const std::string& v, const std::string& where) {
+                   constexpr long long kMaxSeed = std::numeric_limits<long long>::max();
+                   if (key == "world")
+                       p.world = v;
+                   else if (key == "world_seed")
+                       p.world_seed = static_cast<std::uint64_t>(toInteger(v, where, 0, kMaxSeed));
+                   else if (key == "waypoints")
+                       p.waypoints = sim::parseWaypointList(v, where);
+                   else if (key == "laps")
+                       p.laps = static_cast<int>(toInteger(v, where, 1, 1000000));
+                   else if (key == "speed")
+                       p.speed = toDouble(v, where);
+                   else if (key == "turn_rate")
+                       p.turn_rate = toDouble(v, where);
+                   else if (key == "range_noise")
+                       p.range_noise = toDouble(v, where);
+                   else if (key == "noise_seed")
+                       p.noise_seed = static_cast<std::uint64_t>(toInteger(v, where, 0, kMaxSeed));
+                   else if (key == "lidar_port")
+                       p.lidar_port = static_cast<std::uint16_t>(toInteger(v, where, 0, 65535));
+                   else if (key == "lidar_x")
+                       p.lidar_mount.x = toDouble(v, where);
+                   else if (key == "lidar_y")
+                       p.lidar_mount.y = toDouble(v, where);
+                   else if (key == "lidar_yaw_deg")
+                       p.lidar_mount.theta = toDouble(v, where) * M_PI / 180.0;
+                   else if (key == "kobuki_link")
+                       p.kobuki_link = v;
+                   else if (key == "link_batch_s")
+                       p.link_batch_s = toDouble(v, where);
+                   else
+                       throw ConfigError(where + ": unknown key");
+               });
     p.validate(key_path);
     return p;
 }
