@@ -5,6 +5,10 @@ if(NOT EXISTS "${RBPF_DATASETS_DIR}/radish/aces.clf.gz")
   message(FATAL_ERROR "RBPF_DATASETS_DIR=${RBPF_DATASETS_DIR} has no radish/aces.clf.gz; "
                       "point it at ../shared/datasets")
 endif()
+# The logs the quoted figures were measured on (datasets/README.md).
+add_test(NAME Datasets.RadishFilesMatchTheirChecksums
+         COMMAND sha256sum --check --quiet --strict "${CMAKE_SOURCE_DIR}/datasets/radish.sha256"
+         WORKING_DIRECTORY "${RBPF_DATASETS_DIR}")
 
 add_subdirectory(core)
 add_subdirectory(io)
