@@ -4,18 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include "ConfigErrorOf.h"
+
 using mrpt::containers::yaml;
-using rbpf::ConfigError;
 using rbpf::live::KobukiDriverParams;
 
 namespace {
 std::string errorOf(const std::string& text) {
-    try {
-        KobukiDriverParams::fromYaml(yaml::FromText(text), "live.kobuki");
-    } catch (const ConfigError& e) {
-        return e.what();
-    }
-    return "";
+    return rbpf::test::configErrorOf<KobukiDriverParams>(text, "live.kobuki");
 }
 }  // namespace
 

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ConfigErrorOf.h"
 #include "LidarReconnect.h"
 #include "LidarTestRoom.h"
 
@@ -278,13 +279,8 @@ TEST(LidarDevice, HokuyoOnASerialPtyMatchesTheWorldAndSurvivesAnUnplug) {
 // The baud rate and a host:port's TCP port are whole numbers in range, not the start of a
 // number cast to int.
 TEST(LidarDeviceParams, BaudAndTcpPortAreWholeNumbersInRange) {
-    const auto errorOf = [](const std::string& text) -> std::string {
-        try {
-            LidarDeviceParams::fromYaml(mrpt::containers::yaml::FromText(text));
-        } catch (const rbpf::ConfigError& e) {
-            return e.what();
-        }
-        return "";
+    const auto errorOf = [](const std::string& text) {
+        return rbpf::test::configErrorOf<LidarDeviceParams>(text, "lidar");
     };
     EXPECT_NE(errorOf("driver: sick-serial\nport: /dev/ttyUSB0\nbaud: 9600.5\n")
                   .find("lidar.baud: '9600.5' is not an integer"),

@@ -5,18 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "ConfigErrorOf.h"
+
 using mrpt::containers::yaml;
-using rbpf::ConfigError;
 using rbpf::live::SimulatedRobotParams;
 
 namespace {
 std::string errorOf(const std::string& text) {
-    try {
-        SimulatedRobotParams::fromYaml(yaml::FromText(text), "simulation");
-    } catch (const ConfigError& e) {
-        return e.what();
-    }
-    return "";
+    return rbpf::test::configErrorOf<SimulatedRobotParams>(text, "simulation");
 }
 }  // namespace
 
