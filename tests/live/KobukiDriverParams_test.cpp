@@ -1,5 +1,4 @@
 // The driver's configuration: YAML in and out, errors naming the key path.
-#include <rbpf/core/Errors.h>
 #include <rbpf/live/KobukiDriverParams.h>
 
 #include <gtest/gtest.h>

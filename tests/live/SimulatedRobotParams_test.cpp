@@ -1,6 +1,5 @@
 // The simulated robot's configuration section: whole numbers stay whole and in range, and every
 // error names the key path.
-#include <rbpf/core/Errors.h>
 #include <rbpf/live/SimulatedRobot.h>
 
 #include <gtest/gtest.h>
