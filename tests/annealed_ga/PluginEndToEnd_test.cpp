@@ -1,5 +1,6 @@
 // End to end: the annealed-ga plugin through the real `rbpf map`, scored by `rbpf eval`.
 #include <RunCommand.h>
+#include <TempDir.h>
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@ namespace fs = std::filesystem;
 using rbpf::test::rbpfExe;
 using rbpf::test::runCommand;
 using rbpf::test::shellQuote;
+using rbpf::test::TempDir;
 
 namespace {
 
@@ -47,8 +49,8 @@ Scores score(const fs::path& estimate) {
 }
 
 void runMode(const std::string& mode) {
-    const fs::path out = fs::temp_directory_path() / ("rbpf_annealed_ga_aces_" + mode);
-    fs::remove_all(out);
+    const TempDir dir;
+    const fs::path& out = dir.dir();
     const auto r = runCommand(rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") +
                               " --filter annealed-ga --plugin-path " + shellQuote(RBPF_PLUGIN_DIR) +
                               " --particles 8 --seed 3 --set mode=" + mode + " --quiet --out " +

@@ -1,6 +1,7 @@
 // End to end: both baseline plugins through the real `rbpf` executable on aces, scored with
 // `rbpf eval --json` against the reference.
 #include <RunCommand.h>
+#include <TempDir.h>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@ namespace fs = std::filesystem;
 using rbpf::test::rbpfExe;
 using rbpf::test::runCommand;
 using rbpf::test::shellQuote;
+using rbpf::test::TempDir;
 
 namespace {
 
@@ -70,10 +72,11 @@ struct MapRun {
     std::string output;
 };
 
-MapRun mapAces(const std::string& filter, int particles, const std::string& extra = "") {
+/// `rbpf map` on aces into `out`.
+MapRun mapAces(const fs::path& out, const std::string& filter, int particles,
+               const std::string& extra = "") {
     MapRun run;
-    run.out = fs::temp_directory_path() / ("rbpf_baselines_" + filter);
-    fs::remove_all(run.out);
+    run.out = out;
     const auto r = runCommand(rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") +
                               " --filter " + filter + " --particles " + std::to_string(particles) +
                               " --seed 7 --quiet --plugin-path " + shellQuote(RBPF_PLUGIN_DIR) +
@@ -106,7 +109,8 @@ void expectSaneOutputs(const MapRun& run) {
 // One TEST per filter: CTest runs every TEST in its own process, so a shared fixture would map
 // aces once per TEST.
 TEST(BaselinesCli, GaussianResamplingMapsAcesBetterThanOdometry) {
-    const MapRun run = mapAces("gaussian-resampling", 30);
+    const TempDir dir;
+    const MapRun run = mapAces(dir.dir(), "gaussian-resampling", 30);
     ASSERT_EQ(run.exit_code, 0) << run.output;
     expectSaneOutputs(run);
     const Scores f = score(run.out / "trajectory.txt");
@@ -131,7 +135,8 @@ TEST(BaselinesCli, GaussianResamplingMapsAcesBetterThanOdometry) {
 TEST(BaselinesCli, MrptRbpfMapsAcesSanelyAndQuietly) {
     // MRPT copies a full grid per particle on every resampling: 10 particles keep the test
     // short; the 30-particle figures are measured outside the test suite.
-    const MapRun run = mapAces("mrpt-rbpf", 10);
+    const TempDir dir;
+    const MapRun run = mapAces(dir.dir(), "mrpt-rbpf", 10);
     ASSERT_EQ(run.exit_code, 0) << run.output;
     expectSaneOutputs(run);
     const Scores f = score(run.out / "trajectory.txt");

@@ -1,5 +1,7 @@
 // The mrpt-rbpf adapter: configuration from MRPT's shipped .ini and from parameters, errors,
 // and the engine contract on the first scans of aces.
+#include "TempDir.h"
+
 #include <MrptRbpfConfig.h>
 #include <MrptRbpfEngine.h>
 
@@ -10,7 +12,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@ namespace mr = rbpf::mrpt_rbpf;
 namespace fs = std::filesystem;
 using mrpt::bayes::CParticleFilter;
 using mrpt::maps::COccupancyGridMap2D;
+using rbpf::test::TempDir;
 
 namespace {
 
@@ -40,13 +42,6 @@ const COccupancyGridMap2D::TMapDefinition* gridDefinition(const mr::MrptRbpfConf
     for (const auto& def : c.options.mapsInitializers)
         if (auto g = dynamic_cast<const COccupancyGridMap2D::TMapDefinition*>(def.get())) return g;
     return nullptr;
-}
-
-fs::path tempFile(const std::string& name, const std::string& text) {
-    const fs::path p =
-        fs::temp_directory_path() / ("rbpf-baselines-" + std::to_string(::getpid()) + "-" + name);
-    std::ofstream(p) << text;
-    return p;
 }
 
 std::vector<rbpf::io::Step> firstSteps(std::size_t n) {
@@ -85,16 +80,17 @@ TEST(MrptRbpfConfig, ReadsTheShippedIniAsRbpfSlamDoes) {
 }
 
 TEST(MrptRbpfConfig, EnumNamesInAnIniAreAccepted) {
-    const auto ini = tempFile("names.ini",
-                              "[S]\nPF_algorithm=pfOptimalProposal\nresamplingMethod=prSystematic\n"
-                              "adaptiveSampleSize=0\nsampleSize=7\nBETA=0.3\n"
-                              "insertionAngDistance_deg=20\nlocalizeAngDistance_deg=10\n"
-                              "pfOptimalProposal_mapSelection=0\n"
-                              "occupancyGrid_count=1\n[S_occupancyGrid_00_creationOpts]\n"
-                              "resolution=0.1\n");
+    const TempDir dir;
+    const fs::path ini =
+        dir.write("names.ini",
+                  "[S]\nPF_algorithm=pfOptimalProposal\nresamplingMethod=prSystematic\n"
+                  "adaptiveSampleSize=0\nsampleSize=7\nBETA=0.3\n"
+                  "insertionAngDistance_deg=20\nlocalizeAngDistance_deg=10\n"
+                  "pfOptimalProposal_mapSelection=0\n"
+                  "occupancyGrid_count=1\n[S_occupancyGrid_00_creationOpts]\n"
+                  "resolution=0.1\n");
     const auto c =
         mr::makeMrptRbpfConfig(configWith(12, {{"ini_file", ini.string()}, {"ini_section", "S"}}));
-    fs::remove(ini);
     EXPECT_EQ(c.options.PF_options.PF_algorithm, CParticleFilter::pfOptimalProposal);
     EXPECT_EQ(int(CParticleFilter::pfOptimalProposal), 2) << "MRPT's enum counts from 0";
     EXPECT_EQ(c.options.PF_options.resamplingMethod, CParticleFilter::prSystematic);
@@ -159,8 +155,9 @@ TEST(MrptRbpfConfig, ErrorsNameTheFileSectionOrKey) {
         EXPECT_NE(std::string(e.what()).find("ini_section"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("[Nope]"), std::string::npos) << e.what();
     }
-    const auto ini =
-        tempFile("nobeta.ini", "[MappingApplication]\nadaptiveSampleSize=0\nsampleSize=5\n");
+    const TempDir dir;
+    const fs::path ini =
+        dir.write("nobeta.ini", "[MappingApplication]\nadaptiveSampleSize=0\nsampleSize=5\n");
     try {
         mr::makeMrptRbpfConfig(configWith(5, {{"ini_file", ini.string()}}));
         FAIL() << "no ConfigError";
@@ -169,7 +166,6 @@ TEST(MrptRbpfConfig, ErrorsNameTheFileSectionOrKey) {
         EXPECT_NE(std::string(e.what()).find("BETA"), std::string::npos) << e.what();
         EXPECT_EQ(std::string(e.what()).find("backtrace"), std::string::npos) << e.what();
     }
-    fs::remove(ini);
     auto c = configWith(5, {});
     EXPECT_THROW(c.params.setFromText("pf_algorithm", "3", "filter.params.pf_algorithm"),
                  rbpf::ConfigError)
@@ -186,14 +182,14 @@ TEST(MrptRbpfEngine, RejectsMapsWithoutAGrid) {
         text += line + "\n";
     }
     ASSERT_NE(text.find("occupancyGrid_count=0"), std::string::npos);
-    const auto ini = tempFile("nogrid.ini", text);
+    const TempDir dir;
+    const fs::path ini = dir.write("nogrid.ini", text);
     try {
         mr::makeMrptRbpfEngine(configWith(5, {{"ini_file", ini.string()}}));
         FAIL() << "no ConfigError";
     } catch (const rbpf::ConfigError& e) {
         EXPECT_NE(std::string(e.what()).find("no occupancy grid"), std::string::npos) << e.what();
     }
-    fs::remove(ini);
 }
 
 class MrptRbpfOnAces : public ::testing::TestWithParam<std::string> {};

@@ -1,4 +1,6 @@
+#include "ReadFile.h"
 #include "RunCommand.h"
+#include "TempDir.h"
 
 #include <mrpt/img/CImage.h>
 
@@ -13,15 +15,10 @@
 namespace {
 
 namespace fs = std::filesystem;
+using rbpf::test::readFile;
 using rbpf::test::runCommand;
 using rbpf::test::shellQuote;
-
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using rbpf::test::TempDir;
 
 std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> out;
@@ -40,8 +37,6 @@ std::size_t count(const std::string& text, const std::string& what) {
 // A small corridor, basic and annealed-ga at N = 3 and 6, seeds 1 and 2, plus a filter that
 // does not exist: 12 runs, 4 of which must fail without stopping the bench.
 rbpf::test::CommandResult runTinyBench(const fs::path& dir) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
     std::ofstream spec(dir / "tiny.yaml");
     spec << "name: tiny\n"
             "description: two filters x two particle counts x two seeds on a corridor\n"
@@ -136,7 +131,8 @@ void checkPlotsDecodeAsPng(const fs::path& dir) {
 
 // One bench run (about 15 s) checked from every side.
 TEST(BenchCli, TinySpecProducesEveryFileAndRecordsFailures) {
-    const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_test";
+    const TempDir scratch;
+    const fs::path& dir = scratch.dir();
     const auto result = runTinyBench(dir);
     {
         SCOPED_TRACE("CompletesDespiteAFailingFilter");
@@ -179,9 +175,8 @@ TEST(BenchCli, TinySpecProducesEveryFileAndRecordsFailures) {
 // freiburg-101 twice, as recorded and with its reference as the odometry, through `basic` with
 // one particle and no motion noise, which follows whatever odometry it is given.
 TEST(BenchCli, ReferenceOdometryDatasetsRunOnTheReferencePoses) {
-    const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_reference_odometry_test";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const TempDir scratch;
+    const fs::path& dir = scratch.dir();
     std::ofstream spec(dir / "exact.yaml");
     spec << "datasets_dir: " << RBPF_DATASETS_DIR
          << "\n"
@@ -225,12 +220,11 @@ TEST(BenchCli, ReferenceOdometryDatasetsRunOnTheReferencePoses) {
         else
             EXPECT_GT(column(row, "ate_rmse_m"), 0.1) << row;
     }
-    fs::remove_all(dir);
 }
 
 TEST(BenchCli, ReferenceOdometryNeedsAReferenceAndARecordedLog) {
-    const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_bad_odometry_test";
-    fs::create_directories(dir);
+    const TempDir scratch;
+    const fs::path& dir = scratch.dir();
     std::ofstream(dir / "my.clf") << "FLASER 3 1 2 3 0 0 0 1 0 0 5 h 5\n";
     const std::pair<const char*, const char*> cases[] = {
         {"  - name: x\n    log: my.clf\n    odometry: reference\n",
@@ -248,12 +242,11 @@ TEST(BenchCli, ReferenceOdometryNeedsAReferenceAndARecordedLog) {
         EXPECT_EQ(r.exit_code, 1) << dataset << r.output;
         EXPECT_NE(r.output.find(message), std::string::npos) << dataset << r.output;
     }
-    fs::remove_all(dir);
 }
 
 TEST(BenchCli, BadSpecIsAConfigErrorNamingTheKey) {
-    const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_bad_spec_test";
-    fs::create_directories(dir);
+    const TempDir scratch;
+    const fs::path& dir = scratch.dir();
     std::ofstream bad(dir / "bad.yaml");
     bad << "datasets:\n  - name: x\n    sim: {world: lab}\nfilters: [basic]\nparticles: [3]\n"
            "colour: blue\n";
@@ -266,8 +259,8 @@ TEST(BenchCli, BadSpecIsAConfigErrorNamingTheKey) {
 }
 
 TEST(BenchCli, TargetThresholdMustBeOneFiniteNumber) {
-    const fs::path dir = fs::temp_directory_path() / "rbpf_bench_cli_bad_target_test";
-    fs::create_directories(dir);
+    const TempDir scratch;
+    const fs::path& dir = scratch.dir();
     for (const char* value : {"0.1x", "1e999", "abc"}) {
         std::ofstream bad(dir / "bad.yaml");
         bad << "datasets:\n  - name: x\n    sim: {world: lab}\nfilters: [basic]\nparticles: [3]\n"
@@ -281,7 +274,6 @@ TEST(BenchCli, TargetThresholdMustBeOneFiniteNumber) {
         EXPECT_NE(r.output.find("target.at_most"), std::string::npos) << value << ": " << r.output;
         EXPECT_FALSE(fs::exists(dir / "bad-out" / "results.csv")) << value;
     }
-    fs::remove_all(dir);
 }
 
 }  // namespace

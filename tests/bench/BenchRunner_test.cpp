@@ -1,11 +1,12 @@
 // A run that dies by a signal is recorded as failed with the signal named, and the bench goes on.
+#include "TempDir.h"
+
 #include <rbpf/bench/BenchRunner.h>
 #include <rbpf/bench/BenchSpec.h>
 
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,10 +17,8 @@ using namespace rbpf::bench;
 namespace {
 
 TEST(BenchRunner, ARunKilledByASignalIsNamedInItsError) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("rbpf_bench_runner_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const rbpf::test::TempDir scratch;
+    const fs::path& dir = scratch.dir();
     // Stands in for `rbpf`: seed 1 is killed as the out-of-memory killer would, seed 2 fails
     // with a message, as a run of a diverged filter might.
     const fs::path exe = dir / "fake-rbpf";
@@ -53,7 +52,6 @@ TEST(BenchRunner, ARunKilledByASignalIsNamedInItsError) {
     EXPECT_EQ(results[1].exit_code, 3);
     EXPECT_EQ(results[1].error.find("signal"), std::string::npos) << results[1].error;
     EXPECT_NE(results[1].error.find("out of luck"), std::string::npos) << results[1].error;
-    fs::remove_all(dir);
 }
 
 }  // namespace

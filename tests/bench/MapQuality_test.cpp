@@ -1,3 +1,5 @@
+#include "TempDir.h"
+
 #include <rbpf/bench/MapQuality.h>
 #include <rbpf/core/Errors.h>
 
@@ -79,8 +81,8 @@ TEST(MapQuality, SpuriousWallInFreeSpaceIsFalseOccupied) {
 }
 
 TEST(MapQuality, ReadsMapServerYamlAndImage) {
-    const auto dir = std::filesystem::temp_directory_path() / "rbpf_bench_mapquality_test";
-    std::filesystem::create_directories(dir);
+    const rbpf::test::TempDir scratch;
+    const std::filesystem::path& dir = scratch.dir();
     {
         // 3 x 2 binary PGM: occupied (0), free (254), unknown (205) / free, free, occupied.
         std::ofstream pgm(dir / "m.pgm", std::ios::binary);
@@ -118,7 +120,6 @@ TEST(MapQuality, ReadsMapServerYamlAndImage) {
                 << what;
         }
     }
-    std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,30 +1,35 @@
 // Bad input and wrong arguments: a message naming the file, line or key, the documented exit
 // code (1 usage/config, 2 input), never a crash.
 #include <RunCommand.h>
+#include <TempDir.h>
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 namespace fs = std::filesystem;
 using rbpf::test::rbpfExe;
 using rbpf::test::runCommand;
 using rbpf::test::shellQuote;
+using rbpf::test::TempDir;
 
 namespace {
 
 const std::string kAces = std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz";
 
+/// This test program's scratch folder, removed when it exits.
+const TempDir& scratch() {
+    static const TempDir dir;
+    return dir;
+}
+
 fs::path tempFile(const std::string& name, const std::string& content) {
-    const fs::path p = fs::temp_directory_path() / name;
-    std::ofstream(p, std::ios::binary) << content;
-    return p;
+    return scratch().write(name, content);
 }
 
 std::string mapCommand(const std::string& input, const std::string& extra = "") {
-    const fs::path out = fs::temp_directory_path() / "rbpf_cli_bad_out";
+    const fs::path out = scratch().dir() / "out";
     return rbpfExe() + " map " + shellQuote(input) + " --quiet --out " + shellQuote(out) + " " +
            extra;
 }

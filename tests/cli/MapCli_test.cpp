@@ -1,5 +1,7 @@
 // End to end: `rbpf map` on a real log, scored by `rbpf eval` against the reference.
+#include <ReadFile.h>
 #include <RunCommand.h>
+#include <TempDir.h>
 
 #include <gtest/gtest.h>
 
@@ -8,12 +10,12 @@
 #include <regex>
 #include <string>
 
-#include <unistd.h>
-
 namespace fs = std::filesystem;
 using rbpf::test::rbpfExe;
+using rbpf::test::readFile;
 using rbpf::test::runCommand;
 using rbpf::test::shellQuote;
+using rbpf::test::TempDir;
 
 namespace {
 
@@ -50,25 +52,20 @@ EvalFigures evaluate(const fs::path& estimate) {
             jsonNumber(r.output, trans, 1)};
 }
 
-std::string readAll(const fs::path& p) {
-    std::ifstream in(p);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-fs::path mapAces(const std::string& name, const std::string& filter_args) {
-    const fs::path out = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-    fs::remove_all(out);
+/// `rbpf map` on aces into `out`.
+void mapAces(const fs::path& out, const std::string& filter_args) {
     const auto r = runCommand(rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") + " " +
                               filter_args + " --out " + shellQuote(out));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find((out / "map.png").string()), std::string::npos)
         << "prints where the map is: " << r.output;
-    return out;
 }
 
 // One run of the default filter on aces, checked for every output and for accuracy.
 TEST(MapCli, BasicOnAcesWritesEveryOutputAndBeatsOdometry) {
-    const fs::path out = mapAces("rbpf_cli_map_aces", "--filter basic --particles 30 --seed 7");
+    const TempDir dir;
+    const fs::path& out = dir.dir();
+    mapAces(out, "--filter basic --particles 30 --seed 7");
     for (const char* f : {"map.png", "map.pgm", "map.yaml", "map.bt", "trajectory.txt",
                           "trajectory.tum", "trajectory-online.txt", "odometry.txt", "report.json"})
         EXPECT_TRUE(fs::exists(out / f) && fs::file_size(out / f) > 0) << f;
@@ -79,7 +76,7 @@ TEST(MapCli, BasicOnAcesWritesEveryOutputAndBeatsOdometry) {
     EXPECT_EQ(countDataLines(out / "odometry.txt"), 440u);
     EXPECT_EQ(countDataLines(out / "trajectory.tum"), 440u);
 
-    const std::string json = readAll(out / "report.json");
+    const std::string json = readFile(out / "report.json");
     for (const char* key : {"\"totals\"", "\"wall_seconds\"", "\"cpu_seconds\"",
                             "\"peak_rss_bytes\"", "\"map_bytes_per_particle\"",
                             "\"resampling_count\"", "\"steps\"", "\"n_eff\"", "\"seed\": 7"})
@@ -97,12 +94,14 @@ TEST(MapCli, BasicOnAcesWritesEveryOutputAndBeatsOdometry) {
 }
 
 TEST(MapCli, SameSeedSameTrajectoryBitForBit) {
-    const fs::path a = mapAces("rbpf_cli_seed_a", "--particles 10 --seed 5 --quiet");
-    const fs::path b = mapAces("rbpf_cli_seed_b", "--particles 10 --seed 5 --quiet");
-    EXPECT_EQ(readAll(a / "trajectory.txt"), readAll(b / "trajectory.txt"));
-    EXPECT_EQ(readAll(a / "trajectory-online.txt"), readAll(b / "trajectory-online.txt"));
-    const fs::path c = mapAces("rbpf_cli_seed_c", "--particles 10 --seed 6 --quiet");
-    EXPECT_NE(readAll(a / "trajectory.txt"), readAll(c / "trajectory.txt"))
+    const TempDir dir;
+    const fs::path a = dir.dir() / "a", b = dir.dir() / "b", c = dir.dir() / "c";
+    mapAces(a, "--particles 10 --seed 5 --quiet");
+    mapAces(b, "--particles 10 --seed 5 --quiet");
+    EXPECT_EQ(readFile(a / "trajectory.txt"), readFile(b / "trajectory.txt"));
+    EXPECT_EQ(readFile(a / "trajectory-online.txt"), readFile(b / "trajectory-online.txt"));
+    mapAces(c, "--particles 10 --seed 6 --quiet");
+    EXPECT_NE(readFile(a / "trajectory.txt"), readFile(c / "trajectory.txt"))
         << "a different seed should give a different path";
 }
 
@@ -117,9 +116,11 @@ TEST(MapCliConfig, PrintConfigEchoesSetValues) {
 }
 
 TEST(MapCliConfig, YamlFileAndSetOverride) {
-    const fs::path cfg = fs::temp_directory_path() / "rbpf_cli_config.yaml";
-    std::ofstream(cfg) << "filter:\n  name: basic\n  particles: 9\n  params:\n    beta: 0.25\n"
-                          "source:\n  min_range: 0.05\n";
+    const TempDir dir;
+    const std::string cfg =
+        dir.write("config.yaml",
+                  "filter:\n  name: basic\n  particles: 9\n  params:\n    beta: 0.25\n"
+                  "source:\n  min_range: 0.05\n");
     const auto r = runCommand(rbpfExe() + " map --print-config --config " + shellQuote(cfg) +
                               " --set beta=0.4");
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -134,10 +135,9 @@ namespace {
 
 // On a terminal (a pty from `script`), `rbpf map` draws a progress line; --quiet removes it.
 TEST(MapCliProgress, DrawsAProgressLineOnATerminalOnly) {
-    const fs::path out =
-        fs::temp_directory_path() / ("rbpf_cli_progress_" + std::to_string(::getpid()));
+    const TempDir out;
     const std::string map = rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") +
-                            " --particles 5 --out " + shellQuote(out);
+                            " --particles 5 --out " + shellQuote(out.path());
     const auto tty = runCommand("script -qec " + shellQuote(map) + " /dev/null");
     ASSERT_EQ(tty.exit_code, 0) << tty.output;
     for (const char* part : {"%]", "scans/s", "ETA", "Neff"})

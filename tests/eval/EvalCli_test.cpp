@@ -1,9 +1,10 @@
+#include "ReadFile.h"
 #include "TempDir.h"
 
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
-#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 using rbpf::test::TempDir;
@@ -22,17 +23,6 @@ std::string quote(const std::string& s) {
     return q + "'";
 }
 
-std::string slurp(const std::string& path) {
-    std::string s;
-    if (FILE* f = std::fopen(path.c_str(), "rb")) {
-        char buf[4096];
-        std::size_t n = 0;
-        while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
-        std::fclose(f);
-    }
-    return s;
-}
-
 // Runs `rbpf eval <args>` from this build, stdout and stderr kept apart.
 CliRun rbpfEval(const TempDir& dir, const std::string& args) {
     const std::string out = dir.file("stdout"), err = dir.file("stderr");
@@ -41,8 +31,8 @@ CliRun rbpfEval(const TempDir& dir, const std::string& args) {
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
+    r.out = rbpf::test::readFile(out);
+    r.err = rbpf::test::readFile(err);
     return r;
 }
 

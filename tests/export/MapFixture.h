@@ -2,10 +2,6 @@
 
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
-#include <unistd.h>
-#include <filesystem>
-#include <string>
-
 namespace rbpf::export_test {
 
 /// A 10 x 8 grid at 0.1 m, x in [-0.5, 0.5], y in [-0.2, 0.6], all unknown except
@@ -21,26 +17,5 @@ inline mrpt::maps::COccupancyGridMap2D smallGrid() {
 }
 constexpr int kOccupiedCells = 7;
 constexpr int kFreeCells = 2;
-
-/// A fresh temp folder for one test, removed afterwards.
-class TempDir {
-   public:
-    explicit TempDir(const std::string& tag)
-        : path_(std::filesystem::temp_directory_path() /
-                ("rbpf-export-" + tag + "-" + std::to_string(::getpid()))) {
-        std::filesystem::remove_all(path_);
-        std::filesystem::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-   private:
-    std::filesystem::path path_;
-};
 
 }  // namespace rbpf::export_test

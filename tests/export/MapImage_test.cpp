@@ -1,4 +1,5 @@
 #include "MapFixture.h"
+#include "TempDir.h"
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/export/MapImage.h>
@@ -11,7 +12,7 @@
 
 using namespace rbpf::exporter;
 using rbpf::export_test::smallGrid;
-using rbpf::export_test::TempDir;
+using rbpf::test::TempDir;
 
 namespace {
 
@@ -57,14 +58,14 @@ TEST(MapImage, ThresholdsAreConfigurableAndChecked) {
 }
 
 TEST(MapImage, PngReadsBack) {
-    TempDir dir("png");
+    TempDir dir;
     const std::string p = dir.file("map.png");
     writeMapPng(smallGrid(), p);
     expectKnownCells(cv::imread(p, cv::IMREAD_UNCHANGED));
 }
 
 TEST(MapImage, PgmAndYamlInMapServerFormat) {
-    TempDir dir("pgm");
+    TempDir dir;
     const std::string pgm = dir.file("map.pgm"), yaml_path = dir.file("map.yaml");
     writeMapPgmYaml(smallGrid(), pgm, yaml_path);
     expectKnownCells(cv::imread(pgm, cv::IMREAD_UNCHANGED));
@@ -86,7 +87,7 @@ TEST(MapImage, PgmAndYamlInMapServerFormat) {
 TEST(MapImage, UnwritablePathsAreIoErrors) {
     const auto grid = smallGrid();
     EXPECT_THROW(writeMapPng(grid, "/nonexistent-dir/map.png"), rbpf::IoError);
-    TempDir dir("bad");
+    TempDir dir;
     EXPECT_THROW(writeMapPgmYaml(grid, dir.file("map.pgm"), "/nonexistent-dir/map.yaml"),
                  rbpf::IoError);
 }

@@ -1,4 +1,5 @@
 #include "MapFixture.h"
+#include "TempDir.h"
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/export/OctomapExport.h>
@@ -9,7 +10,7 @@
 #include <cmath>
 
 using rbpf::export_test::smallGrid;
-using rbpf::export_test::TempDir;
+using rbpf::test::TempDir;
 
 namespace {
 struct VoxelCount {
@@ -30,7 +31,7 @@ VoxelCount countVoxels(const octomap::OcTree& tree) {
 }  // namespace
 
 TEST(OctomapExport, ExtrudesOccupiedCellsIntoColumns) {
-    TempDir dir("bt");
+    TempDir dir;
     const std::string p = dir.file("map.bt");
     rbpf::exporter::OctomapParams params;
     params.column_height = 0.3;  // 3 voxels of 0.1 m
@@ -63,7 +64,7 @@ TEST(OctomapExport, ExtrudesOccupiedCellsIntoColumns) {
 TEST(OctomapExport, BadParametersAndPaths) {
     rbpf::exporter::OctomapParams params;
     params.column_height = 0.0;
-    TempDir dir("bad-bt");
+    TempDir dir;
     EXPECT_THROW(rbpf::exporter::writeOctomap(smallGrid(), dir.file("m.bt"), params),
                  rbpf::ConfigError);
     EXPECT_THROW(rbpf::exporter::writeOctomap(smallGrid(), "/nonexistent-dir/m.bt"), rbpf::IoError);

@@ -1,24 +1,19 @@
+#include "TempDir.h"
+
 #include <rbpf/core/Errors.h>
 #include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/export/TrajectoryWriter.h>
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 using rbpf::TimedPose;
+using rbpf::test::TempDir;
 
 namespace {
-
-std::string tempFile(const std::string& name) {
-    return (std::filesystem::temp_directory_path() /
-            ("rbpf-export-" + std::to_string(::getpid()) + "-" + name))
-        .string();
-}
 
 std::vector<std::string> lines(const std::string& path) {
     std::ifstream in(path);
@@ -34,7 +29,8 @@ const std::vector<TimedPose> kPoses = {{1234567890.123456, {1.5, -2.25, 0.1}},
 }  // namespace
 
 TEST(TrajectoryWriter, WritesSixDecimalsThatReadBack) {
-    const std::string p = tempFile("traj.txt");
+    const TempDir dir;
+    const std::string p = dir.file("traj.txt");
     rbpf::exporter::writeTrajectory(p, kPoses);
     const auto l = lines(p);
     ASSERT_EQ(l.size(), 4u);
@@ -48,11 +44,11 @@ TEST(TrajectoryWriter, WritesSixDecimalsThatReadBack) {
         EXPECT_NEAR(back[i].pose.x, kPoses[i].pose.x, 1e-6);
         EXPECT_NEAR(back[i].pose.theta, kPoses[i].pose.theta, 1e-6);
     }
-    std::filesystem::remove(p);
 }
 
 TEST(TrajectoryWriter, TumHasUnitQuaternionAboutZ) {
-    const std::string p = tempFile("traj.tum");
+    const TempDir dir;
+    const std::string p = dir.file("traj.tum");
     rbpf::exporter::writeTum(p, kPoses);
     const auto l = lines(p);
     ASSERT_EQ(l.size(), 4u);
@@ -69,7 +65,6 @@ TEST(TrajectoryWriter, TumHasUnitQuaternionAboutZ) {
     std::istringstream last(l[3]);
     last >> t >> x >> y >> z >> qx >> qy >> qz >> qw;
     EXPECT_NEAR(2.0 * std::atan2(qz, qw), -3.0, 1e-8);
-    std::filesystem::remove(p);
 }
 
 TEST(TrajectoryWriter, UnwritablePathIsIoErrorNamingIt) {

@@ -84,7 +84,7 @@ TEST(BadInput, TruncatedGzipCarmen) {
     test::TempDir dir;
     const std::string full = dir.file("full.clf.gz");
     test::writeGzip(full, carmenLog(3000));
-    const std::string bytes = test::readBytes(full);
+    const std::string bytes = test::readFile(full);
     const std::string path = dir.file("cut.clf.gz");
     test::writeText(path, bytes.substr(0, bytes.size() / 2));
     const std::string msg = ioErrorOf(path);
@@ -99,7 +99,7 @@ TEST(BadInput, TruncatedGzipRawlog) {
         RawlogWriter w(full, RawlogLayout::SensoryFrames);
         for (int i = 0; i < 200; ++i) w.write(someStep(i));
     }
-    const std::string bytes = test::readBytes(full);
+    const std::string bytes = test::readFile(full);
     const std::string path = dir.file("cut.rawlog.gz");
     test::writeText(path, bytes.substr(0, bytes.size() * 2 / 3));
     std::size_t n = 0;
@@ -117,7 +117,7 @@ TEST(BadInput, TruncatedPlainRawlogMidRecord) {
         RawlogWriter w(full, RawlogLayout::Observations);
         for (int i = 0; i < 20; ++i) w.write(someStep(i));
     }
-    const std::string bytes = test::readBytes(full);
+    const std::string bytes = test::readFile(full);
     const std::string path = dir.file("cut.rawlog");
     test::writeText(path, bytes.substr(0, bytes.size() - 7));
     const std::string msg = ioErrorOf(path);
@@ -148,7 +148,7 @@ TEST(BadInput, RandomBytesAfterAValidRawlogHeader) {
             RawlogWriter w(good, RawlogLayout::Observations);
             w.write(someStep(0));
         }
-        std::string bytes = test::readBytes(good);
+        std::string bytes = test::readFile(good);
         for (int i = 0; i < 2000; ++i) bytes += static_cast<char>(rng() & 0xff);
         const std::string path = dir.file("mixed" + std::to_string(trial) + ".rawlog");
         test::writeText(path, bytes);

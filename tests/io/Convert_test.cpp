@@ -21,13 +21,13 @@ std::vector<Step> readAll(const std::string& path) {
     return steps;
 }
 
-// Runs the rbpf CLI; returns its exit code and fills `out` with stdout+stderr.
-int rbpf(const std::string& args, std::string* out = nullptr, const std::string& dir = "/tmp") {
+// Runs the rbpf CLI; returns its exit code and fills `out` with stdout+stderr, captured in `dir`.
+int rbpf(const std::string& args, std::string* out, const std::string& dir) {
     const std::string capture = dir + "/cli-output.txt";
     const std::string cmd =
         std::string(RBPF_BIN_DIR) + "/rbpf " + args + " > '" + capture + "' 2>&1";
     const int status = std::system(cmd.c_str());
-    if (out) *out = test::readBytes(capture);
+    if (out) *out = test::readFile(capture);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

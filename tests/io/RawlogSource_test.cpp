@@ -108,7 +108,7 @@ TEST(RawlogSource, ReadsObservationsOnlyGzip) {
         mrpt::io::CFileGZOutputStream out(path);
         writeObservationsLog(out);
     }
-    ASSERT_EQ(static_cast<unsigned char>(test::readBytes(path)[0]), 0x1f);
+    ASSERT_EQ(static_cast<unsigned char>(test::readFile(path)[0]), 0x1f);
     checkObservationsLog(path);
 }
 

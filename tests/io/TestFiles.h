@@ -2,7 +2,8 @@
 
 // Helpers for io tests: a private temporary folder, text and gzip files written on the fly.
 
-#include "TempDir.h"  // tests/support
+#include "ReadFile.h"  // tests/support
+#include "TempDir.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -15,6 +16,7 @@
 
 namespace rbpf::io::test {
 
+using rbpf::test::readFile;
 using rbpf::test::TempDir;
 
 inline void writeText(const std::string& path, const std::string& text) {
@@ -27,11 +29,6 @@ inline void writeGzip(const std::string& path, const std::string& data) {
     ASSERT_EQ(gzwrite(f, data.data(), static_cast<unsigned>(data.size())),
               static_cast<int>(data.size()));
     gzclose(f);
-}
-
-inline std::string readBytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 inline std::string datasets() { return RBPF_DATASETS_DIR; }

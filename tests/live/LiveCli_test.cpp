@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ReadFile.h"
 #include "TempDir.h"
 
 #include <chrono>
@@ -29,19 +30,13 @@
 #include <unistd.h>
 
 using rbpf::test::rbpfExe;
+using rbpf::test::readFile;
 using rbpf::test::runCommand;
 using rbpf::test::shellQuote;
 
 namespace {
 
 using rbpf::test::TempDir;
-
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 

@@ -18,6 +18,7 @@
 #include "ConfigErrorOf.h"
 #include "LidarReconnect.h"
 #include "LidarTestRoom.h"
+#include "TempDir.h"
 
 #include <algorithm>
 #include <chrono>
@@ -210,12 +211,10 @@ TEST(LidarDevice, BatchedFramesKeepTheTimeTheSensorMadeThem) {
 
 TEST(LidarDevice, HokuyoOnASerialPtyMatchesTheWorldAndSurvivesAnUnplug) {
     namespace fs = std::filesystem;
-    const fs::path dir =
-        fs::temp_directory_path() / ("rbpf_scip_pty_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const rbpf::test::TempDir dir;
     const auto world = room();
     auto options = roomOptions(world);
-    options.serial_link = (dir / "ttyACM0").string();
+    options.serial_link = dir.file("ttyACM0");
     ScipSimulator simulator(options);
     simulator.start();
     ASSERT_TRUE(fs::is_symlink(simulator.devicePath()));
@@ -273,7 +272,6 @@ TEST(LidarDevice, HokuyoOnASerialPtyMatchesTheWorldAndSurvivesAnUnplug) {
     lidar.stop();
     simulator.stop();
     EXPECT_FALSE(fs::exists(fs::symlink_status(options.serial_link)));
-    fs::remove_all(dir);
 }
 
 // The baud rate and a host:port's TCP port are whole numbers in range, not the start of a

@@ -18,6 +18,7 @@
 
 #include "LidarReconnect.h"
 #include "LidarTestRoom.h"
+#include "TempDir.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -38,6 +39,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using rbpf::test::TempDir;
 using test::kSensorX;
 using test::kSensorY;
 rbpf::sim::World room() { return test::lidarTestRoom(); }
@@ -92,19 +94,6 @@ void expectRoomScan(const rbpf::sim::World& world, const mrpt::obs::CObservation
     // The middle beam looks straight ahead, below the pillar: the far wall x = 3.9, 2.4 m away.
     EXPECT_NEAR(scan.getScanRange(angles.size() / 2), 2.4, 0.01);
 }
-
-// A test's temp dir for the device link.
-struct TempDir {
-    TempDir() {
-        std::string t = (fs::temp_directory_path() / "rbpf_sick_XXXXXX").string();
-        path = ::mkdtemp(t.data());
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string path;
-};
 
 // The host side of the pty, raw: sends telegrams, collects ACK/NAK bytes and reply frames.
 class RawHost {
@@ -404,7 +393,7 @@ TEST(SickSerialSimulator, MrptDropsFramesLongerThan800Bytes) {
 TEST(SickSerialSimulator, LidarDeviceReportsAVanishedPtyAndReconnects) {
     const auto world = room();
     TempDir dir;
-    SickSerialSimulator sim(roomOptions(world, dir.path + "/sick"));
+    SickSerialSimulator sim(roomOptions(world, dir.file("sick")));
     sim.start();
     LidarDevice lidar(sickParams(sim.devicePath(), 100, 50, false));
     lidar.start();

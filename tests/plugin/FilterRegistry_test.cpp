@@ -1,4 +1,5 @@
-#include "TestDirs.h"
+#include "TempDir.h"
+#include "TestPlugins.h"
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/plugin/FilterRegistry.h>
@@ -6,13 +7,14 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cstring>
 
 namespace rbpf::plugin {
 namespace {
 
 using test::pluginFile;
-using test::ScratchDir;
 using test::testFolderOnly;
 
 // The recorder plugin's own count of engines alive, read through its extra C symbol.
@@ -168,10 +170,10 @@ TEST(FilterRegistry, RejectedPluginByNameIsRuntimeErrorNamingFileAndReason) {
 }
 
 TEST(FilterRegistry, DuplicateNameFirstFoundWinsAndTheOtherIsReported) {
-    ScratchDir dir;
-    dir.copyIn(pluginFile("recorder"), "rbpf-plugin-recorder.so");
+    const rbpf::test::TempDir dir;
+    std::filesystem::copy_file(pluginFile("recorder"), dir.file("rbpf-plugin-recorder.so"));
     PluginSearch s = testFolderOnly();
-    s.extra_paths.insert(s.extra_paths.begin(), dir.str());
+    s.extra_paths.insert(s.extra_paths.begin(), dir.path());
     const auto registry = FilterRegistry::discover(s);
     EXPECT_EQ(registry.info("recorder").origin, dir.file("rbpf-plugin-recorder.so"));
     bool reported = false;
@@ -222,10 +224,10 @@ TEST(FilterRegistry, BasicIsBuiltInAndComesFirst) {
 
 TEST(FilterRegistry, PluginFileNamedLikeABuiltInCannotReplaceIt) {
     // A file whose name does not match its declared filter is rejected outright.
-    ScratchDir dir;
-    dir.copyIn(pluginFile("recorder"), "rbpf-plugin-basic.so");
+    const rbpf::test::TempDir dir;
+    std::filesystem::copy_file(pluginFile("recorder"), dir.file("rbpf-plugin-basic.so"));
     PluginSearch s;
-    s.extra_paths = {dir.str()};
+    s.extra_paths = {dir.path()};
     s.use_env = s.use_default = false;
     auto registry = FilterRegistry::discover(s);
     EXPECT_EQ(registry.info("basic").origin, "built-in");

@@ -1,20 +1,19 @@
 // Runs the real `rbpf filters` executable against the test plugin folder.
 
-#include "TestDirs.h"
+#include "ReadFile.h"
+#include "TempDir.h"
+#include "TestPlugins.h"
 
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 namespace rbpf::plugin {
 namespace {
 
 using test::pluginFile;
-using test::ScratchDir;
 
 struct CliRun {
     int exit_code = -1;
@@ -23,23 +22,16 @@ struct CliRun {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 // `env` is a prefix such as "RBPF_PLUGIN_PATH=/x"; stdout and stderr are captured apart.
 CliRun runRbpf(const std::string& env, const std::string& args) {
-    ScratchDir dir;
+    const rbpf::test::TempDir dir;
     const std::string cmd = "env " + env + " " + quoted(std::string(RBPF_BIN_DIR) + "/rbpf") + " " +
                             args + " >" + quoted(dir.file("out")) + " 2>" + quoted(dir.file("err"));
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir.file("out"));
-    r.err = slurp(dir.file("err"));
+    r.out = rbpf::test::readFile(dir.file("out"));
+    r.err = rbpf::test::readFile(dir.file("err"));
     return r;
 }
 

@@ -1,4 +1,5 @@
-#include "TestDirs.h"
+#include "TempDir.h"
+#include "TestPlugins.h"
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/plugin/PluginLoader.h>
@@ -12,7 +13,6 @@ namespace rbpf::plugin {
 namespace {
 
 using test::pluginFile;
-using test::ScratchDir;
 using test::testFolderOnly;
 
 const PluginDiagnostic* diagnosticFor(const PluginLoader& loader, const std::string& file) {
@@ -94,11 +94,11 @@ TEST(PluginLoader, RejectsLibraryWithoutEntryPoint) {
 }
 
 TEST(PluginLoader, RejectsNonLibraryWithMessage) {
-    ScratchDir dir;
+    const rbpf::test::TempDir dir;
     dir.write("rbpf-plugin-x.so", "this is not an ELF file\n");
     PluginLoader loader;
     PluginSearch s;
-    s.extra_paths = {dir.str()};
+    s.extra_paths = {dir.path()};
     s.use_env = s.use_default = false;
     loader.load(s);
     EXPECT_TRUE(loader.plugins().empty());
@@ -111,14 +111,14 @@ TEST(PluginLoader, RejectsNonLibraryWithMessage) {
 }
 
 TEST(PluginLoader, IgnoresFilesNotMatchingThePattern) {
-    ScratchDir dir;
+    const rbpf::test::TempDir dir;
     for (const char* name : {"recorder.so", "librbpf-plugin-recorder.so",
                              "rbpf-plugin-recorder.so.bak", "rbpf-plugin-recorder.txt"})
-        dir.copyIn(pluginFile("recorder"), name);
+        std::filesystem::copy_file(pluginFile("recorder"), dir.file(name));
     dir.write("README", "not a plugin");
     PluginLoader loader;
     PluginSearch s;
-    s.extra_paths = {dir.str()};
+    s.extra_paths = {dir.path()};
     s.use_env = s.use_default = false;
     loader.load(s);
     EXPECT_TRUE(loader.plugins().empty());

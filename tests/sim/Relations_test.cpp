@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "SimTestDir.h"
+#include "TempDir.h"
 
 namespace rbpf::sim {
 namespace {
@@ -51,7 +51,7 @@ TEST(GroundTruthRelations, LoopsAreCloseRevisitsFarApartInTime) {
 }
 
 TEST(GroundTruthRelations, WrittenFileReadsBackInKummerleFormat) {
-    sim_test::TestDir dir;
+    rbpf::test::TempDir dir;
     const auto rel = localRelations(circle(), {1});
     writeRelations(dir.file("r.relations"), rel);
     const auto back = eval::readRelations(dir.file("r.relations"));

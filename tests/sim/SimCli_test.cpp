@@ -10,16 +10,17 @@
 #include <filesystem>
 #include <sstream>
 
+#include "ReadFile.h"
 #include "RunCommand.h"
-#include "SimTestDir.h"
+#include "TempDir.h"
 
 namespace {
 
-using rbpf::sim_test::readAll;
-using rbpf::sim_test::TestDir;
 using rbpf::test::rbpfExe;
+using rbpf::test::readFile;
 using rbpf::test::runCommand;
 using rbpf::test::shellQuote;
+using rbpf::test::TempDir;
 
 rbpf::test::CommandResult sim(const std::string& args) {
     return runCommand(rbpfExe() + " sim " + args);
@@ -30,7 +31,7 @@ const char* kOutputs[] = {"sim.rawlog", "sim.clf",       "groundtruth.txt", "odo
                           "sim.loops",  "waypoints.txt", "sim.yaml"};
 
 TEST(SimCli, SameSeedGivesIdenticalBytes) {
-    TestDir dir;
+    TempDir dir;
     const std::string opts =
         " --world lab --seed 7 --dropout 0.05 --spurious 0.02 --gyro --format sf --out ";
     const auto a = sim(opts + shellQuote(dir.file("a")));
@@ -38,15 +39,15 @@ TEST(SimCli, SameSeedGivesIdenticalBytes) {
     const auto b = sim(opts + shellQuote(dir.file("b")));
     ASSERT_EQ(b.exit_code, 0) << b.output;
     for (const char* name : kOutputs) {
-        const std::string fa = readAll(dir.file("a/") + name);
+        const std::string fa = readFile(dir.file("a/") + name);
         EXPECT_FALSE(fa.empty()) << name;
-        EXPECT_TRUE(fa == readAll(dir.file("b/") + name)) << name << " differs between runs";
+        EXPECT_TRUE(fa == readFile(dir.file("b/") + name)) << name << " differs between runs";
     }
     const auto c =
         sim(" --world lab --seed 8 --dropout 0.05 --spurious 0.02 --gyro --format sf --out " +
             shellQuote(dir.file("c")));
     ASSERT_EQ(c.exit_code, 0) << c.output;
-    EXPECT_NE(readAll(dir.file("a/sim.clf")), readAll(dir.file("c/sim.clf")));
+    EXPECT_NE(readFile(dir.file("a/sim.clf")), readFile(dir.file("c/sim.clf")));
 }
 
 /// A map_server PGM and its YAML's resolution and origin.
@@ -64,13 +65,13 @@ struct Pgm {
 
 Pgm readMap(const std::string& dir) {
     Pgm m;
-    std::istringstream yaml(readAll(dir + "/map.yaml"));
+    std::istringstream yaml(readFile(dir + "/map.yaml"));
     for (std::string line; std::getline(yaml, line);) {
         if (line.rfind("resolution:", 0) == 0) m.resolution = std::atof(line.c_str() + 11);
         if (line.rfind("origin:", 0) == 0)
             std::sscanf(line.c_str(), "origin: [%lf, %lf", &m.origin_x, &m.origin_y);
     }
-    const std::string pgm = readAll(dir + "/map.pgm");
+    const std::string pgm = readFile(dir + "/map.pgm");
     std::istringstream head(pgm);
     std::string magic;
     int maxval = 0;
@@ -113,7 +114,7 @@ double withinOneCell(const Pgm& a, const Pgm& b, std::size_t& count) {
 }
 
 TEST(SimCli, NoiselessCorridorMapsOntoTheGroundTruthWithinOneCell) {
-    TestDir dir;
+    TempDir dir;
     // There and back, so both end walls are seen.
     const auto s = sim("--world corridor --exact --waypoints '1,1;11,1;1,1' --out " +
                        shellQuote(dir.file("sim")));
@@ -176,7 +177,7 @@ TEST(SimCli, NoiselessCorridorMapsOntoTheGroundTruthWithinOneCell) {
 }
 
 TEST(SimCli, GroundTruthScoresZeroOnItsOwnRelations) {
-    TestDir dir;
+    TempDir dir;
     const auto s = sim("--world lab --seed 3 --laps 2 --out " + shellQuote(dir.file("sim")));
     ASSERT_EQ(s.exit_code, 0) << s.output;
     const std::string gt = shellQuote(dir.file("sim/groundtruth.txt"));
@@ -204,7 +205,7 @@ TEST(SimCli, GroundTruthScoresZeroOnItsOwnRelations) {
 }
 
 TEST(SimCli, YamlConfigEqualsTheSameOptions) {
-    TestDir dir;
+    TempDir dir;
     const std::string cfg =
         dir.write("c.yaml",
                   "world: corridor\nexact: true\nseed: 5\n"
@@ -216,18 +217,18 @@ TEST(SimCli, YamlConfigEqualsTheSameOptions) {
             "--range-noise 0.02 --out " +
             shellQuote(dir.file("c")));
     ASSERT_EQ(c.exit_code, 0) << c.output;
-    EXPECT_TRUE(readAll(dir.file("y/sim.clf")) == readAll(dir.file("c/sim.clf")));
-    EXPECT_TRUE(readAll(dir.file("y/sim.yaml")) == readAll(dir.file("c/sim.yaml")));
+    EXPECT_TRUE(readFile(dir.file("y/sim.clf")) == readFile(dir.file("c/sim.clf")));
+    EXPECT_TRUE(readFile(dir.file("y/sim.yaml")) == readFile(dir.file("c/sim.yaml")));
     // A world read back from the simulator's own map.yaml is the same world.
     const auto r =
         sim("--world " + shellQuote(dir.file("c/map.yaml")) +
             " --exact --waypoints '1,1;6,1.2' --beams 91 --out " + shellQuote(dir.file("r")));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_TRUE(readAll(dir.file("r/map.pgm")) == readAll(dir.file("c/map.pgm")));
+    EXPECT_TRUE(readFile(dir.file("r/map.pgm")) == readFile(dir.file("c/map.pgm")));
 }
 
 TEST(SimCli, BadValuesAreConfigErrorsNamingTheOption) {
-    TestDir dir;
+    TempDir dir;
     const std::string out = " --out " + shellQuote(dir.file("x"));
     const std::vector<std::pair<std::string, std::string>> cases{
         {"--beams 1", "--beams"},

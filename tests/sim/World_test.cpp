@@ -14,13 +14,13 @@
 #include <cmath>
 #include <deque>
 
-#include "SimTestDir.h"
+#include "TempDir.h"
 
 namespace rbpf::sim {
 namespace {
 
 TEST(World, ImageIsReadNorthUpWithDarkAsWalls) {
-    sim_test::TestDir dir;
+    rbpf::test::TempDir dir;
     // 4 x 3 binary PGM: a black pixel at the top-left corner only.
     std::string pgm = "P5\n4 3\n255\n";
     for (int i = 0; i < 12; ++i) pgm += static_cast<char>(i == 0 ? 0 : 255);
@@ -46,7 +46,7 @@ TEST(World, OccupancyGridHasTheWorldsCells) {
 }
 
 TEST(World, SerializedGridmapReadsBackAsTheSameWorld) {
-    sim_test::TestDir dir;
+    rbpf::test::TempDir dir;
     const World w = generateWorld(worldPreset("lab"), 9);
     {
         mrpt::io::CFileGZOutputStream out(dir.file("lab.gridmap.gz"));

@@ -1,7 +1,8 @@
 #pragma once
 
 // A fresh folder under the system temp dir for one test, removed (with its contents) when the
-// object goes out of scope.
+// object goes out of scope. The one scratch folder of every test: unique per object (mkdtemp),
+// so tests running in parallel never share one, and nothing is left in the temp dir.
 
 #include <stdlib.h>
 
@@ -26,6 +27,7 @@ class TempDir {
     TempDir(const TempDir&) = delete;
     TempDir& operator=(const TempDir&) = delete;
 
+    const std::filesystem::path& dir() const { return path_; }
     std::string path() const { return path_.string(); }
     std::string file(const std::string& name) const { return (path_ / name).string(); }
     /// Writes `text` to `name` inside the folder; returns its full path.
