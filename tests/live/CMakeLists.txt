@@ -2,7 +2,8 @@
 rbpf_add_test(live_kobuki_protocol_test KobukiProtocol_test.cpp)
 rbpf_add_test(live_kobuki_parser_test KobukiPacketParser_test.cpp)
 rbpf_add_test(live_kobuki_odometry_test KobukiOdometry_test.cpp DeviceClock_test.cpp)
-rbpf_add_test(live_kobuki_driver_test KobukiDriver_test.cpp KobukiDriverParams_test.cpp)
+rbpf_add_test(live_kobuki_driver_test KobukiDriver_test.cpp KobukiDriverParams_test.cpp
+  SimulatedWalls_test.cpp)
 # live lidar, SCIP simulator, live source, `rbpf live`
 find_package(mrpt-hwdrivers REQUIRED)
 rbpf_add_test(live_scip_test ScipSimulator_test.cpp)

@@ -140,12 +140,3 @@ TEST(SimulatedBase, GyroAngleWrapsToHalfOpenRange) {
     base.setPose({0, 0, -kPi / 2});
     EXPECT_EQ(base.gyroAngleCdeg(), -9000);
 }
-
-TEST(SimulatedBase, BlockedBaseDoesNotMove) {
-    SimulatedBase base;
-    base.setCommand({200, 0});
-    base.setBlocked(true);
-    base.step(1.0);
-    EXPECT_EQ(base.pose().x, 0.0);
-    EXPECT_EQ(base.leftEncoder(), 0);
-}

@@ -190,5 +190,44 @@ TEST(RobotPath, SamplesFollowTheWaypointsAtSpeedAndRate) {
     EXPECT_THROW(samplePath(square, p), ConfigError);
 }
 
+// A round robot against one wall cell, [1.0, 1.1) x [1.0, 1.1) at 0.1 m.
+TEST(World, DiscHitsWallWhenItOverlapsAWallCellOrLeavesTheRaster) {
+    World w(20, 20, 0.1);
+    w.set(10, 10, true);
+    EXPECT_TRUE(discHitsWall(w, 1.05, 1.05, 0.01));   // inside the cell
+    EXPECT_TRUE(discHitsWall(w, 0.85, 1.05, 0.151));  // 0.15 m from its left side
+    EXPECT_FALSE(discHitsWall(w, 0.85, 1.05, 0.149));
+    // Diagonal from the corner (1.1, 1.1): sqrt(0.1^2 + 0.1^2) = 0.1414 m.
+    EXPECT_TRUE(discHitsWall(w, 1.2, 1.2, 0.142));
+    EXPECT_FALSE(discHitsWall(w, 1.2, 1.2, 0.141));
+    EXPECT_TRUE(discHitsWall(w, 0.1, 1.0, 0.2)) << "the raster's edge is a wall";
+    EXPECT_FALSE(discHitsWall(w, 0.3, 0.5, 0.2));
+}
+
+TEST(RobotPath, CheckWaypointsWithARadiusKeepsTheWholeRobotOffTheWalls) {
+    World w(40, 20, 0.1);                 // 4 x 2 m, walled by the raster's edge
+    w.fillBox(2.0, 0.0, 2.1, 0.9, true);  // cells [2.0, 2.1) x [0, 0.9): a wall from the bottom
+    // 0.15 m above the wall's top: clear for the centre, not for a 0.176 m robot.
+    const std::vector<Waypoint> tour = {{0.5, 1.05}, {3.5, 1.05}};
+    EXPECT_NO_THROW(checkWaypoints(w, tour, "tour"));
+    EXPECT_NO_THROW(checkWaypoints(w, tour, "tour", 0.14));
+    try {
+        checkWaypoints(w, tour, "simulation.waypoints", 0.176);
+        FAIL() << "no ConfigError";
+    } catch (const ConfigError& e) {
+        EXPECT_STREQ(e.what(),
+                     "simulation.waypoints: the segment from waypoint 1 to waypoint 2 comes closer "
+                     "to a wall than the robot's radius, 0.176 m");
+    }
+    try {
+        checkWaypoints(w, {{0.1, 1.0}, {1.0, 1.0}}, "tour", 0.176);
+        FAIL() << "no ConfigError";
+    } catch (const ConfigError& e) {
+        EXPECT_STREQ(e.what(),
+                     "tour: the robot at waypoint 1 (0.1, 1) comes closer to a wall than the "
+                     "robot's radius, 0.176 m");
+    }
+}
+
 }  // namespace
 }  // namespace rbpf::sim

@@ -22,7 +22,7 @@ void SimulatedBase::setCommand(const BaseControl& c) {
 }
 
 void SimulatedBase::step(double dt) {
-    if (blocked_ || !(dt > 0)) return;
+    if (!(dt > 0)) return;
     const double v = velocity_.v, w = velocity_.w;
     const double th = pose_.theta;
     if (std::abs(w) < 1e-12) {

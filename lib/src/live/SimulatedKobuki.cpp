@@ -43,12 +43,16 @@ struct SimulatedKobuki::Impl {
     Bytes garbage;
     unsigned corrupt = 0;
     std::uint8_t bumper = 0, cliff = 0, wheel_drop = 0;
+    std::uint8_t contact_bumper = 0;  // pressed by a wall (opt.collides)
     double battery_v = 16.5;
     SimulatedKobukiStats stats;
 
     void openPty();   // under mutex
     void closePty();  // under mutex
     void tick();      // under mutex
+    /// Steps `b` by dt, stopping where it would first overlap a wall (opt.collides).
+    void advance(SimulatedBase& b, double dt) const;
+    std::uint8_t bumperAgainstWall(const Pose2& pose) const;
     void readCommands();
     Bytes feedbackPayload();
     void run();
@@ -107,7 +111,7 @@ void SimulatedKobuki::Impl::readCommands() {
 Bytes SimulatedKobuki::Impl::feedbackPayload() {
     BasicSensorData b;
     b.timestamp_ms = timestamp_ms;
-    b.bumper = bumper;
+    b.bumper = bumper | contact_bumper;
     b.wheel_drop = wheel_drop;
     b.cliff = cliff;
     b.left_encoder = base.leftEncoder();
@@ -149,11 +153,52 @@ Bytes SimulatedKobuki::Impl::feedbackPayload() {
     return p;
 }
 
+void SimulatedKobuki::Impl::advance(SimulatedBase& b, double dt) const {
+    const SimulatedBase from = b;
+    b.step(dt);
+    // A base placed in a wall may drive out of it.
+    if (!opt.collides || !opt.collides(b.pose()) || opt.collides(from.pose())) return;
+    // The free part of one tick's motion is an interval [0, t_contact): bisect for its end, from
+    // below, to dt / 4096 (under 2 um at the Kobuki's top speed).
+    double lo = 0.0, hi = dt;
+    for (int i = 0; i < 12; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        SimulatedBase probe = from;
+        probe.step(mid);
+        (opt.collides(probe.pose()) ? hi : lo) = mid;
+    }
+    b = from;
+    b.step(lo);  // the wheels turn until the contact, then stall
+}
+
+std::uint8_t SimulatedKobuki::Impl::bumperAgainstWall(const Pose2& pose) const {
+    if (!opt.collides) return 0;
+    // Nudge the base 1 mm (a bumper's travel) in 24 directions: those that hit a wall span the
+    // half-plane facing it, so their mean direction is the wall's bearing.
+    double sx = 0.0, sy = 0.0;
+    for (int k = 0; k < 24; ++k) {
+        const double bearing = k * M_PI / 12 - M_PI;
+        const double a = pose.theta + bearing;
+        if (opt.collides(
+                {pose.x + 0.001 * std::cos(a), pose.y + 0.001 * std::sin(a), pose.theta})) {
+            sx += std::cos(bearing);
+            sy += std::sin(bearing);
+        }
+    }
+    if (sx == 0.0 && sy == 0.0) return 0;
+    const double bearing = std::atan2(sy, sx);
+    // The bumper spans the front half: right, centre, left thirds; behind, the base just stalls.
+    constexpr double kThird = M_PI / 6;
+    if (std::abs(bearing) > M_PI / 2 + 1e-9) return 0;
+    return bearing < -kThird ? 0x01 : bearing > kThird ? 0x04 : 0x02;
+}
+
 void SimulatedKobuki::Impl::tick() {
     // Move under the command the base had since the last tick, then take the new commands:
     // truePose() already reported that motion, and a command read now applies from now on.
     const auto now = std::chrono::steady_clock::now();
-    base.step(std::chrono::duration<double>(now - last_step).count());
+    advance(base, std::chrono::duration<double>(now - last_step).count());
+    contact_bumper = bumperAgainstWall(base.pose());
     last_step = now;
     readCommands();
     const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now - epoch).count();
@@ -288,7 +333,8 @@ Pose2 SimulatedKobuki::truePose() const {
     if (!impl_->running) return impl_->base.pose();
     // Where the base is now, not at the last tick: the lidar casts from here.
     SimulatedBase now = impl_->base;
-    now.step(
+    impl_->advance(
+        now,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - impl_->last_step).count());
     return now.pose();
 }

@@ -80,7 +80,8 @@ SimulatedRobot::SimulatedRobot(SimulatedRobotParams params) : params_(std::move(
         sim::generateWorld(sim::worldPreset(params_.world, "simulation.world"), params_.world_seed);
     waypoints_ = params_.waypoints;
     if (waypoints_.empty()) waypoints_ = sim::exploreWaypoints(world_, sim::PathParams{});
-    sim::checkWaypoints(world_, waypoints_, "simulation.waypoints");
+    // The base is round and stops at walls: the whole disc must fit along the tour.
+    sim::checkWaypoints(world_, waypoints_, "simulation.waypoints", kobuki::kBaseRadius);
     start_ = {waypoints_[0].x, waypoints_[0].y,
               std::atan2(waypoints_[1].y - waypoints_[0].y, waypoints_[1].x - waypoints_[0].x)};
 }
@@ -98,6 +99,9 @@ void SimulatedRobot::start() {
     SimulatedKobukiOptions ko;
     ko.link_path = params_.kobuki_link;
     ko.batch_s = params_.link_batch_s;
+    ko.collides = [this](const Pose2& p) {
+        return sim::discHitsWall(world_, p.x, p.y, kobuki::kBaseRadius);
+    };
     if (ko.link_path.empty()) {
         char tmpl[] = "/tmp/rbpf-live-sim-XXXXXX";
         if (!::mkdtemp(tmpl)) throw IoError("simulated robot: cannot create a temp directory");

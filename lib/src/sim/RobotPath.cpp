@@ -74,18 +74,36 @@ std::vector<Waypoint> parseWaypointList(const std::string& text, const std::stri
     return out;
 }
 
-void checkWaypoints(const World& world, const std::vector<Waypoint>& wp,
-                    const std::string& option) {
+void checkWaypoints(const World& world, const std::vector<Waypoint>& wp, const std::string& option,
+                    double robot_radius) {
     if (wp.size() < 2) throw ConfigError(option + ": needs at least 2 waypoints");
     const auto free = [&](int cx, int cy) { return !world.isOccupied(cx, cy); };
+    const auto name = [&](std::size_t i) {
+        return "waypoint " + std::to_string(i + 1) + " (" + formatNumber(wp[i].x) + ", " +
+               formatNumber(wp[i].y) + ")";
+    };
+    const std::string too_close =
+        " comes closer to a wall than the robot's radius, " + formatNumber(robot_radius) + " m";
     for (std::size_t i = 0; i < wp.size(); ++i) {
         if (world.isOccupiedAt(wp[i].x, wp[i].y))
-            throw ConfigError(option + ": waypoint " + std::to_string(i + 1) + " (" +
-                              std::to_string(wp[i].x) + ", " + std::to_string(wp[i].y) +
-                              ") is in a wall or outside the world");
+            throw ConfigError(option + ": " + name(i) + " is in a wall or outside the world");
         if (i > 0 && !segmentClear(world, wp[i - 1].x, wp[i - 1].y, wp[i].x, wp[i].y, free))
             throw ConfigError(option + ": the segment from waypoint " + std::to_string(i) +
                               " to waypoint " + std::to_string(i + 1) + " crosses a wall");
+        if (robot_radius <= 0) continue;
+        if (discHitsWall(world, wp[i].x, wp[i].y, robot_radius))
+            throw ConfigError(option + ": the robot at " + name(i) + too_close);
+        if (i == 0) continue;
+        // The robot's disc along the segment, at half a cell.
+        const double len = std::hypot(wp[i].x - wp[i - 1].x, wp[i].y - wp[i - 1].y);
+        const int n = std::max(1, static_cast<int>(std::ceil(len / (0.5 * world.resolution))));
+        for (int k = 1; k < n; ++k) {
+            const double t = static_cast<double>(k) / n;
+            if (discHitsWall(world, wp[i - 1].x + t * (wp[i].x - wp[i - 1].x),
+                             wp[i - 1].y + t * (wp[i].y - wp[i - 1].y), robot_radius))
+                throw ConfigError(option + ": the segment from waypoint " + std::to_string(i) +
+                                  " to waypoint " + std::to_string(i + 1) + too_close);
+        }
     }
 }
 

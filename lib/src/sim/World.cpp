@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,22 @@ void World::fillBox(double x0, double y0, double x1, double y1, bool occ) {
     const int cy1 = static_cast<int>(std::floor((y1 - origin_y) / resolution - 0.5));
     for (int cy = std::max(cy0, 0); cy <= std::min(cy1, height - 1); ++cy)
         for (int cx = std::max(cx0, 0); cx <= std::min(cx1, width - 1); ++cx) set(cx, cy, occ);
+}
+
+bool discHitsWall(const World& w, double x, double y, double r) {
+    const int cx0 = w.cellX(x - r), cx1 = w.cellX(x + r);
+    const int cy0 = w.cellY(y - r), cy1 = w.cellY(y + r);
+    for (int cy = cy0; cy <= cy1; ++cy) {
+        for (int cx = cx0; cx <= cx1; ++cx) {
+            if (!w.isOccupied(cx, cy)) continue;
+            // The point of the cell's square nearest the centre.
+            const double x0 = w.origin_x + cx * w.resolution, y0 = w.origin_y + cy * w.resolution;
+            const double nx = std::clamp(x, x0, x0 + w.resolution);
+            const double ny = std::clamp(y, y0, y0 + w.resolution);
+            if ((nx - x) * (nx - x) + (ny - y) * (ny - y) < r * r) return true;
+        }
+    }
+    return false;
 }
 
 namespace {

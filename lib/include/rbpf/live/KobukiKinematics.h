@@ -10,6 +10,8 @@ constexpr double kWheelbase = 0.230;            ///< m, wheel separation ("bias"
 constexpr double kWheelRadius = 0.035;          ///< m
 constexpr double kTicksPerMetre = 11724.41658;  ///< encoder ticks per metre of wheel travel
 constexpr double kTickToRad = 0.002436916871363930187454;  ///< wheel radians per tick
+/// m: half the round base's 351.5 mm diameter (Kobuki's published dimensions), for collisions.
+constexpr double kBaseRadius = 0.176;
 
 /// A body velocity and the wheel rim speeds it implies (m/s, rad/s; left/right along +x).
 struct BodyVelocity {

@@ -20,10 +20,9 @@ class SimulatedBase {
     const BaseControl& command() const { return command_; }
     const BodyVelocity& velocity() const { return velocity_; }
 
-    /// Advances by dt seconds at the commanded velocity (exact arc integration). While
-    /// `blocked` the wheels do not turn (a world's collision hook).
+    /// Advances by dt seconds at the commanded velocity (exact arc integration). Walls are the
+    /// caller's: SimulatedKobuki stops the steps at a contact.
     void step(double dt);
-    void setBlocked(bool blocked) { blocked_ = blocked; }
 
     /// Ground truth, metres and radians, in the frame the base started in.
     const Pose2& pose() const { return pose_; }
@@ -47,7 +46,6 @@ class SimulatedBase {
     double ticks_per_metre_;
     BaseControl command_;
     BodyVelocity velocity_;
-    bool blocked_ = false;
     Pose2 pose_;
     double left_travel_ = 0.0, right_travel_ = 0.0;
     std::uint16_t left_start_ = 0, right_start_ = 0;

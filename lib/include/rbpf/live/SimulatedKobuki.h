@@ -4,7 +4,8 @@
 // feedback at 50 Hz (IDs 1, 3, 4, 5, 6, 13, 16) from a SimulatedBase driven by the Base Control
 // commands it receives, answers Request Extra with IDs 10, 11, 19 and Get Controller Gain with
 // ID 21 in the next packet, and can inject faults (garbage bytes, bad checksums), deliver in
-// batches, or vanish and come back. Public methods are thread-safe.
+// batches, or vanish and come back. Given a world's collision test it stops at walls and presses
+// its bumpers. Public methods are thread-safe.
 
 #include <rbpf/core/Pose2.h>
 #include <rbpf/live/KobukiProtocol.h>
@@ -34,6 +35,11 @@ struct SimulatedKobukiOptions {
     kobuki::ControllerGains gains{};
     double battery_v = 16.5;
     bool stream_raw_gyro = true;
+    /// A world's collision test: true where the base would overlap a wall. When set, the base
+    /// stops where it touches one (its wheels stall; a round base still turns on the spot), and
+    /// while a wall is within 1 mm the bumper facing it reads pressed (the front half in three
+    /// 60 deg thirds: right, centre, left).
+    std::function<bool(const Pose2&)> collides;
 };
 
 struct SimulatedKobukiStats {
@@ -72,6 +78,7 @@ class SimulatedKobuki {
     void injectGarbage(const kobuki::Bytes& bytes);
     /// The next `n` feedback packets go out with a wrong checksum.
     void corruptNextPackets(unsigned n);
+    /// Bumper flags pressed whatever the world (ORed with those of a contact).
     void setBumper(std::uint8_t flags);
     void setCliff(std::uint8_t flags);
     void setWheelDrop(std::uint8_t flags);

@@ -3,7 +3,9 @@
 // default "lab") drives a SimulatedKobuki behind a pty and a ScipSimulator on loopback TCP, so
 // the real live path (KobukiDriver + CHokuyoURG) runs against it. The base starts at the first
 // waypoint facing the second; the lidar ray-casts the world from the base's true pose (plus
-// the mount) at each frame. Ground truth is the base's pose in the world frame.
+// the mount) at each frame. The base is a disc of kobuki::kBaseRadius: it stops at walls with
+// its bumpers pressed, so a teleoperated robot cannot drive through one, and a tour must keep
+// the whole disc clear. Ground truth is the base's pose in the world frame.
 
 #include <rbpf/core/Pose2.h>
 #include <rbpf/live/ScipSimulator.h>
@@ -46,7 +48,8 @@ struct SimulatedRobotParams {
 
 class SimulatedRobot {
    public:
-    /// Builds the world and the tour (ConfigError for a bad preset or a blocked tour).
+    /// Builds the world and the tour (ConfigError for a bad preset, or a tour that crosses a
+    /// wall or passes closer to one than the base's radius).
     explicit SimulatedRobot(SimulatedRobotParams params);
     ~SimulatedRobot();
     SimulatedRobot(const SimulatedRobot&) = delete;

@@ -39,9 +39,10 @@ std::vector<Waypoint> parseWaypointList(const std::string& text, const std::stri
 std::vector<Waypoint> exploreWaypoints(const World& world, const PathParams& params);
 
 /// Throws ConfigError naming `option` and the waypoint number (1-based) when a waypoint lies in
-/// a wall or a segment between two waypoints crosses one, or when there are fewer than 2.
+/// a wall or a segment between two waypoints crosses one, or when there are fewer than 2. With
+/// `robot_radius` > 0, a robot of that radius driving the tour must not touch a wall either.
 void checkWaypoints(const World& world, const std::vector<Waypoint>& waypoints,
-                    const std::string& option);
+                    const std::string& option, double robot_radius = 0.0);
 
 /// One sampled instant: the true pose, and the motion since the previous sample as robot-frame
 /// increments, one per motion primitive (rotation or translation) it spans.

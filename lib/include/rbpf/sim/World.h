@@ -51,6 +51,10 @@ struct World {
     void fillBox(double x0, double y0, double x1, double y1, bool occ);
 };
 
+/// True when a disc of radius `r` (m) centred at (x, y) overlaps a wall cell, or reaches outside
+/// the raster: the collision test of a round robot.
+bool discHitsWall(const World& world, double x, double y, double r);
+
 /// Reads a floor plan image (PNG, PGM, anything OpenCV reads): dark pixels (grey < 128) are
 /// walls, one pixel per `resolution` metres, the image's top row is the largest y, its
 /// lower-left corner at (origin_x, origin_y). Throws IoError naming the file when unreadable,
