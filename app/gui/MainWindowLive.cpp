@@ -165,6 +165,11 @@ void MainWindow::stopLive() {
 }
 
 void MainWindow::endLiveForShutdown() {
+    // A key or pad button still held would be let go while QWidget's destructor hides the
+    // window, after this class's members (the live session among them) are gone: stop the base
+    // now, and hear nothing more from the pad.
+    teleop_->deactivate();
+    teleop_->disconnect(this);
     // A live source may be waiting for a device: end it so the worker can finish.
     if (worker_) {
         worker_->setLiveStopReason("window closed");

@@ -32,6 +32,8 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               LiveWindowTest.SimulatedRobotDrivenByKeysAndPadStopsOnRelease
               LiveWindowTest.TourFromTheMenuEndsTheSessionAndSavesTheMap
               LiveWindowTest.ClosingTheWindowMidSessionSavesEverything
+              LiveWindowTest.TeleopIntoAWallStopsAtItWithTheBumperShown
+              LiveWindowTest.ClosingTheWindowWhileDrivingSavesEverything
               LiveWindowTest.DevicesThatDoNotAnswerGiveADialog
               MainWindowFilesTest.DragEnterAcceptsOnlyLocalFiles MainWindowFilesTest.DropOpensLogs
               MainWindowFilesTest.DropOfNonLogShowsDialog

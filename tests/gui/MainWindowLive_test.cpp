@@ -1,13 +1,15 @@
 // The Live menu of the real main window against the simulated robot (a pty Kobuki and a
 // loopback SCIP lidar, the hardware code path): teleoperation by keys and pad with the
-// dead-man release, the scripted tour, the saved session folder, and devices that do not
-// answer.
+// dead-man release, a wall that stops the robot, the scripted tour, the saved session folder,
+// and devices that do not answer.
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "TeleopPad.h"
 
 #include <rbpf/live/LiveSession.h>
 #include <rbpf/live/SimulatedRobot.h>
+#include <rbpf/sim/Lidar.h>
+#include <rbpf/sim/World.h>
 
 #include <QAction>
 #include <QDir>
@@ -20,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 using namespace rbpf;
@@ -144,6 +147,38 @@ TEST_F(LiveWindowTest, SimulatedRobotDrivenByKeysAndPadStopsOnRelease) {
     EXPECT_TRUE(action("startSimulatedRobot")->isEnabled());
 }
 
+// Driven by the Up key until it meets a wall, the simulated robot stops against it: the
+// status says the bumper refuses forward motion, and the base touches the wall without entering
+// it. Backing away (Down) clears the bumper.
+TEST_F(LiveWindowTest, TeleopIntoAWallStopsAtItWithTheBumperShown) {
+    startSimulated(2);
+    live::SimulatedRobot& robot = *window_->liveSession()->simulator();
+    const Pose2 start = robot.truePose();
+    const double ahead = sim::castRay(robot.world(), start.x, start.y, start.theta, 10.0);
+    ASSERT_LT(ahead, 6.0) << "a wall within 20 s at the default 0.3 m/s teleop limit";
+    window_->teleopPad()->setSpeeds(0.3, 0.6);
+    QTest::keyPress(window_.get(), Qt::Key_Up);
+    ASSERT_TRUE(test::waitFor([&] { return kobuki().lastCommand().speed_mm_s == 300; }, 2000));
+    const auto status = [&] { return window_->teleopPad()->statusText(); };
+    ASSERT_TRUE(test::waitFor([&] { return status().contains("BUMPER/CLIFF: forward refused"); },
+                              1000.0 * (ahead / 0.3 + 5.0)))
+        << status().toStdString();
+    const Pose2 stopped = robot.truePose();
+    std::printf("teleop: wall %.3f m ahead, stopped after %.3f m\n", ahead,
+                distance(stopped, start));
+    EXPECT_FALSE(sim::discHitsWall(robot.world(), stopped.x, stopped.y, live::kobuki::kBaseRadius));
+    EXPECT_TRUE(
+        sim::discHitsWall(robot.world(), stopped.x, stopped.y, live::kobuki::kBaseRadius + 0.002));
+    QTest::qWait(500);  // the key still held: the driver keeps refusing, the base stays put
+    EXPECT_LT(distance(robot.truePose(), stopped), 1e-6);
+    test::screenshot(window_.get(), "live_teleop_bumper");
+    QTest::keyRelease(window_.get(), Qt::Key_Up);
+    QTest::keyPress(window_.get(), Qt::Key_Down);
+    EXPECT_TRUE(test::waitFor([&] { return !status().contains("BUMPER"); }, 3000))
+        << status().toStdString();
+    QTest::keyRelease(window_.get(), Qt::Key_Down);
+}
+
 TEST_F(LiveWindowTest, TourFromTheMenuEndsTheSessionAndSavesTheMap) {
     startSimulated(2);
     action("driveTour")->trigger();
@@ -176,6 +211,21 @@ TEST_F(LiveWindowTest, ClosingTheWindowMidSessionSavesEverything) {
     QFile json(folder.filePath("live.json"));
     ASSERT_TRUE(json.open(QIODevice::ReadOnly));
     EXPECT_TRUE(QString::fromUtf8(json.readAll()).contains("window closed"));
+    window_ = std::make_unique<MainWindow>();  // for TearDown
+}
+
+// Closed while a key drives the robot: the window used to crash in QWidget's destructor, when
+// hiding it let the key go and the pad called into the session already destroyed.
+TEST_F(LiveWindowTest, ClosingTheWindowWhileDrivingSavesEverything) {
+    startSimulated(2);
+    QTest::keyPress(window_.get(), Qt::Key_Up);
+    ASSERT_TRUE(test::waitFor([&] { return kobuki().lastCommand().speed_mm_s > 0; }, 2000));
+    window_.reset();
+    const QStringList sessions = QDir(root_.path()).entryList(QDir::Dirs | QDir::NoDotAndDotDot);
+    ASSERT_EQ(sessions.size(), 1);
+    const QDir folder(QDir(root_.path()).filePath(sessions.front()));
+    EXPECT_TRUE(folder.exists("live.rawlog"));
+    EXPECT_TRUE(folder.exists("map.png"));
     window_ = std::make_unique<MainWindow>();  // for TearDown
 }
 
