@@ -39,6 +39,20 @@ bool pressedAndRefused(const KobukiDriver& d, std::uint8_t flags) {
         5.0);
 }
 
+// The nearest wall seen from (x, y): its distance along the shortest of 360 rays, and that ray.
+struct NearestWall {
+    double distance = 1e9, bearing = 0.0;
+};
+NearestWall nearestWall(const rbpf::sim::World& world, double x, double y) {
+    NearestWall n;
+    for (int k = 0; k < 360; ++k) {
+        const double a = k * kPi / 180.0;
+        const double d = rbpf::sim::castRay(world, x, y, a, 10.0);
+        if (d < n.distance) n = {d, a};
+    }
+    return n;
+}
+
 }  // namespace
 
 // The wall x = 1 met 40 deg off square: it lies 40 deg to the base's right, so the right bumper.
@@ -85,12 +99,8 @@ TEST(SimulatedWalls, TheSimulatedRobotCannotDriveThroughTheLabsWalls) {
     SimulatedRobot robot(SimulatedRobotParams{});
     const auto& world = robot.world();
     const Pose2 start = robot.startPose();
-    double nearest = 1e9, facing = 0.0;
-    for (int k = 0; k < 360; ++k) {
-        const double a = k * kPi / 180.0;
-        const double d = rbpf::sim::castRay(world, start.x, start.y, a, 10.0);
-        if (d < nearest) nearest = d, facing = a;
-    }
+    const NearestWall wall = nearestWall(world, start.x, start.y);
+    const double nearest = wall.distance, facing = wall.bearing;
     ASSERT_GT(nearest, kRadius + 0.05) << "the tour starts clear of walls";
     ASSERT_LT(nearest, 2.0);
     robot.start();
@@ -127,16 +137,13 @@ TEST(SimulatedWalls, ToursMustKeepTheWholeBaseOffTheWalls) {
     }
     const SimulatedRobot lab(SimulatedRobotParams{});
     const Pose2 start = lab.startPose();
-    double nearest = 1e9, facing = 0.0;
-    for (int k = 0; k < 360; ++k) {
-        const double d = rbpf::sim::castRay(lab.world(), start.x, start.y, k * kPi / 180.0, 10.0);
-        if (d < nearest) nearest = d, facing = k * kPi / 180.0;
-    }
+    const NearestWall wall = nearestWall(lab.world(), start.x, start.y);
     SimulatedRobotParams p;
     // 0.1 m short of the wall: the centre is free, the base's disc is not.
-    const double reach = nearest - 0.1;
-    p.waypoints = {{start.x, start.y},
-                   {start.x + reach * std::cos(facing), start.y + reach * std::sin(facing)}};
+    const double reach = wall.distance - 0.1;
+    p.waypoints = {
+        {start.x, start.y},
+        {start.x + reach * std::cos(wall.bearing), start.y + reach * std::sin(wall.bearing)}};
     try {
         SimulatedRobot robot(p);
         FAIL() << "no ConfigError";
