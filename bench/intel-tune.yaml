@@ -189,6 +189,19 @@
 #   0.497 / 0.199, 0.482 / 0.094 (2); constant alpha 0 0.953 / 0.194 (3). The geometric bridge
 #   (E14): 0.960 / 0.185, 1.034 / 0.096 (7). On intel fewer motion draws mean fewer collapses;
 #   on aces they mean more.
+# Ninth sweep, 2026-12-17 (/tmp/s11, -j 2, --set only), intel N = 8, same columns. The update
+# thresholds had last been tried before the CARMEN fix (third sweep). linear_update 0.5 m,
+# angular_update 0.25 rad: seeds 1-40 0.456 / 0.222, 0.370 / 0.107 (3), against the default's
+# 1.377 / 0.212, 1.470 / 0.100 (6); but seeds 41-60 1.358 / 0.211, 1.415 / 0.112 (4) against
+# the default's 0.192 / 0.169, 0.111 / 0.097 (0) in the same run. Over 60 seeds 7 diverge
+# against 6. 0.25 m / 0.125 rad, seeds 1-40: 0.808 / 0.275, 0.725 / 0.118 (6). The default stays.
+#   GMapping's wider kernels (ALGORITHM.md section 10: exp(-d^2 / 0.05) to match, a Gaussian of
+#   sigma 0.158 m; -d^2 / 0.075 to weigh, sigma 0.194 m), seeds 1-40: lf_std_hit 0.15 with
+#   lf_max_corr_dist 0.5 3.063 / 0.441, 3.430 / 0.301 (14); 0.2 with 0.6 3.333 / 0.481 (18).
+#   Within section 12's range: lf_std_hit 0.10 1.556 / 0.229, 1.705 / 0.118 (7); 0.10 with
+#   lf_max_corr_dist 0.4 0.840 / 0.173, 0.870 / 0.102 (5), but seeds 41-60 0.354 / 0.218 (1)
+#   against 0.192 / 0.169 (0), aces (seeds 1-10) 2.177 / 0.860 (5) against 0.632 / 0.409 (1),
+#   freiburg-101 0.085 / 0.081 against 0.087 / 0.085. Not better: the default stays.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
