@@ -7,9 +7,8 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include <cstring>
+#include <filesystem>
 
 namespace rbpf::plugin {
 namespace {
