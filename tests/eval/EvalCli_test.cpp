@@ -1,4 +1,5 @@
 #include "ReadFile.h"
+#include "RunCommand.h"
 #include "TempDir.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <cstdlib>
 #include <string>
 
+using rbpf::test::shellQuote;
 using rbpf::test::TempDir;
 
 namespace {
@@ -17,17 +19,11 @@ struct CliRun {
     std::string err;  ///< stderr
 };
 
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
 // Runs `rbpf eval <args>` from this build, stdout and stderr kept apart.
 CliRun rbpfEval(const TempDir& dir, const std::string& args) {
     const std::string out = dir.file("stdout"), err = dir.file("stderr");
-    const std::string cmd = quote(std::string(RBPF_BIN_DIR) + "/rbpf") + " eval " + args + " >" +
-                            quote(out) + " 2>" + quote(err);
+    const std::string cmd = shellQuote(std::string(RBPF_BIN_DIR) + "/rbpf") + " eval " + args +
+                            " >" + shellQuote(out) + " 2>" + shellQuote(err);
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -42,9 +38,9 @@ const std::string kRadish = std::string(RBPF_DATASETS_DIR) + "/radish/";
 
 TEST(EvalCli, TextReportOnIntelAgainstItself) {
     TempDir dir;
-    const std::string ref = quote(kRadish + "intel.ref.txt");
+    const std::string ref = shellQuote(kRadish + "intel.ref.txt");
     const CliRun r = rbpfEval(dir, "--estimate " + ref + " --reference " + ref + " --relations " +
-                                       quote(kRadish + "intel.relations"));
+                                       shellQuote(kRadish + "intel.relations"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("rmse 0.000000"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("matched 910  unmatched 0"), std::string::npos) << r.out;
@@ -57,8 +53,8 @@ TEST(EvalCli, JsonReport) {
     const std::string est = dir.write("est.txt", "1 0 0 0\n2 2 0 0\n3 2 1 1.5707963\n");
     const std::string rel = dir.write("a.relations", "1 2 1 0 0 0 0 0\n2 3 0 1 0 0 0 1.5707963\n");
     const CliRun r =
-        rbpfEval(dir, "--json --estimate=" + quote(est) + " --reference " + quote(ref) +
-                          " --relations " + quote(rel) + " --relations " + quote(rel));
+        rbpfEval(dir, "--json --estimate=" + shellQuote(est) + " --reference " + shellQuote(ref) +
+                          " --relations " + shellQuote(rel) + " --relations " + shellQuote(rel));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out.front(), '{');
     EXPECT_NE(r.out.find("\"ate\": {"), std::string::npos) << r.out;
@@ -76,7 +72,8 @@ TEST(EvalCli, MissingFileExitsTwoNamingIt) {
     TempDir dir;
     const std::string ref = dir.write("ref.txt", "1 0 0 0\n");
     const std::string missing = dir.file("no-such-estimate.txt");
-    const CliRun r = rbpfEval(dir, "--estimate " + quote(missing) + " --reference " + quote(ref));
+    const CliRun r =
+        rbpfEval(dir, "--estimate " + shellQuote(missing) + " --reference " + shellQuote(ref));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
 }
@@ -84,7 +81,8 @@ TEST(EvalCli, MissingFileExitsTwoNamingIt) {
 TEST(EvalCli, BadLineExitsTwoNamingFileAndLine) {
     TempDir dir;
     const std::string ref = dir.write("ref.txt", "1 0 0 0\n# c\n2 x 0 0\n");
-    const CliRun r = rbpfEval(dir, "--estimate " + quote(ref) + " --reference " + quote(ref));
+    const CliRun r =
+        rbpfEval(dir, "--estimate " + shellQuote(ref) + " --reference " + shellQuote(ref));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find(ref + ":3:"), std::string::npos) << r.err;
 }
@@ -92,20 +90,21 @@ TEST(EvalCli, BadLineExitsTwoNamingFileAndLine) {
 TEST(EvalCli, MissingArgumentExitsOne) {
     TempDir dir;
     const std::string ref = dir.write("ref.txt", "1 0 0 0\n");
-    CliRun r = rbpfEval(dir, "--estimate " + quote(ref));
+    CliRun r = rbpfEval(dir, "--estimate " + shellQuote(ref));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("--reference"), std::string::npos) << r.err;
 
-    r = rbpfEval(dir, "--reference " + quote(ref) + " --estimate");
+    r = rbpfEval(dir, "--reference " + shellQuote(ref) + " --estimate");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("--estimate"), std::string::npos) << r.err;
 
-    r = rbpfEval(dir, "--estimate " + quote(ref) + " --reference " + quote(ref) + " --bogus");
+    r = rbpfEval(dir,
+                 "--estimate " + shellQuote(ref) + " --reference " + shellQuote(ref) + " --bogus");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
 
-    r = rbpfEval(dir,
-                 "--estimate " + quote(ref) + " --reference " + quote(ref) + " --tolerance abc");
+    r = rbpfEval(dir, "--estimate " + shellQuote(ref) + " --reference " + shellQuote(ref) +
+                          " --tolerance abc");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("--tolerance"), std::string::npos) << r.err;
 }
@@ -114,12 +113,12 @@ TEST(EvalCli, NoCommonTimestampsExitsTwo) {
     TempDir dir;
     const std::string ref = dir.write("ref.txt", "1 0 0 0\n2 1 0 0\n");
     const std::string est = dir.write("est.txt", "1.5 0 0 0\n");
-    CliRun r = rbpfEval(dir, "--estimate " + quote(est) + " --reference " + quote(ref));
+    CliRun r = rbpfEval(dir, "--estimate " + shellQuote(est) + " --reference " + shellQuote(ref));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find(est), std::string::npos) << r.err;
     // A wider tolerance pairs them.
-    r = rbpfEval(dir,
-                 "--estimate " + quote(est) + " --reference " + quote(ref) + " --tolerance 0.5");
+    r = rbpfEval(dir, "--estimate " + shellQuote(est) + " --reference " + shellQuote(ref) +
+                          " --tolerance 0.5");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("matched 1  unmatched 0"), std::string::npos) << r.out;
 }
@@ -128,14 +127,15 @@ TEST(EvalCli, NoCommonTimestampsExitsTwo) {
 // the ATE pairs scans by order and says so; its relations cannot name poses, an error.
 TEST(EvalCli, LogWithOneTimestampForAllScans) {
     TempDir dir;
-    const std::string ref = quote(kRadish + "freiburg-campus.ref.txt");
+    const std::string ref = shellQuote(kRadish + "freiburg-campus.ref.txt");
     CliRun r = rbpfEval(dir, "--estimate " + ref + " --reference " + ref);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("rmse 0.000000"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("matched 2008  unmatched 0"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("paired by scan order: 2008 reference poses"), std::string::npos) << r.out;
     const std::string rel = kRadish + "freiburg-campus.relations";
-    r = rbpfEval(dir, "--estimate " + ref + " --reference " + ref + " --relations " + quote(rel));
+    r = rbpfEval(dir,
+                 "--estimate " + ref + " --reference " + ref + " --relations " + shellQuote(rel));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find(rel), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("none can be scored"), std::string::npos) << r.err;

@@ -1,6 +1,7 @@
 // Runs the real `rbpf filters` executable against the test plugin folder.
 
 #include "ReadFile.h"
+#include "RunCommand.h"
 #include "TempDir.h"
 #include "TestPlugins.h"
 
@@ -13,6 +14,7 @@
 namespace rbpf::plugin {
 namespace {
 
+using rbpf::test::shellQuote;
 using test::pluginFile;
 
 struct CliRun {
@@ -20,13 +22,12 @@ struct CliRun {
     std::string out, err;
 };
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
 // `env` is a prefix such as "RBPF_PLUGIN_PATH=/x"; stdout and stderr are captured apart.
 CliRun runRbpf(const std::string& env, const std::string& args) {
     const rbpf::test::TempDir dir;
-    const std::string cmd = "env " + env + " " + quoted(std::string(RBPF_BIN_DIR) + "/rbpf") + " " +
-                            args + " >" + quoted(dir.file("out")) + " 2>" + quoted(dir.file("err"));
+    const std::string cmd = "env " + env + " " + shellQuote(std::string(RBPF_BIN_DIR) + "/rbpf") +
+                            " " + args + " >" + shellQuote(dir.file("out")) + " 2>" +
+                            shellQuote(dir.file("err"));
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -41,7 +42,7 @@ bool has(const std::string& text, const std::string& part) {
 
 TEST(FiltersCommand, ListsTestPluginAndWarnsAboutRejectedFiles) {
     const CliRun r =
-        runRbpf("RBPF_PLUGIN_PATH=", "filters --plugin-path " + quoted(RBPF_TEST_PLUGIN_DIR));
+        runRbpf("RBPF_PLUGIN_PATH=", "filters --plugin-path " + shellQuote(RBPF_TEST_PLUGIN_DIR));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out.rfind("basic  (built-in)\n", 0), 0u) << "built-in first:\n" << r.out;
     EXPECT_TRUE(has(r.out, "recorder  (" + pluginFile("recorder") + ")")) << r.out;
@@ -62,14 +63,14 @@ TEST(FiltersCommand, ListsTestPluginAndWarnsAboutRejectedFiles) {
 }
 
 TEST(FiltersCommand, FindsPluginsThroughRbpfPluginPath) {
-    const CliRun r = runRbpf("RBPF_PLUGIN_PATH=" + quoted(RBPF_TEST_PLUGIN_DIR), "filters");
+    const CliRun r = runRbpf("RBPF_PLUGIN_PATH=" + shellQuote(RBPF_TEST_PLUGIN_DIR), "filters");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(has(r.out, "recorder  (" + pluginFile("recorder") + ")")) << r.out;
 }
 
 TEST(FiltersCommand, JsonListsFiltersParamsAndWarnings) {
     const CliRun r = runRbpf("RBPF_PLUGIN_PATH=",
-                             "filters --json --plugin-path " + quoted(RBPF_TEST_PLUGIN_DIR));
+                             "filters --json --plugin-path " + shellQuote(RBPF_TEST_PLUGIN_DIR));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     ASSERT_FALSE(r.out.empty());
     EXPECT_EQ(r.out.front(), '{') << r.out;
