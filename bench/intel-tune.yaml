@@ -202,6 +202,9 @@
 #   lf_max_corr_dist 0.4 0.840 / 0.173, 0.870 / 0.102 (5), but seeds 41-60 0.354 / 0.218 (1)
 #   against 0.192 / 0.169 (0), aces (seeds 1-10) 2.177 / 0.860 (5) against 0.632 / 0.409 (1),
 #   freiburg-101 0.085 / 0.081 against 0.087 / 0.085. Not better: the default stays.
+#   Hill-climbing steps (last tried before the CARMEN fix), seeds 1-40: match_astep 0.1 0.819 /
+#   0.231, 0.795 / 0.115 (5); match_lstep and match_astep 0.1 1.157 / 0.177, 1.302 / 0.090 (6);
+#   match_astep 0.15 with 6 halvings 1.799 / 0.270, 2.029 / 0.141 (9). The default stays.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
