@@ -205,6 +205,8 @@
 #   Hill-climbing steps (last tried before the CARMEN fix), seeds 1-40: match_astep 0.1 0.819 /
 #   0.231, 0.795 / 0.115 (5); match_lstep and match_astep 0.1 1.157 / 0.177, 1.302 / 0.090 (6);
 #   match_astep 0.15 with 6 halvings 1.799 / 0.270, 2.029 / 0.141 (9). The default stays.
+#   The resampling trigger (seeds 1-4 only, before the fix), seeds 1-40: beta 0.25 1.898 / 0.240,
+#   2.089 / 0.114 (9); beta 0.75 0.956 / 0.223, 1.020 / 0.105 (5). The default (0.5) stays.
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
