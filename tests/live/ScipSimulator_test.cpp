@@ -311,6 +311,10 @@ TEST(LidarDeviceParams, BadKeysAndValuesNameTheKey) {
     } catch (const rbpf::ConfigError& e) {
         EXPECT_NE(std::string(e.what()).find("lidar.driver"), std::string::npos) << e.what();
     }
+    // The mrpt section is a mapping, also when written as a scalar.
+    EXPECT_EQ(rbpf::test::configErrorOf<LidarDeviceParams>(
+                  "driver: hokuyo\nport: 10.0.0.5:10940\nmrpt: 5\n", "lidar"),
+              "lidar.mrpt: must be a mapping of ini keys");
     // CSickLaserSerial's FOV sets the scans' aperture: only the two the LMS2xx has.
     for (const char* fov : {"wide", "90"}) {
         try {

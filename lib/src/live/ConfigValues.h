@@ -41,8 +41,9 @@ inline bool toBool(const std::string& text, const std::string& where) {
 }
 
 /// Calls `scalar(key, text, where)` for every key of the section `node` (where = key_path.key).
-/// A left-out section has no keys. A value that is not a scalar goes to `other(key, value,
-/// where)` when given, which returns false for keys it does not take; otherwise it is an error.
+/// A left-out section has no keys. When `other(key, value, where)` is given it sees each key
+/// first, whatever its value, and returns true for the keys it takes (a nested mapping, checked
+/// there); any other value that is not a scalar is an error.
 inline void forEachKey(
     const mrpt::containers::yaml& node, const std::string& key_path,
     const std::function<void(const std::string&, const std::string&, const std::string&)>& scalar,
@@ -53,10 +54,9 @@ inline void forEachKey(
     for (const auto& kv : node.asMap()) {
         const std::string key = kv.first.as<std::string>();
         const std::string where = key_path + "." + key;
-        if (kv.second.isScalar())
-            scalar(key, kv.second.as<std::string>(), where);
-        else if (!other || !other(key, kv.second, where))
-            throw ConfigError(where + ": must be a scalar");
+        if (other && other(key, kv.second, where)) continue;
+        if (!kv.second.isScalar()) throw ConfigError(where + ": must be a scalar");
+        scalar(key, kv.second.as<std::string>(), where);
     }
 }
 
