@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "Eventually.h"
+#include "KobukiTestLink.h"
 #include "TempDir.h"
 
 #include <chrono>
@@ -28,16 +29,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 using rbpf::test::eventually;
 
-KobukiDriverParams paramsFor(const SimulatedKobuki& sim) {
-    KobukiDriverParams p;
-    p.port = sim.devicePath();
-    return p;
-}
-
-bool connected(const KobukiDriver& d, double timeout_s = 3.0) {
-    return d.waitUntil([](const KobukiDriverStatus& s) { return s.link == LinkStatus::Connected; },
-                       timeout_s);
-}
+using test::connected;
+using test::paramsFor;
 
 // Stops the base and waits until the driver has seen packets sent after the sim obeyed, so
 // driver odometry and ground truth describe the same, now stationary, robot.

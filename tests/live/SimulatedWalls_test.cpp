@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "Eventually.h"
+#include "KobukiTestLink.h"
 
 #include <cmath>
 
@@ -24,10 +25,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadius = kobuki::kBaseRadius;
 
-bool connected(const KobukiDriver& d) {
-    return d.waitUntil([](const KobukiDriverStatus& s) { return s.link == LinkStatus::Connected; },
-                       3.0);
-}
+using test::connected;
+using test::paramsFor;
 
 // Waits for the bumper to read `flags` in the driver and the driver to have sent a stop.
 bool pressedAndRefused(const KobukiDriver& d, std::uint8_t flags) {
@@ -63,9 +62,7 @@ TEST(SimulatedWalls, TheBaseStopsAtAWallWithTheBumperFacingItPressed) {
     const double heading = 40.0 * kPi / 180.0;
     sim.withBase([&](kobuki::SimulatedBase& b) { b.setPose({0.6, 0.0, heading}); });
     sim.start();
-    KobukiDriverParams p;
-    p.port = sim.devicePath();
-    KobukiDriver driver(p);
+    KobukiDriver driver(paramsFor(sim));
     driver.start();
     ASSERT_TRUE(connected(driver));
 
