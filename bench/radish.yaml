@@ -1,5 +1,5 @@
-# The foundation/paper issue's real-data table: three radish logs x six filter configurations x
-# N in {8, 15, 30} x 3 seeds = 162 `rbpf map` runs.
+# The foundation/paper issue's real-data table: three radish logs x seven filter configurations x
+# N in {8, 15, 30} x 3 seeds = 189 `rbpf map` runs.
 # Run: rbpf bench bench/radish.yaml --out /tmp/radish -j 2
 # Time on the team machine (2 shared cores): seeds 1-2 without MRPT on intel took 29 min at -j 2;
 # MRPT's RBPF is the slow part (an intel run took 23-370 s at N = 8 and 140-270 s at N = 30,
@@ -8,7 +8,8 @@ name: radish
 description: >-
   Radish logs (intel, aces, freiburg-101): ATE against the GMapping-corrected reference, local
   (1/2/5 scans) and loop relative error, cost; basic vs gaussian-resampling vs annealed-ga
-  (modes P and S, and alpha = 0, GMapping's improved proposal) vs MRPT's own RBPF.
+  (modes P and S, mode P with the paper's single draw per particle, and alpha = 0, GMapping's
+  improved proposal) vs MRPT's own RBPF.
 datasets_dir: ../../shared/datasets
 datasets:
   - radish: freiburg-101
@@ -24,6 +25,9 @@ filters:
   - label: annealed-ga P
     filter: annealed-ga
     params: {mode: P, threads: 1}
+  - label: annealed-ga P draws=1
+    filter: annealed-ga
+    params: {mode: P, draws: 1, threads: 1}
   - label: annealed-ga S
     filter: annealed-ga
     params: {mode: S, threads: 1}

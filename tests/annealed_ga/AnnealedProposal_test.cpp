@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 namespace rbpf::annealed_ga {
@@ -20,10 +21,12 @@ using test::roomParticle;
 const Pose2 kTruePrev{1.2, 1.4, 0.3};
 const Pose2 kU{0.3, 0.0, 0.05};
 
+/// The paper's proposal (one draw per particle, as E10-E11 are written) at a constant alpha.
 ProposalParams constantAlpha(double alpha) {
     ProposalParams p;
     p.schedule = AlphaSchedule::Constant;
     p.alpha = alpha;
+    p.draws = 1;
     return p;
 }
 
@@ -214,6 +217,89 @@ TEST(AnnealedProposal, AlphaZeroGivesTheGrisettiWeightUpToACommonConstant) {
     EXPECT_GT(eta_max - eta_min, 3.0) << "the particles must differ for the test to mean much";
     // The common constant is log Delta (E11): mean w = int tau ~ eta Delta for every particle.
     for (double d : diff) EXPECT_NEAR(d, std::log(q.gridCellVolume()), 0.4);
+}
+
+TEST(AnnealedProposal, KeepOneDrawPicksInProportionToTheWeights) {
+    // Weights 1 : 2 : 0 : 3 : 4, far below exp(0) so that a naive exp() would underflow.
+    const double ninf = -std::numeric_limits<double>::infinity();
+    const std::vector<double> log_w = {std::log(1.0) - 800, std::log(2.0) - 800, ninf,
+                                       std::log(3.0) - 800, std::log(4.0) - 800};
+    filter::Random rng(7);
+    constexpr int kPicks = 40000;
+    std::vector<int> count(log_w.size(), 0);
+    double log_mean = 0.0;
+    for (int i = 0; i < kPicks; ++i) ++count[keepOneDraw(log_w, rng, log_mean)];
+    EXPECT_NEAR(log_mean, std::log(10.0 / 5.0) - 800, 1e-9);
+    EXPECT_EQ(count[2], 0) << "a draw of weight 0 is never kept";
+    double chi2 = 0.0;
+    const double share[] = {0.1, 0.2, 0.0, 0.3, 0.4};
+    for (std::size_t j = 0; j < log_w.size(); ++j) {
+        if (share[j] == 0.0) continue;
+        const double e = share[j] * kPicks;
+        chi2 += (count[j] - e) * (count[j] - e) / e;
+    }
+    EXPECT_LT(chi2, 16.27) << "chi-square, 3 degrees of freedom, p = 0.001";
+
+    // One draw: index 0, its own weight, and the random stream untouched (draws = 1 is the
+    // paper's filter, draw for draw).
+    filter::Random a(3), b(3);
+    EXPECT_EQ(keepOneDraw({-5.5}, a, log_mean), 0u);
+    EXPECT_EQ(log_mean, -5.5);
+    EXPECT_EQ(a.next(), b.next());
+    // No weight anywhere: the first draw, and a mean weight of 0 (log -inf).
+    EXPECT_EQ(keepOneDraw({ninf, ninf}, a, log_mean), 0u);
+    EXPECT_EQ(log_mean, ninf);
+}
+
+TEST(AnnealedProposal, ManyDrawsKeepTheWeightUnbiasedAndKeepPosesWhereTheTargetIsHigh) {
+    // alpha = 0.6: most single draws come from the motion model, far from the scan's peak, so
+    // one draw's weight ranges over many units of log. With 16 draws per particle the weight
+    // is their mean: still an unbiased estimate of int tau (about eta Delta, as for alpha = 0
+    // above), with far less spread, and the kept pose lies where tau is high.
+    const Pose2 truth = kTruePrev.oplus(kU);
+    RoomContext room(truth, kU);
+    const map::TiledGrid grid = roomGrid();
+    const filter::Particle p0 = roomParticle({kTruePrev.x + 0.04, kTruePrev.y, 0.3}, grid);
+    struct Summary {
+        double log_mean_w, sd_log_w, mean_log_target;
+    };
+    const auto run = [&](int draws) {
+        ProposalParams pp = constantAlpha(0.6);
+        pp.grid_lstep = pp.grid_astep = 0.0125;
+        pp.draws = draws;
+        const AnnealedProposal q{pp};
+        constexpr int kRuns = 400;
+        double lme = -1e300, sum = 0.0, sum2 = 0.0, target = 0.0;
+        for (int d = 0; d < kRuns; ++d) {
+            const filter::Particle p = proposeOnce(q, room.ctx, p0, 5000 + d);
+            EXPECT_NEAR(p.info.log_target, room.ctx.logTarget(p, p.pose), 1e-9);
+            lme = logSumExp(lme, p.log_weight);
+            sum += p.log_weight;
+            sum2 += p.log_weight * p.log_weight;
+            target += p.info.log_target;
+        }
+        const double n = kRuns;
+        return Summary{lme - std::log(n), std::sqrt(std::max(0.0, sum2 / n - sum * sum / n / n)),
+                       target / n};
+    };
+    ProposalParams fine = constantAlpha(0.6);
+    fine.grid_lstep = fine.grid_astep = 0.0125;
+    const AnnealedProposal q{fine};
+    const MatchResult m = q.matcher().match(room.field, grid, room.points, p0.prev_pose.oplus(kU));
+    double log_eta = 0.0;
+    q.targetGaussian(room.ctx, p0, m.pose, true, log_eta);
+    const double log_int_tau = log_eta + std::log(q.gridCellVolume());
+
+    const Summary one = run(1), many = run(16);
+    std::printf(
+        "log int tau ~ %.3f; 1 draw: log mean w %.3f, sd %.3f, mean log tau %.2f; 16 "
+        "draws: %.3f, sd %.3f, mean log tau %.2f\n",
+        log_int_tau, one.log_mean_w, one.sd_log_w, one.mean_log_target, many.log_mean_w,
+        many.sd_log_w, many.mean_log_target);
+    EXPECT_NEAR(many.log_mean_w, log_int_tau, 0.4);
+    EXPECT_NEAR(one.log_mean_w, log_int_tau, 0.6);
+    EXPECT_LT(many.sd_log_w, 0.25 * one.sd_log_w);
+    EXPECT_GT(many.mean_log_target, one.mean_log_target + 3.0);
 }
 
 TEST(AnnealedProposal, MixtureWeightLimits) {

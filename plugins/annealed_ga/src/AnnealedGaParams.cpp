@@ -58,6 +58,11 @@ std::vector<ParamSpec> annealedGaParamSpecs() {
              "a skipped scan (below linear/angular_update) puts in each particle's path the climb "
              "on log L + log p_mot from its odometry pose (the scan's E3 target); no weight "
              "change, no map insert, and the next update still predicts from odometry"),
+        integer("draws", p.draws, 1, 1024,
+                "draws from the proposal per particle: one is kept with probability "
+                "proportional to its weight (E10), and the particle's weight grows by their mean "
+                "(local importance resampling; properly weighted for the same target); 1 is the "
+                "paper's single draw"),
         real("class_k_high", g.k_high, 0.0, 10.0,
              "k_H: high class is N w >= 1 + k_H sqrt(N/N_eff - 1) (E18)"),
         real("class_c_low", g.c_low, 0.0, 1.0, "c_L: low class is N w < c_L (E18)"),
@@ -111,6 +116,7 @@ AnnealedGaParams annealedGaParamsFrom(const ParamSet& ps) {
     p.grid_arange = ps.getDouble("grid_angular_range");
     p.grid_astep = ps.getDouble("grid_angular_step");
     p.track_skipped = ps.getBool("track_skipped");
+    p.draws = static_cast<int>(ps.getInt("draws"));
     if (p.alpha_min > p.alpha_max)
         throw ConfigError("parameter 'alpha_min' (" + std::to_string(p.alpha_min) +
                           ") must not exceed 'alpha_max' (" + std::to_string(p.alpha_max) + ")");

@@ -26,6 +26,36 @@ double logMixtureWeight(double log_l, double log_mot, double log_gauss, double a
     return log_l + log_mot - logSumExp(motion_part, gauss_part);
 }
 
+std::size_t keepOneDraw(const std::vector<double>& log_w, filter::Random& rng, double& log_mean) {
+    log_mean = log_w.empty() ? -std::numeric_limits<double>::infinity() : log_w[0];
+    if (log_w.size() <= 1) return 0;
+    const double top = *std::max_element(log_w.begin(), log_w.end());
+    if (!(top > -std::numeric_limits<double>::infinity())) return 0;
+    double sum = 0.0;
+    for (double v : log_w) sum += std::exp(v - top);
+    log_mean = top + std::log(sum / static_cast<double>(log_w.size()));
+    double u = rng.uniform() * sum;
+    for (std::size_t j = 0; j < log_w.size(); ++j) {
+        u -= std::exp(log_w[j] - top);
+        if (u < 0.0) return j;
+    }
+    // Rounding left u at or just above 0: the last draw with any weight.
+    std::size_t j = log_w.size() - 1;
+    while (j > 0 && !(log_w[j] > -std::numeric_limits<double>::infinity())) --j;
+    return j;
+}
+
+void AnnealedProposal::keep(const std::vector<Draw>& draws, filter::Particle& p,
+                            filter::Random& rng) {
+    std::vector<double> log_w(draws.size());
+    for (std::size_t j = 0; j < draws.size(); ++j) log_w[j] = draws[j].log_w;
+    double log_mean = 0.0;
+    const Draw& kept = draws[keepOneDraw(log_w, rng, log_mean)];
+    p.pose = kept.pose;
+    p.log_weight += log_mean;
+    p.info.log_target = kept.log_target;
+}
+
 AnnealedProposal::AnnealedProposal(const ProposalParams& params)
     : p_(params), matcher_(params.lstep, params.astep, params.iterations) {
     // E7: Sigma_floor = diag(s_l^2/12, s_l^2/12, s_a^2/12), the variance of one grid cell.
@@ -104,13 +134,16 @@ Eigen::Matrix3d AnnealedProposal::motionCovWorld(const filter::StepContext& ctx,
 void AnnealedProposal::propose(const filter::StepContext& ctx, filter::Particle& p,
                                filter::Random& rng) const {
     filter::ProposalInfo& info = p.info;
+    std::vector<Draw> draws(static_cast<std::size_t>(std::max(1, p_.draws)));
     const auto motionStep = [&] {
-        // E11, alpha = 1: a motion-model draw weighted by L alone.
-        p.pose = ctx.motion->sample(p.prev_pose, ctx.u, rng);
-        const double log_l = ctx.logLikelihood(p, p.pose);
-        p.log_weight += log_l;
+        // E11, alpha = 1: motion-model draws weighted by L alone.
+        for (Draw& d : draws) {
+            d.pose = ctx.motion->sample(p.prev_pose, ctx.u, rng);
+            d.log_w = ctx.logLikelihood(p, d.pose);
+            d.log_target = d.log_w + ctx.logMotion(p, d.pose);
+        }
+        keep(draws, p, rng);
         info.alpha = 1.0;
-        info.log_target = log_l + ctx.logMotion(p, p.pose);
     };
     if (p_.schedule == AlphaSchedule::Constant && p_.alpha >= 1.0) {
         motionStep();
@@ -158,19 +191,22 @@ void AnnealedProposal::propose(const filter::StepContext& ctx, filter::Particle&
         return;
     }
 
-    const bool from_motion = p_.form == ProposalForm::Linear && rng.uniform() < alpha;
-    p.pose = from_motion ? ctx.motion->sample(p.prev_pose, ctx.u, rng) : q.sample(rng);
-    const double log_l = ctx.logLikelihood(p, p.pose);
-    const double log_mot = ctx.logMotion(p, p.pose);
-    const double log_q = q.logDensity(p.pose);
-    // E10 for the linear mixture; E14's weight tau / N(m, Lambda^-1) for the bridge.
-    p.log_weight += p_.form == ProposalForm::Linear ? logMixtureWeight(log_l, log_mot, log_q, alpha)
-                                                    : log_l + log_mot - log_q;
+    for (Draw& d : draws) {
+        const bool from_motion = p_.form == ProposalForm::Linear && rng.uniform() < alpha;
+        d.pose = from_motion ? ctx.motion->sample(p.prev_pose, ctx.u, rng) : q.sample(rng);
+        const double log_l = ctx.logLikelihood(p, d.pose);
+        const double log_mot = ctx.logMotion(p, d.pose);
+        const double log_q = q.logDensity(d.pose);
+        // E10 for the linear mixture; E14's weight tau / N(m, Lambda^-1) for the bridge.
+        d.log_w = p_.form == ProposalForm::Linear ? logMixtureWeight(log_l, log_mot, log_q, alpha)
+                                                  : log_l + log_mot - log_q;
+        d.log_target = log_l + log_mot;
+    }
+    keep(draws, p, rng);
     info.alpha = alpha;
     info.has_gaussian = true;
     info.mean = q.mean();
     info.cov = q.cov();
-    info.log_target = log_l + log_mot;
 }
 
 bool AnnealedProposal::refine(const filter::StepContext& ctx, const filter::Particle& p,

@@ -36,6 +36,9 @@ struct ProposalParams {
     double grid_arange = 0.05;   ///< R_a, rad
     double grid_astep = 0.025;   ///< s_a, rad
     bool track_skipped = false;  ///< skipped scans' path poses: climb on L p_mot (no weight)
+    /// M draws from q per particle, one kept (keepOneDraw in AnnealedProposal.h); 1 is the
+    /// paper's single draw. 16: bench/draws.yaml.
+    int draws = 16;
 };
 
 /// The genetic resampler's options (ALGORITHM.md sections 4-7 and 12).
