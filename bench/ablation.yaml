@@ -8,7 +8,9 @@
 #   and resample_after_ga = true makes the plugin resample systematically instead (checked on
 #   the lab world at N = 10: ga_rounds 0, resampling_count 10); the report's ga_rounds and
 #   resampling_count columns show it for every run.
-# - "GA alone": the motion-model proposal (alpha = 1, constant) with the GA resampler.
+# - "GA alone": the motion-model proposal (alpha = 1, constant, one draw per particle: with the
+#   default 16 draws, keeping the best-weighted of 16 motion draws is a better proposal than the
+#   motion model) with the GA resampler.
 name: ablation
 description: >-
   annealed-ga ablation: annealed proposal alone, GA resampler alone, both (mode P and mode S),
@@ -25,7 +27,7 @@ filters:
     params: {mode: P, ga_epsilon: 1000, resample_after_ga: true, threads: 1}
   - label: GA alone (alpha=1)
     filter: annealed-ga
-    params: {mode: P, alpha_schedule: constant, alpha: 1, threads: 1}
+    params: {mode: P, alpha_schedule: constant, alpha: 1, draws: 1, threads: 1}
   - label: both (mode P)
     filter: annealed-ga
     params: {mode: P, threads: 1}

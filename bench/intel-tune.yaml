@@ -210,6 +210,24 @@
 # A sharper likelihood (sub-cell, hit means, every beam) barely moves the median local error
 # (0.076-0.084 m against the default's 0.080 m) and makes more seeds diverge. Of the 50 settings
 # tried in the two sweeps none reaches the target on average, so every default stays.
+# Tenth sweep, 2026-12-17 (/tmp/s12, -j 2), intel N = 8, seeds 1-40, same columns: draws, M
+# proposal draws per particle with one kept (bench/draws.yaml), now 16 by default. With M = 64,
+# settings that had sharpened the median at the cost of more diverging seeds:
+#   lf_std_hit 0.05: 0.329 / 0.119, 0.244 / 0.071 (2: seeds 1, 8), 5.7 s; lf_hit_means 0.191 /
+#   0.168, 0.097 / 0.088 (0), 14.4 s; alpha_max 1.0 0.280 / 0.165 (1); motion noise halved 0.309
+#   / 0.192 (1); linear_update 0.5 with angular_update 0.25 0.494 / 0.168 (4); lf_subcell 0.620
+#   / 0.187 (3).
+# lf_std_hit 0.05 with more draws: M = 128 0.333 / 0.130, 0.237 / 0.074 (2), 8.2 s; M = 256
+#   0.147 / 0.131, 0.083 / 0.078 (0), 10.3 s; M = 512 0.303 / 0.156 (2), 13.8 s; M = 1024
+#   0.168 / 0.149, 0.092 / 0.082 (0), 22.3 s; M = 64 with alpha_max 1.0 0.423 / 0.132, 0.422 /
+#   0.073 (2); lf_std_hit 0.06 with M = 128 0.200 / 0.144, 0.129 / 0.084 (0).
+#   lf_std_hit 0.05 with M = 256 came closest (median ATE 0.131 m, mean 0.147 m), but on seeds
+#   41-60 it gave 0.561 / 0.157, 0.391 / 0.087 (2) against M = 16's 0.184 / 0.142 (0), and on
+#   aces (seeds 1-10) 2.178 / 0.439 (2) against M = 16's 0.815 / 0.350 (3) on those seeds;
+#   freiburg-101 0.075 / 0.075 against 0.083 / 0.084. Intel's two blocks of seeds disagree
+#   again, so lf_std_hit stays 0.075.
+# draws: 1 keeps the single proposal draw per particle these figures were measured with (the
+# default is 16 since 2026-12-17, bench/draws.yaml).
 name: intel-tune
 description: >-
   annealed-ga (mode P) on intel at N = 8 over 10 seeds: the default against the tuning candidates
@@ -222,31 +240,31 @@ datasets:
 filters:
   - label: annealed-ga P
     filter: annealed-ga
-    params: {mode: P, threads: 1}
+    params: {mode: P, draws: 1, threads: 1}
   - label: alpha=0
     filter: annealed-ga
-    params: {mode: P, alpha_schedule: constant, alpha: 0, threads: 1}
+    params: {mode: P, draws: 1, alpha_schedule: constant, alpha: 0, threads: 1}
   - label: alpha=0.2
     filter: annealed-ga
-    params: {mode: P, alpha_schedule: constant, alpha: 0.2, threads: 1}
+    params: {mode: P, draws: 1, alpha_schedule: constant, alpha: 0.2, threads: 1}
   - label: lf_std_hit=0.10
     filter: annealed-ga
-    params: {mode: P, lf_std_hit: 0.10, threads: 1}
+    params: {mode: P, draws: 1, lf_std_hit: 0.10, threads: 1}
   - label: lf_std_hit=0.05
     filter: annealed-ga
-    params: {mode: P, lf_std_hit: 0.05, threads: 1}
+    params: {mode: P, draws: 1, lf_std_hit: 0.05, threads: 1}
   - label: max_usable_range=15
     filter: annealed-ga
-    params: {mode: P, max_usable_range: 15, threads: 1}
+    params: {mode: P, draws: 1, max_usable_range: 15, threads: 1}
   - label: lf_subcell
     filter: annealed-ga
-    params: {mode: P, lf_subcell: true, threads: 1}
+    params: {mode: P, draws: 1, lf_subcell: true, threads: 1}
   - label: lf_hit_means
     filter: annealed-ga
-    params: {mode: P, lf_hit_means: true, threads: 1}
+    params: {mode: P, draws: 1, lf_hit_means: true, threads: 1}
   - label: lf_free_check
     filter: annealed-ga
-    params: {mode: P, lf_free_check: true, threads: 1}
+    params: {mode: P, draws: 1, lf_free_check: true, threads: 1}
 particles: [8]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 map_args: [--set, output.octomap=false]
