@@ -118,6 +118,21 @@ TEST(AnnealedGaEngine, ParamSpecsCoverSectionTwelve) {
     EXPECT_THROW(set.setFromText("mode", "Q", "mode"), ConfigError);
 }
 
+TEST(AnnealedGaEngine, DrawsDefaultsTo16AndIsChecked) {
+    ParamSet set(annealedGaParamSpecs());
+    EXPECT_EQ(annealedGaParamsFrom(set).proposal.draws, 16);
+    set.setFromText("draws", "1", "draws");  // the paper's single draw
+    EXPECT_EQ(annealedGaParamsFrom(set).proposal.draws, 1);
+    for (const char* bad : {"0", "1025", "2.5"}) {
+        try {
+            set.setFromText("draws", bad, "--set draws");
+            FAIL() << "draws = " << bad << " was accepted";
+        } catch (const ConfigError& e) {
+            EXPECT_NE(std::string(e.what()).find("draws"), std::string::npos) << e.what();
+        }
+    }
+}
+
 struct TrackedRun {
     std::vector<TimedPose> path;
     std::vector<bool> skipped;
