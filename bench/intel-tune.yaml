@@ -226,6 +226,31 @@
 #   aces (seeds 1-10) 2.178 / 0.439 (2) against M = 16's 0.815 / 0.350 (3) on those seeds;
 #   freiburg-101 0.075 / 0.075 against 0.083 / 0.084. Intel's two blocks of seeds disagree
 #   again, so lf_std_hit stays 0.075.
+# Eleventh sweep, 2026-12-18 (/tmp/s13, -j 2, --set only), intel N = 8 with the default 16 draws,
+# same columns; the default gives 0.198 / 0.168, 0.121 / 0.093 (0) on seeds 1-40 as in
+# bench/draws.yaml, to the digit. Seeds 1-40:
+#   grid_angular_step 0.0125 0.508 / 0.156, 0.510 / 0.086 (2); resolution 0.025 0.250 / 0.170 (1),
+#   13.8 s; lf_decimation 2 0.528 / 0.190 (3); beta 0.75 0.285 / 0.175 (1); max_usable_range 15
+#   0.844 / 0.251 (4); lf_std_hit 0.06 0.345 / 0.141, 0.297 / 0.081 (2); greedy_replacement 0.233
+#   / 0.179 (1); occ_log_odds_clamp 30 0.293 / 0.148 (1).
+#   The miss log-odds (walls that more beams cross before they fade; the wall bias found with the
+#   floor runs above comes from these updates), with no seed of 1-40 over 1 m:
+#     occ_log_odds_miss -0.3   0.177 / 0.160, 0.104 / 0.088
+#     occ_log_odds_miss -0.2   0.182 / 0.156, 0.115 / 0.085
+#     occ_log_odds_miss -0.15  0.175 / 0.142, 0.116 / 0.085
+#     -0.2 with clamp 30       0.173 / 0.155, 0.108 / 0.087
+#   and on the other logs (default -0.4 first):
+#     intel seeds 41-60  -0.4 0.184 / 0.142 (0); -0.3 0.189 / 0.158 (0); -0.2 0.185 / 0.155 (0);
+#                        -0.15 0.300 / 0.126 (1: seed 42)
+#     aces seeds 1-30    -0.4 0.724 / 0.349 (7); -0.3 1.294 / 0.624 (9); -0.2 0.512 / 0.347 (2);
+#                        -0.15 0.653 / 0.564 (4)
+#     freiburg-101 1-10  -0.4 0.083 / 0.084; -0.3 0.076 / 0.077; -0.2 0.074 / 0.074; -0.15 0.070 /
+#                        0.071
+#   -0.2 has the lowest mean ATE of the four on intel 1-60 (0.183 m against 0.194 m) and on aces,
+#   but aces does not order the four by their miss values, so the aces figures are mostly seed
+#   noise. The default stays -0.4 until a larger set of seeds confirms -0.2. This parameter is
+#   shared by every filter, so changing it also means rerunning the baselines and all of
+#   docs/results. None of the four reaches the target (0.131 m / 0.070 m) on average.
 # draws: 1 keeps the single proposal draw per particle these figures were measured with (the
 # default is 16 since 2026-12-17, bench/draws.yaml).
 name: intel-tune
