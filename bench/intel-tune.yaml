@@ -246,8 +246,8 @@
 #                        -0.15 0.653 / 0.564 (4)
 #     freiburg-101 1-10  -0.4 0.083 / 0.084; -0.3 0.076 / 0.077; -0.2 0.074 / 0.074; -0.15 0.070 /
 #                        0.071
-#   -0.2 has the lowest mean ATE of the four on intel 1-60 (0.183 m against 0.194 m) and on aces,
-#   but aces does not order the four by their miss values, so the aces figures are mostly seed
+#   On intel 1-60 -0.3 and -0.2 have the lowest mean ATE (0.181 and 0.183 m against 0.194 m); on
+#   aces -0.2 is the best of the four and -0.3 the worst, so the aces figures are mostly seed
 #   noise. The default stays -0.4 until a larger set of seeds confirms -0.2. This parameter is
 #   shared by every filter, so changing it also means rerunning the baselines and all of
 #   docs/results. None of the four reaches the target (0.131 m / 0.070 m) on average.
