@@ -251,8 +251,8 @@
 #   noise. The default stays -0.4 until a larger set of seeds confirms -0.2. This parameter is
 #   shared by every filter, so changing it also means rerunning the baselines and all of
 #   docs/results. None of the four reaches the target (0.131 m / 0.070 m) on average.
-# draws: 1 keeps the single proposal draw per particle these figures were measured with (the
-# default is 16 since 2026-12-17, bench/draws.yaml).
+# The rows below pin draws: 1, the single proposal draw per particle the first ten sweeps were
+# measured with (the default is 16 since 2026-12-17, bench/draws.yaml).
 name: intel-tune
 description: >-
   annealed-ga (mode P) on intel at N = 8 over 10 seeds: the default against the tuning candidates
