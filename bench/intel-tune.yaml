@@ -248,9 +248,15 @@
 #                        0.071
 #   On intel 1-60 -0.3 and -0.2 have the lowest mean ATE (0.181 and 0.183 m against 0.194 m); on
 #   aces -0.2 is the best of the four and -0.3 the worst, so the aces figures are mostly seed
-#   noise. The default stays -0.4 until a larger set of seeds confirms -0.2. This parameter is
-#   shared by every filter, so changing it also means rerunning the baselines and all of
-#   docs/results. None of the four reaches the target (0.131 m / 0.070 m) on average.
+#   noise. -0.2 against the default on seeds not used above:
+#     intel seeds 61-100 -0.4 0.455 / 0.163, 0.390 / 0.087 (1: seed 89); -0.2 0.172 / 0.149,
+#                        0.104 / 0.089 (0)
+#     aces seeds 31-60   -0.4 1.203 / 0.504, 1.210 / 0.528 (5); -0.2 0.472 / 0.441,
+#                        0.492 / 0.448 (1)
+#   so over intel 1-100 0.179 m against 0.298 m, and over aces 1-60 0.492 m (3 over 1 m) against
+#   0.964 m (12). It is the better default, but the parameter is shared by every filter: changing
+#   it means rerunning the baselines and all of docs/results, which is left for the next change.
+#   None of these settings reaches the target (0.131 m / 0.070 m) on average.
 # The rows below pin draws: 1, the single proposal draw per particle the first ten sweeps were
 # measured with (the default is 16 since 2026-12-17, bench/draws.yaml).
 name: intel-tune
