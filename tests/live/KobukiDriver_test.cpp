@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <thread>
 
 #include <unistd.h>
@@ -32,16 +33,32 @@ using rbpf::test::eventually;
 using test::connected;
 using test::paramsFor;
 
-// Stops the base and waits until the driver has seen packets sent after the sim obeyed, so
-// driver odometry and ground truth describe the same, now stationary, robot.
+// Waits until two packets the driver decoded, with different base timestamps, carry the same
+// encoder ticks. Call it once the sim has obeyed a stop: the base stood still between the two,
+// so every packet the driver reads from then on, including any still queued in the pty, says
+// so too. (Counting packets instead fails when the driver lags behind a loaded machine.)
+bool standstillSeen(const KobukiDriver& driver, double timeout_s = 2.0) {
+    std::optional<OdometrySample> first;
+    return eventually(
+        [&] {
+            const auto s = driver.latest();
+            if (!s) return false;
+            if (!first || s->left_ticks != first->left_ticks ||
+                s->right_ticks != first->right_ticks) {
+                first = s;
+                return false;
+            }
+            return s->firmware_ms != first->firmware_ms;
+        },
+        timeout_s);
+}
+
+// Stops the base and waits until the driver has read it standing, so driver odometry and
+// ground truth describe the same, now stationary, robot.
 void stopAndSettle(KobukiDriver& driver, SimulatedKobuki& sim) {
     driver.stopMotion();
     ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{}; }, 2.0));
-    const auto sent = sim.stats().packets_sent;
-    ASSERT_TRUE(eventually([&] { return sim.stats().packets_sent >= sent + 3; }, 2.0));
-    const auto seen = driver.status().packets;
-    ASSERT_TRUE(
-        driver.waitUntil([&](const KobukiDriverStatus& s) { return s.packets >= seen + 3; }, 2.0));
+    ASSERT_TRUE(standstillSeen(driver));
 }
 
 void expectPoseNear(const Pose2& actual, const Pose2& expected, double tol_xy, double tol_theta) {
@@ -449,6 +466,9 @@ TEST(KobukiDriver, CommandTimeoutStopsAndResetZeroesThePose) {
     // Nobody renews the command: the driver itself sends the stop.
     ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{}; }, 2.0));
     EXPECT_GT(sim.truePose().x, 0.01);  // it did drive for most of the 0.2 s first
+    // Packets from before the stop may still be queued; a reset followed by one of them would
+    // add its motion to the zeroed pose.
+    ASSERT_TRUE(standstillSeen(driver));
 
     driver.resetOdometry();
     const auto seen = driver.status().packets;
