@@ -1,7 +1,7 @@
 # Ablation of the annealed-ga filter on the simulated lab world (2 laps), N in {10, 30}, 3 seeds:
 # 5 configurations x 2 N x 3 seeds = 30 runs.
 # Run: rbpf bench bench/ablation.yaml --out /tmp/ablation -j 2
-# Time (2 shared cores, -j 2): 30 runs took 27 s (2026-12-13).
+# Time (2 shared cores, -j 2): 30 runs took 12 s (2026-12-18).
 #
 # The plugin has no switch that swaps the GA for plain systematic resampling. What is possible:
 # - "proposal alone": ga_epsilon = 1000 skips every GA round (f_max - f_avg is always below it)

@@ -1,7 +1,8 @@
 # annealed-ga `draws`: M draws from the proposal per particle, one kept with probability
 # proportional to its E10 weight, the particle's weight grown by their mean (local importance
 # resampling). M = 1 is ALGORITHM.md's single draw; the default is 16. intel, N = 8, seeds 1-60,
-# M in {1, 16, 64}: 180 runs.
+# M in {1, 16, 64}: 180 runs. The rows pin occ_log_odds_miss: -0.4, the miss log-odds these
+# figures were measured with (the default is -0.2 since 2026-12-18, bench/intel-tune.yaml).
 # Run: rbpf bench bench/draws.yaml --out /tmp/draws -j 2 --quiet
 # Time (2 shared cores, -j 2, 2026-12-17): about 5-7 s CPU per run, so about 9 min.
 # Why: every intel seed of 1-40 that diverged with one draw (11, 15, 21, 29, 34, 40) first went
@@ -44,13 +45,13 @@ datasets:
 filters:
   - label: draws=1
     filter: annealed-ga
-    params: {mode: P, draws: 1, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, threads: 1}
   - label: draws=16
     filter: annealed-ga
-    params: {mode: P, draws: 16, threads: 1}
+    params: {mode: P, draws: 16, occ_log_odds_miss: -0.4, threads: 1}
   - label: draws=64
     filter: annealed-ga
-    params: {mode: P, draws: 64, threads: 1}
+    params: {mode: P, draws: 64, occ_log_odds_miss: -0.4, threads: 1}
 particles: [8]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25,
         26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48,

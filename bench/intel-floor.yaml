@@ -12,8 +12,9 @@
 # (bench/intel-tune.yaml, "The floor"). At its defaults the filter, given exact odometry, ends no
 # nearer the reference than with intel's own; it follows its scan matcher. Only a motion model
 # as tight as the exact odometry deserves brings the median under GMapping-30's 0.131 m.
-# draws: 1 keeps the single proposal draw per particle these figures were measured with (the
-# default is 16 since 2026-12-17, bench/draws.yaml).
+# draws: 1 and occ_log_odds_miss: -0.4 keep the single proposal draw per particle and the miss
+# log-odds these figures were measured with (the defaults are 16 since 2026-12-17,
+# bench/draws.yaml, and -0.2 since 2026-12-18, bench/intel-tune.yaml's eleventh sweep).
 name: intel-floor
 description: >-
   annealed-ga (mode P) on intel at N = 8, as recorded and with the reference as its odometry:
@@ -28,13 +29,15 @@ datasets:
 filters:
   - label: annealed-ga P
     filter: annealed-ga
-    params: {mode: P, draws: 1, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, threads: 1}
   - label: tight motion
     filter: annealed-ga
-    params: {mode: P, draws: 1, srr: 0.01, srt: 0.01, str: 0.01, stt: 0.01, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, srr: 0.01, srt: 0.01, str: 0.01, stt: 0.01,
+             threads: 1}
   - label: alpha=0
     filter: annealed-ga
-    params: {mode: P, draws: 1, alpha_schedule: constant, alpha: 0, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, alpha_schedule: constant, alpha: 0,
+             threads: 1}
 particles: [8]
 seeds: [1, 2, 3, 4, 5]
 map_args: [--set, output.octomap=false]

@@ -227,7 +227,8 @@
 #   freiburg-101 0.075 / 0.075 against 0.083 / 0.084. Intel's two blocks of seeds disagree
 #   again, so lf_std_hit stays 0.075.
 # Eleventh sweep, 2026-12-18 (/tmp/s13, -j 2, --set only), intel N = 8 with the default 16 draws,
-# same columns; the default gives 0.198 / 0.168, 0.121 / 0.093 (0) on seeds 1-40 as in
+# same columns; the default (then occ_log_odds_miss -0.4, which the rows other than the miss
+# log-odds rows below used too) gives 0.198 / 0.168, 0.121 / 0.093 (0) on seeds 1-40 as in
 # bench/draws.yaml, to the digit. Seeds 1-40:
 #   grid_angular_step 0.0125 0.508 / 0.156, 0.510 / 0.086 (2); resolution 0.025 0.250 / 0.170 (1),
 #   13.8 s; lf_decimation 2 0.528 / 0.190 (3); beta 0.75 0.285 / 0.175 (1); max_usable_range 15
@@ -254,11 +255,27 @@
 #     aces seeds 31-60   -0.4 1.203 / 0.504, 1.210 / 0.528 (5); -0.2 0.472 / 0.441,
 #                        0.492 / 0.448 (1)
 #   so over intel 1-100 0.179 m against 0.298 m, and over aces 1-60 0.492 m (3 over 1 m) against
-#   0.964 m (12). It is the better default, but the parameter is shared by every filter: changing
-#   it means rerunning the baselines and all of docs/results, which is left for the next change.
+#   0.964 m (12). It is the better default, and it became the default on 2026-12-18; the
+#   parameter is shared by every filter, so the baselines and all of docs/results were rerun.
 #   None of these settings reaches the target (0.131 m / 0.070 m) on average.
-# The rows below pin draws: 1, the single proposal draw per particle the first ten sweeps were
-# measured with (the default is 16 since 2026-12-17, bench/draws.yaml).
+# Twelfth sweep, 2026-12-18 (/tmp/s14, -j 2), with the new default miss log-odds -0.2, intel N = 8,
+# same columns. The radish table's three seeds had mode S at 0.127 m and alpha = 0 far worse than
+# before (docs/results/README.md); over more seeds:
+#   mode S   intel seeds 1-40   0.167 / 0.151, 0.106 / 0.086 (0); mode P 0.182 / 0.156, 0.115 /
+#                               0.085 (0), as in the eleventh sweep, to the digit
+#            intel seeds 41-100 0.186 / 0.165, 0.122 / 0.089 (0); mode P 0.176 m (the eleventh
+#                               sweep's 41-60 and 61-100)
+#            aces seeds 1-60    0.428 / 0.306, 0.454 / 0.172 (4); mode P 0.492 m (3)
+#   so mode S and mode P are level over intel 1-100 (0.178 and 0.179 m); P stays the default.
+#   alpha = 0 (GMapping's proposal), intel seeds 1-20: miss -0.2 1.792 / 0.227, 2.003 / 0.117 (8);
+#   miss -0.4 0.379 / 0.184, 0.290 / 0.090 (1). Without motion-model draws the smaller miss
+#   log-odds makes the pure scan-match proposal diverge; run alpha = 0 with
+#   `--set occ_log_odds_miss=-0.4`.
+#   draws 16 with occ_log_odds_miss: -0.4 gave the eleventh sweep's default row on seeds 1-20 to
+#   the digit, so the pinned specs reproduce their recorded figures.
+# The rows below pin draws: 1 and occ_log_odds_miss: -0.4, the single proposal draw per particle
+# and the miss log-odds the first ten sweeps were measured with (the defaults are 16 since
+# 2026-12-17, bench/draws.yaml, and -0.2 since 2026-12-18, the eleventh sweep above).
 name: intel-tune
 description: >-
   annealed-ga (mode P) on intel at N = 8 over 10 seeds: the default against the tuning candidates
@@ -271,31 +288,33 @@ datasets:
 filters:
   - label: annealed-ga P
     filter: annealed-ga
-    params: {mode: P, draws: 1, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, threads: 1}
   - label: alpha=0
     filter: annealed-ga
-    params: {mode: P, draws: 1, alpha_schedule: constant, alpha: 0, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, alpha_schedule: constant, alpha: 0,
+             threads: 1}
   - label: alpha=0.2
     filter: annealed-ga
-    params: {mode: P, draws: 1, alpha_schedule: constant, alpha: 0.2, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, alpha_schedule: constant, alpha: 0.2,
+             threads: 1}
   - label: lf_std_hit=0.10
     filter: annealed-ga
-    params: {mode: P, draws: 1, lf_std_hit: 0.10, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, lf_std_hit: 0.10, threads: 1}
   - label: lf_std_hit=0.05
     filter: annealed-ga
-    params: {mode: P, draws: 1, lf_std_hit: 0.05, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, lf_std_hit: 0.05, threads: 1}
   - label: max_usable_range=15
     filter: annealed-ga
-    params: {mode: P, draws: 1, max_usable_range: 15, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, max_usable_range: 15, threads: 1}
   - label: lf_subcell
     filter: annealed-ga
-    params: {mode: P, draws: 1, lf_subcell: true, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, lf_subcell: true, threads: 1}
   - label: lf_hit_means
     filter: annealed-ga
-    params: {mode: P, draws: 1, lf_hit_means: true, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, lf_hit_means: true, threads: 1}
   - label: lf_free_check
     filter: annealed-ga
-    params: {mode: P, draws: 1, lf_free_check: true, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, lf_free_check: true, threads: 1}
 particles: [8]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 map_args: [--set, output.octomap=false]

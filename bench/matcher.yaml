@@ -20,8 +20,9 @@
 # intel again after the CARMEN odometry fix (each scan's FLASER odometry; 2026-12-14, seeds
 # 1-10): hill 0.251 / 0.224, 0.173 / 0.102 (0), 5.0 s; icp 7.154 / 7.345, 7.434 / 8.321 (8),
 # 5.8 s. aces and freiburg-101 are unchanged by that fix.
-# draws: 1 keeps the single proposal draw per particle these figures were measured with (the
-# default is 16 since 2026-12-17, bench/draws.yaml).
+# draws: 1 and occ_log_odds_miss: -0.4 keep the single proposal draw per particle and the miss
+# log-odds these figures were measured with (the defaults are 16 since 2026-12-17,
+# bench/draws.yaml, and -0.2 since 2026-12-18, bench/intel-tune.yaml's eleventh sweep).
 name: matcher
 description: >-
   annealed-ga (mode P, N = 8) with E5's hill climbing (default) against MRPT's ICP on the
@@ -34,10 +35,10 @@ datasets:
 filters:
   - label: hill
     filter: annealed-ga
-    params: {mode: P, draws: 1, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, threads: 1}
   - label: icp
     filter: annealed-ga
-    params: {mode: P, draws: 1, matcher: icp, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, matcher: icp, threads: 1}
 particles: [8]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 map_args: [--set, output.octomap=false]

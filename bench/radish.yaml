@@ -3,7 +3,7 @@
 # Run: rbpf bench bench/radish.yaml --out /tmp/radish -j 2
 # Time on the team machine (2 shared cores): seeds 1-2 without MRPT on intel took 29 min at -j 2;
 # MRPT's RBPF is the slow part (an intel run took 23-370 s at N = 8 and 140-270 s at N = 30,
-# depending on the load). The whole spec took 1684 s at -j 2 on 2026-12-17;
+# depending on the load). The whole spec took 1655 s at -j 2 on 2026-12-18;
 # docs/results/radish/report.md says how the published table was run.
 name: radish
 description: >-

@@ -2,7 +2,7 @@
 # basic vs gaussian-resampling (the paper's [11]) vs annealed-ga, N in {10, 20, 40, 80}, 3 seeds.
 # 2 worlds x 3 filters x 4 N x 3 seeds = 72 runs.
 # Run: rbpf bench bench/table1.yaml --out /tmp/table1 -j 2
-# Time on the team machine (2 shared cores, -j 2): all 72 runs took 138 s (2026-12-13); the
+# Time on the team machine (2 shared cores, -j 2): all 72 runs took 29 s (2026-12-18); the
 # worlds are small and easy, so this is far below the 20-40 min budget (see the results).
 name: table1
 description: >-

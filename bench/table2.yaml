@@ -1,7 +1,7 @@
 # The paper's Table 2: RMSE at N = 50 and N = 100 for basic, [11] (gaussian-resampling) and the
 # improved filter (annealed-ga), on the simulated lab world, 5 seeds: 30 runs.
 # Run: rbpf bench bench/table2.yaml --out /tmp/table2 -j 2
-# Time (2 shared cores, -j 2): 30 runs took 27 s (2026-12-13).
+# Time (2 shared cores, -j 2): 30 runs took 15 s (2026-12-18).
 name: table2
 description: Table 2 of the paper (N = 50 and 100) on the simulated lab world (2 laps).
 datasets:

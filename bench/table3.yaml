@@ -2,7 +2,7 @@
 # within one cell, mean over seeds) and the run time there, on the simulated lab and the larger
 # office world. 2 worlds x 3 filters x 5 N x 3 seeds = 90 runs.
 # Run: rbpf bench bench/table3.yaml --out /tmp/table3 -j 2
-# Time (2 shared cores, -j 2): 90 runs took 112 s (2026-12-13), the office world dominating.
+# Time (2 shared cores, -j 2): 90 runs took 60 s (2026-12-18), the office world dominating.
 name: table3
 description: >-
   Table 3 of the paper: fewest particles to reach map precision >= 0.95 (occupied cells within

@@ -20,8 +20,9 @@
 # 0.040 m (corridor), ATE 0.047 -> 0.046 and 0.098 -> 0.097 m: the simulated odometry is better
 # than the motion model's noise says, so the likelihood field's cell steps outweigh it. Hence off
 # by default.
-# draws: 1 keeps the single proposal draw per particle these figures were measured with (the
-# default is 16 since 2026-12-17, bench/draws.yaml).
+# draws: 1 and occ_log_odds_miss: -0.4 keep the single proposal draw per particle and the miss
+# log-odds these figures were measured with (the defaults are 16 since 2026-12-17,
+# bench/draws.yaml, and -0.2 since 2026-12-18, bench/intel-tune.yaml's eleventh sweep).
 name: track-skipped
 description: >-
   annealed-ga (mode P, N = 8) with and without track_skipped on intel, aces and freiburg-101:
@@ -34,10 +35,10 @@ datasets:
 filters:
   - label: off
     filter: annealed-ga
-    params: {mode: P, draws: 1, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, threads: 1}
   - label: track_skipped
     filter: annealed-ga
-    params: {mode: P, draws: 1, track_skipped: true, threads: 1}
+    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, track_skipped: true, threads: 1}
 particles: [8]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]
 map_args: [--set, output.octomap=false]

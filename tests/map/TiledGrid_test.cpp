@@ -82,7 +82,7 @@ TEST(TiledGrid, RayCastingMarksFreeCellsAndOccupiedEndpoint) {
     const Pose2 robot{0.025, 0.025, 0.0};  // centre of cell (0, 0)
     insertBeam(g, robot, 1.0f, true, 5.0);
     // Endpoint x = 1.025 m -> cell 20.
-    for (int cx = 0; cx < 20; ++cx) EXPECT_NEAR(g.logOdds(cx, 0), -0.4, 1e-3) << "cx=" << cx;
+    for (int cx = 0; cx < 20; ++cx) EXPECT_NEAR(g.logOdds(cx, 0), -0.2, 1e-3) << "cx=" << cx;
     EXPECT_NEAR(g.logOdds(20, 0), 0.85, 1e-3);
     EXPECT_TRUE(g.occupied(20, 0));
     EXPECT_EQ(g.raw(21, 0), 0);

@@ -18,7 +18,7 @@ namespace rbpf::map {
 /// Log-odds increments of the inverse sensor model, in natural-log units.
 struct OccupancyUpdate {
     double hit = 0.85;   ///< added at a beam endpoint (p = 0.7)
-    double miss = -0.4;  ///< added to every cell a beam crosses (p = 0.4)
+    double miss = -0.2;  ///< added to every cell a beam crosses (p = 0.45; bench/intel-tune.yaml)
     double clamp = 3.5;  ///< cells saturate at +-clamp
 };
 
