@@ -273,6 +273,13 @@
 #   `--set occ_log_odds_miss=-0.4`.
 #   draws 16 with occ_log_odds_miss: -0.4 gave the eleventh sweep's default row on seeds 1-20 to
 #   the digit, so the pinned specs reproduce their recorded figures.
+#   The hit log-odds (occ_log_odds_hit, 0.85 by default), mode P:
+#     intel seeds 1-40   0.6 0.180 / 0.154, 0.106 / 0.089 (0); 1.2 0.161 / 0.132, 0.106 / 0.085 (0);
+#                        1.6 0.193 / 0.152, 0.127 / 0.087 (0); 2.0 0.193 / 0.159, 0.123 / 0.094 (0)
+#     intel seeds 41-100 1.2 0.158 / 0.136, 0.103 / 0.088 (0), so 0.159 m over 1-100 against 0.179
+#     aces seeds 1-60    1.2 0.615 / 0.463, 0.750 / 0.528 (7) against 0.492 m (3)
+#   1.2 is better on intel and worse on aces, and 1.6 is no better than the default on intel:
+#   the hit log-odds stays 0.85. None reaches the target on average.
 # The rows below pin draws: 1 and occ_log_odds_miss: -0.4, the single proposal draw per particle
 # and the miss log-odds the first ten sweeps were measured with (the defaults are 16 since
 # 2026-12-17, bench/draws.yaml, and -0.2 since 2026-12-18, the eleventh sweep above).
