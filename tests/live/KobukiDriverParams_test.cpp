@@ -56,7 +56,9 @@ TEST(KobukiDriverParams, ErrorsNameTheKeyPath) {
                       .find("live.kobuki.lost_timeout_s: '" + std::string(v) + "' is not a number"),
                   std::string::npos)
             << v;
-    EXPECT_NE(errorOf("max_queued_samples: 99999999999999999999\n")
-                  .find("live.kobuki.max_queued_samples"),
-              std::string::npos);
+    for (const char* v : {"99999999999999999999", "0", "-3", "2.5", "20000000"})
+        EXPECT_NE(errorOf(std::string("max_queued_samples: ") + v + "\n")
+                      .find("live.kobuki.max_queued_samples"),
+                  std::string::npos)
+            << v;
 }

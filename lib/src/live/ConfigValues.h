@@ -29,12 +29,6 @@ inline long long toInteger(const std::string& text, const std::string& where, lo
     return *v;
 }
 
-inline std::size_t toCount(const std::string& text, const std::string& where) {
-    const auto v = parseInteger(text);
-    if (!v || *v < 0) throw ConfigError(where + ": '" + text + "' is not a non-negative integer");
-    return static_cast<std::size_t>(*v);
-}
-
 inline bool toBool(const std::string& text, const std::string& where) {
     if (const auto b = parseBoolean(text)) return *b;
     throw ConfigError(where + ": '" + text + "' is not a boolean");

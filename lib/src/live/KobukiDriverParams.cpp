@@ -6,8 +6,8 @@ namespace rbpf::live {
 namespace {
 using detail::forEachKey;
 using detail::toBool;
-using detail::toCount;
 using detail::toDouble;
+using detail::toInteger;
 
 }  // namespace
 
@@ -42,7 +42,8 @@ KobukiDriverParams KobukiDriverParams::fromYaml(const mrpt::containers::yaml& no
                    else if (key == "command_timeout_s")
                        p.command_timeout_s = toDouble(v, where);
                    else if (key == "max_queued_samples")
-                       p.max_queued_samples = toCount(v, where);
+                       p.max_queued_samples =
+                           static_cast<std::size_t>(toInteger(v, where, 1, 10000000));
                    else if (key == "battery_capacity_v")
                        p.battery_capacity_v = toDouble(v, where);
                    else if (key == "battery_low_v")
