@@ -280,6 +280,11 @@
 #     aces seeds 1-60    1.2 0.615 / 0.463, 0.750 / 0.528 (7) against 0.492 m (3)
 #   1.2 is better on intel and worse on aces, and 1.6 is no better than the default on intel:
 #   the hit log-odds stays 0.85. None reaches the target on average.
+#   Four settings near the default in older sweeps, again at miss -0.2, intel seeds 1-40 (the
+#   default 0.182 / 0.156, 0.115 / 0.085 (0)): linear_update 0.5 with angular_update 0.25 0.196 /
+#   0.171, 0.110 / 0.081 (0); lf_max_corr_dist 0.4 0.194 / 0.153, 0.116 / 0.089 (0);
+#   lf_decimation 2 0.237 / 0.194, 0.161 / 0.090 (1); match_iterations 8 0.185 / 0.147, 0.127 /
+#   0.088 (0). None is better on the mean.
 # The rows below pin draws: 1 and occ_log_odds_miss: -0.4, the single proposal draw per particle
 # and the miss log-odds the first ten sweeps were measured with (the defaults are 16 since
 # 2026-12-17, bench/draws.yaml, and -0.2 since 2026-12-18, the eleventh sweep above).
