@@ -261,6 +261,13 @@ TEST(LiveCli, BadConfigKeyIsNamed) {
                                " --out " + shellQuote(dir.file("o")));
     EXPECT_EQ(r2.exit_code, 1) << r2.output;
     EXPECT_NE(r2.output.find("filter.particels"), std::string::npos) << r2.output;
+    writeFile(dir.file("bad3.yaml"), "simulated: maybe\n");
+    const auto r3 = runCommand(rbpfExe() + " live " + shellQuote(dir.file("bad3.yaml")) +
+                               " --out " + shellQuote(dir.file("o")));
+    EXPECT_EQ(r3.exit_code, 1) << r3.output;
+    EXPECT_NE(r3.output.find("bad3.yaml: key 'simulated': 'maybe' is not a boolean"),
+              std::string::npos)
+        << r3.output;
 }
 
 TEST(LiveCli, MissingDeviceIsReportedClearly) {

@@ -76,13 +76,8 @@ void LiveConfig::applyYamlFile(const std::string& path) {
             else if (key == "simulation")
                 simulation = SimulatedRobotParams::fromYaml(v, "simulation");
             else if (key == "simulated") {
-                const std::string b = v.isScalar() ? v.as<std::string>() : "";
-                if (b == "true" || b == "1")
-                    simulated = true;
-                else if (b == "false" || b == "0")
-                    simulated = false;
-                else
-                    throw ConfigError("key 'simulated': '" + b + "' is not a boolean");
+                if (!v.isScalar()) throw ConfigError("key 'simulated' must be a boolean");
+                simulated = detail::toBool(v.as<std::string>(), "key 'simulated'");
             } else if (key == "duration_s") {
                 duration_s = number(v, key);
                 if (duration_s < 0) throw ConfigError("key 'duration_s': must be >= 0");
