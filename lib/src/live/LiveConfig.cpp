@@ -38,20 +38,21 @@ double number(const mrpt::containers::yaml& v, const std::string& key) {
 }
 
 TeleopLimits teleopFromYaml(const mrpt::containers::yaml& node) {
-    if (!node.isMap()) throw ConfigError("key 'teleop' must be a mapping");
     TeleopLimits t;
-    for (const auto& kv : node.asMap()) {
-        const std::string key = "teleop." + kv.first.as<std::string>();
-        double* field = key == "teleop.max_linear"    ? &t.max_linear
-                        : key == "teleop.max_angular" ? &t.max_angular
-                        : key == "teleop.deadman_s"   ? &t.deadman_s
-                                                      : nullptr;
-        if (!field)
-            throw ConfigError("key '" + key +
-                              "': unknown (known: max_linear, max_angular, deadman_s)");
-        *field = number(kv.second, key);
-        if (!(*field > 0)) throw ConfigError("key '" + key + "': must be > 0");
-    }
+    detail::forEachKey(
+        node, "teleop",
+        [&t](const std::string& key, const std::string& value, const std::string& where) {
+            double* field = key == "max_linear"    ? &t.max_linear
+                            : key == "max_angular" ? &t.max_angular
+                            : key == "deadman_s"   ? &t.deadman_s
+                                                   : nullptr;
+            if (!field)
+                throw ConfigError(where +
+                                  ": unknown key (known: max_linear, max_angular, "
+                                  "deadman_s)");
+            *field = detail::toDouble(value, where);
+            if (!(*field > 0)) throw ConfigError(where + ": must be > 0");
+        });
     return t;
 }
 
