@@ -121,14 +121,6 @@ CActionRobotMovement2D::TMotionModelOptions motionFromParams(const ParamSet& ps)
 
 }  // namespace
 
-std::string mrptMessage(const std::string& what) {
-    const std::size_t at = what.find("Message:");
-    if (at == std::string::npos) return what;
-    std::size_t begin = at + 8;
-    while (begin < what.size() && what[begin] == ' ') ++begin;
-    return what.substr(begin, what.find('\n', begin) - begin);
-}
-
 std::vector<ParamSpec> mrptRbpfParams() {
     const filter::LikelihoodParams lf;  // the project's likelihood defaults, for comparability
     const CParticleFilter::TParticleFilterOptions pf;

@@ -50,8 +50,4 @@ std::vector<ParamSpec> mrptRbpfParams();
 /// the .ini cannot be read, ConfigError naming the file, section or key when MRPT rejects it.
 MrptRbpfConfig makeMrptRbpfConfig(const filter::EngineConfig& config);
 
-/// The one useful line ("Message: ...") of an MRPT exception's what(), without its backtrace;
-/// `what` itself when it has no such line.
-std::string mrptMessage(const std::string& what);
-
 }  // namespace rbpf::mrpt_rbpf

@@ -1,2 +1,3 @@
 # tests for core
 rbpf_add_test(core_number_text_test NumberText_test.cpp)
+rbpf_add_test(core_yaml_file_test YamlFile_test.cpp)

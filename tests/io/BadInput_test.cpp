@@ -123,6 +123,9 @@ TEST(BadInput, TruncatedPlainRawlogMidRecord) {
     const std::string msg = ioErrorOf(path);
     expectMentions(msg, path);
     expectMentions(msg, "record");
+    // MRPT's own message, not its "==== MRPT exception ====" banner or its call stack.
+    EXPECT_EQ(msg.find("MRPT exception"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
 
 TEST(BadInput, RandomBytes) {

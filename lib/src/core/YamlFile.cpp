@@ -17,7 +17,7 @@ mrpt::containers::yaml readYamlFile(const std::string& path, const std::string& 
     try {
         return mrpt::containers::yaml::FromText(text.str());
     } catch (const std::exception& e) {
-        const std::string message = path + ": not valid YAML: " + e.what();
+        const std::string message = path + ": not valid YAML: " + mrptMessage(e.what());
         if (is_data) throw IoError(message);
         throw ConfigError(message);
     }

@@ -95,12 +95,10 @@ bool RawlogSource::readRecord() {
     } catch (const IoError&) {
         throw;
     } catch (const std::exception& e) {
-        // MRPT's messages span several lines with a backtrace; keep the first.
-        std::string what = e.what();
-        if (const auto nl = what.find('\n'); nl != std::string::npos) what.resize(nl);
-        throw IoError::at(path_, 0,
-                          "record " + std::to_string(records_ + 1) +
-                              ": not a readable MRPT object (truncated or corrupt): " + what);
+        throw IoError::at(
+            path_, 0,
+            "record " + std::to_string(records_ + 1) +
+                ": not a readable MRPT object (truncated or corrupt): " + mrptMessage(e.what()));
     }
     ++records_;
     if (obj) handle(obj);

@@ -113,7 +113,7 @@ World loadWorldMapYaml(const std::string& yaml_path) {
     } catch (const IoError&) {
         throw;
     } catch (const std::exception& e) {
-        throw IoError::at(yaml_path, 0, std::string("bad map YAML: ") + e.what());
+        throw IoError::at(yaml_path, 0, "bad map YAML: " + mrptMessage(e.what()));
     }
 }
 
@@ -128,7 +128,7 @@ World loadWorldGridmap(const std::string& path) {
         throw;
     } catch (const std::exception& e) {
         throw IoError::at(path, 0,
-                          std::string("not a serialized COccupancyGridMap2D: ") + e.what());
+                          "not a serialized COccupancyGridMap2D: " + mrptMessage(e.what()));
     }
     const int w = static_cast<int>(grid.getSizeX()), h = static_cast<int>(grid.getSizeY());
     if (w <= 0 || h <= 0) throw IoError::at(path, 0, "empty gridmap");

@@ -27,4 +27,15 @@ class RuntimeError : public std::runtime_error {
     explicit RuntimeError(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// The one line of an exception's what() worth showing a user: for MRPT's exceptions, whose
+/// what() is a "==== MRPT exception ====" banner, a "Message:" line, the location and a call
+/// stack, the text of the "Message:" line; for any other, its first line.
+inline std::string mrptMessage(const std::string& what) {
+    const std::size_t at = what.find("Message:");
+    if (at == std::string::npos) return what.substr(0, what.find('\n'));
+    std::size_t begin = at + 8;
+    while (begin < what.size() && what[begin] == ' ') ++begin;
+    return what.substr(begin, what.find('\n', begin) - begin);
+}
+
 }  // namespace rbpf
