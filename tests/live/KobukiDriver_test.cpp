@@ -2,7 +2,9 @@
 // commanded path, encoder wrap, faults mid-stream, safety stop, and the device vanishing.
 // Every wait is an explicit condition with a timeout that fails the test.
 #include <rbpf/core/Errors.h>
+#include <rbpf/live/EncoderOdometry.h>
 #include <rbpf/live/KobukiDriver.h>
+#include <rbpf/live/KobukiKinematics.h>
 #include <rbpf/live/SimulatedKobuki.h>
 
 #include <gtest/gtest.h>
@@ -18,6 +20,7 @@
 #include <functional>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include <unistd.h>
 
@@ -59,6 +62,33 @@ void stopAndSettle(KobukiDriver& driver, SimulatedKobuki& sim) {
     driver.stopMotion();
     ASSERT_TRUE(eventually([&] { return sim.lastCommand() == kobuki::BaseControl{}; }, 2.0));
     ASSERT_TRUE(standstillSeen(driver));
+}
+
+// The base reports whole encoder ticks and whole milliseconds, so one packet's speed is off by
+// up to a tick and a millisecond over its interval (about 7 % at 50 Hz); over the whole run
+// those errors no longer add up. Checks both on the samples taken at full speed.
+void expectSpeedWithinQuantisation(const std::vector<OdometrySample>& samples, double v) {
+    constexpr double kTick = 1.0 / kobuki::kTicksPerMetre;
+    const OdometrySample* first = nullptr;
+    const OdometrySample* prev = nullptr;
+    int checked = 0;
+    for (const OdometrySample& s : samples) {
+        if (s.encoder_pose.x < 0.05) continue;  // still starting off
+        if (!first) first = &s;
+        if (prev) {
+            const int dt_ms = kobuki::wrapDelta16(s.firmware_ms, prev->firmware_ms);
+            ASSERT_GT(dt_ms, 1);
+            const double bound = (v * 1e-3 + kTick) / ((dt_ms - 1) * 1e-3);
+            EXPECT_NEAR(s.v, v, bound) << "over " << dt_ms << " ms";
+            ++checked;
+        }
+        prev = &s;
+    }
+    ASSERT_GT(checked, 20);
+    const int span_ms = kobuki::wrapDelta16(prev->firmware_ms, first->firmware_ms);
+    const double mean = (prev->encoder_pose.x - first->encoder_pose.x) / (span_ms * 1e-3);
+    EXPECT_NEAR(mean, v, (v * 1e-3 + kTick) / ((span_ms - 1) * 1e-3))
+        << "over " << span_ms << " ms";
 }
 
 void expectPoseNear(const Pose2& actual, const Pose2& expected, double tol_xy, double tol_theta) {
@@ -133,9 +163,8 @@ TEST(KobukiDriver, OdometryFollowsStraightThenRotationInPlace) {
     // 0.2 m/s straight for about 2 s (until the true base has covered 0.4 m).
     driver.setVelocity(0.2, 0.0);
     ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.4; }, 4.0));
-    const auto moving = driver.latest();
-    ASSERT_TRUE(moving);
-    EXPECT_NEAR(moving->v, 0.2, 0.01);
+    const auto straight = driver.takeSamples();
+    expectSpeedWithinQuantisation(straight, 0.2);
     stopAndSettle(driver, sim);
     const Pose2 truth1 = sim.truePose();
     EXPECT_GE(truth1.x, 0.4);
@@ -160,7 +189,7 @@ TEST(KobukiDriver, OdometryFollowsStraightThenRotationInPlace) {
 
     // The samples are time-ordered and the MRPT form carries the same pose.
     const auto samples = driver.takeSamples();
-    ASSERT_GT(samples.size(), 100u);
+    ASSERT_GT(straight.size() + samples.size(), 100u);
     for (std::size_t k = 1; k < samples.size(); ++k) ASSERT_GE(samples[k].t, samples[k - 1].t);
     const auto obs = toObservation(samples.back());
     EXPECT_NEAR(obs->odometry.phi(), samples.back().pose.theta, 1e-12);
