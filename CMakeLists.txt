@@ -36,6 +36,8 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(octomap REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)  # YAML syntax errors with their line
 if(RBPF_BUILD_GUI)
   find_package(Qt5 REQUIRED COMPONENTS Widgets Charts Test)
 endif()

@@ -42,5 +42,41 @@ TEST(ReadYamlFile, InvalidYamlNamesTheFileInOneLine) {
     }
 }
 
+// MRPT's reader alone stops at a syntax error and returns what it read before it, and libfyaml
+// prints its report to stderr naming a memory address: both must give way to one error naming
+// the file and the line, with nothing printed.
+TEST(ReadYamlFile, SyntaxErrorsNameTheFileAndLineAndKeepNothing) {
+    test::TempDir dir;
+    const struct {
+        const char* text;
+        const char* expected;
+    } cases[] = {
+        {"name: x\nfilters: [basic, annealed-ga\nseeds: [1]\n",
+         ":4: not valid YAML: flow sequence without a closing bracket (column 1)"},
+        {"a: 1\nb: {c: 2\nd: 4\n", ":3: not valid YAML: missing comma in flow mapping (column 2)"},
+        {"seeds: [1]\nparticles: [8]\nseeds: [2]\n",
+         ":3: not valid YAML: duplicate key (column 1)"},
+        {"a: \"open\n",
+         ":1: not valid YAML: double-quoted scalar without closing quote (column 5)"},
+    };
+    for (const auto& c : cases) {
+        const std::string path = dir.write("syntax.yaml", c.text);
+        testing::internal::CaptureStderr();
+        try {
+            readYamlFile(path, "bench spec");
+            ADD_FAILURE() << "accepted: " << c.text;
+        } catch (const ConfigError& e) {
+            EXPECT_EQ(std::string(e.what()), path + c.expected);
+        }
+        EXPECT_EQ(testing::internal::GetCapturedStderr(), "") << c.text;
+    }
+    // The same checks for data files, as IoError; and valid files still read whole.
+    EXPECT_THROW(readYamlFile(dir.write("map.yaml", "image: m.pgm\nimage: n.pgm\n"), "map", true),
+                 IoError);
+    const auto doc = readYamlFile(dir.write("ok.yaml", "a: [1, 2]\nb: {c: 3}\n"), "spec");
+    EXPECT_EQ(doc["a"].asSequence().size(), 2u);
+    EXPECT_EQ(doc["b"]["c"].as<int>(), 3);
+}
+
 }  // namespace
 }  // namespace rbpf

@@ -35,6 +35,34 @@ TEST(World, ImageIsReadNorthUpWithDarkAsWalls) {
     EXPECT_THROW(loadWorldImage(dir.file("plan.pgm"), 0.0), ConfigError);
 }
 
+TEST(World, MapYamlIsReadAndItsErrorsNameTheFile) {
+    rbpf::test::TempDir dir;
+    std::string pgm = "P5\n2 2\n255\n";
+    pgm += std::string{'\0', '\xff', '\xff', '\xff'};
+    dir.write("m.pgm", pgm);
+    const World w = loadWorldMapYaml(
+        dir.write("m.yaml", "image: m.pgm\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\n"));
+    EXPECT_EQ(w.width, 2);
+    EXPECT_TRUE(w.isOccupiedAt(1.25, 2.75));
+    const auto message = [&](const std::string& name, const std::string& text) {
+        const std::string path = dir.write(name, text);
+        try {
+            loadWorldMapYaml(path);
+        } catch (const IoError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_EQ(message("dup.yaml", "image: m.pgm\nresolution: 0.5\nresolution: 1\n"),
+              dir.file("dup.yaml") + ":3: not valid YAML: duplicate key (column 1)");
+    EXPECT_EQ(message("res.yaml", "image: m.pgm\nresolution: [1]\norigin: [0, 0, 0]\n")
+                  .rfind(dir.file("res.yaml") + ": bad map YAML: ", 0),
+              0u);
+    EXPECT_EQ(message("neg.yaml", "image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\n"),
+              dir.file("neg.yaml") + ": resolution must be > 0");
+    EXPECT_THROW(loadWorldMapYaml(dir.file("missing.yaml")), IoError);
+}
+
 TEST(World, OccupancyGridHasTheWorldsCells) {
     const World w = generateWorld(worldPreset("lab"), 4);
     const auto grid = toOccupancyGrid(w);

@@ -3,10 +3,64 @@
 
 #include <mrpt/containers/yaml.h>
 
+#include <libfyaml.h>
+
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 namespace rbpf {
+
+namespace {
+
+void appendReport(fy_diag*, void* user, const char* text, std::size_t length) {
+    static_cast<std::string*>(user)->append(text, length);
+}
+
+// What follows the file name in the message: ":<line>: not valid YAML: <message> (column <c>)"
+// from libfyaml's first report line, "<source>:<line>:<column>: error: <message>", or that
+// whole line if it reads otherwise.
+std::string locateReport(const std::string& report) {
+    const std::string line = report.substr(0, report.find('\n'));
+    const std::size_t tag = line.find(": error: ");
+    const std::string where = line.substr(0, tag);
+    const std::size_t col_at = tag == std::string::npos ? tag : where.rfind(':');
+    const std::size_t line_at = col_at == std::string::npos || col_at == 0
+                                    ? std::string::npos
+                                    : where.rfind(':', col_at - 1);
+    if (line_at == std::string::npos) return ": not valid YAML: " + line;
+    return ":" + where.substr(line_at + 1, col_at - line_at - 1) +
+           ": not valid YAML: " + line.substr(tag + 9) + " (column " + where.substr(col_at + 1) +
+           ")";
+}
+
+// MRPT's reader stops at the first syntax error and keeps what it had read, so an unclosed
+// bracket would drop the rest of the file without a word and a repeated key would silently win.
+// libfyaml's document builder reads the whole text first and reports where it went wrong.
+std::optional<std::string> syntaxError(const std::string& text) {
+    std::string report;
+    fy_diag_cfg diag_cfg;
+    fy_diag_cfg_default(&diag_cfg);
+    diag_cfg.fp = nullptr;
+    diag_cfg.output_fn = appendReport;
+    diag_cfg.user = &report;
+    diag_cfg.colorize = false;
+    const std::unique_ptr<fy_diag, void (*)(fy_diag*)> diag(fy_diag_create(&diag_cfg),
+                                                            fy_diag_destroy);
+    if (!diag) return std::nullopt;  // out of memory: MRPT's reader still checks what it can
+    fy_parse_cfg parse_cfg{};
+    parse_cfg.flags = FYPCF_QUIET;
+    parse_cfg.diag = diag.get();
+    fy_document* doc = fy_document_build_from_string(&parse_cfg, text.data(), text.size());
+    if (doc) {
+        fy_document_destroy(doc);
+        return std::nullopt;
+    }
+    return locateReport(report);
+}
+
+}  // namespace
 
 mrpt::containers::yaml readYamlFile(const std::string& path, const std::string& what,
                                     bool is_data) {
@@ -14,6 +68,11 @@ mrpt::containers::yaml readYamlFile(const std::string& path, const std::string& 
     if (!in) throw IoError(path + ": cannot open " + what);
     std::stringstream text;
     text << in.rdbuf();
+    if (const auto error = syntaxError(text.str())) {
+        const std::string message = path + *error;
+        if (is_data) throw IoError(message);
+        throw ConfigError(message);
+    }
     try {
         return mrpt::containers::yaml::FromText(text.str());
     } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 #include <rbpf/sim/World.h>
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/YamlFile.h>
 
 #include <mrpt/containers/yaml.h>
 #include <mrpt/io/CFileGZInputStream.h>
@@ -13,8 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace rbpf::sim {
 
@@ -91,12 +90,8 @@ World loadWorldImage(const std::string& path, double resolution, double origin_x
 }
 
 World loadWorldMapYaml(const std::string& yaml_path) {
-    std::ifstream in(yaml_path);
-    if (!in) throw IoError::at(yaml_path, 0, "cannot open map YAML");
-    std::stringstream text;
-    text << in.rdbuf();
+    const mrpt::containers::yaml doc = readYamlFile(yaml_path, "map YAML", true);
     try {
-        const auto doc = mrpt::containers::yaml::FromText(text.str());
         const std::string image = doc["image"].as<std::string>();
         const double res = doc["resolution"].as<double>();
         const auto& origin = doc["origin"].asSequence();
