@@ -165,10 +165,13 @@ TEST(KobukiDriver, OdometryFollowsStraightThenRotationInPlace) {
     ASSERT_TRUE(eventually([&] { return sim.truePose().x >= 0.4; }, 4.0));
     const auto straight = driver.takeSamples();
     expectSpeedWithinQuantisation(straight, 0.2);
+    const double x_at_stop = sim.truePose().x;
     stopAndSettle(driver, sim);
     const Pose2 truth1 = sim.truePose();
     EXPECT_GE(truth1.x, 0.4);
-    EXPECT_LT(truth1.x, 0.45);  // the stop took effect within ~10 packets
+    // The stop took effect within ~10 packets of the call (measured from the call, so a test
+    // thread that the scheduler held after seeing 0.4 m does not count against the driver).
+    EXPECT_LT(truth1.x - x_at_stop, 0.05);
     const OdometrySample s1 = *driver.latest();
     // Tolerance: encoder quantisation (1 tick = 0.085 mm) plus gyro quantisation (0.01 deg).
     expectPoseNear(s1.pose, truth1, 0.002, 0.002);
