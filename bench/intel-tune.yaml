@@ -285,6 +285,38 @@
 #   0.171, 0.110 / 0.081 (0); lf_max_corr_dist 0.4 0.194 / 0.153, 0.116 / 0.089 (0);
 #   lf_decimation 2 0.237 / 0.194, 0.161 / 0.090 (1); match_iterations 8 0.185 / 0.147, 0.127 /
 #   0.088 (0). None is better on the mean.
+# Thirteenth sweep, 2026-12-18 (/tmp/s15, -j 2, --set only), intel N = 8, seeds 1-40, same
+# columns; the default 0.182 / 0.156, 0.115 / 0.085 (0) as in the twelfth sweep:
+#   grid_angular_step 0.0125 0.256 / 0.144, 0.185 / 0.089 (1: seed 8), 6.6 s; lf_std_hit 0.06
+#   0.182 / 0.177, 0.110 / 0.097 (0); lf_std_hit 0.055 0.312 / 0.145, 0.234 / 0.075 (1: seed 9);
+#   lf_std_hit 0.05 0.190 / 0.121, 0.145 / 0.077 (1: seed 22, 2.63 m), 4.8 s; draws 64 0.183 /
+#   0.184, 0.106 / 0.096 (0), 6.0 s; lf_std_hit 0.05 with draws 64 0.175 / 0.136, 0.126 / 0.079
+#   (1: seed 5); with draws 256 0.372 / 0.121, 0.402 / 0.075 (1: seed 12), 8.0 s.
+#   lf_std_hit 0.05 without its one diverging seed averages 0.127 m over the other 39, under the
+#   target; seed 22 goes the way of the eighth sweep's: match quality 0.53 from scan 827 (0.65 at
+#   the default), and at scan 835 N_eff 1.000006, classes 1 / 0 / 7, one ancestor left, the
+#   heading error from 0.9 to -21.2 deg in one step (the default's seed 22 has quality 0.90 there).
+#   Scale is not the gap: over the default's 40 runs the best similarity (Sim(2)) alignment has
+#   scale 1.0028 and ATE 0.170 m against the SE(2) 0.182 m. The error is spread over the whole
+#   run (0.10-0.31 m per block of 100 scans), largest over the last 100 scans.
+# Fourteenth sweep, 2026-12-21 (/tmp/s16, -j 2, --set only), N = 8, same columns. lf_std_hit 0.05
+# on fresh seeds, and with fewer motion draws:
+#   intel seeds 41-100 default 0.176 / 0.149, 0.110 / 0.087 (0); lf_std_hit 0.05 0.146 / 0.131,
+#                      0.093 / 0.078 (0); with alpha_max 0.3 0.247 / 0.116, 0.231 / 0.076 (2:
+#                      seeds 77, 90)
+#   intel seeds 1-40   lf_std_hit 0.05 with alpha_max 0.3 0.153 / 0.141, 0.094 / 0.078 (0);
+#                      with alpha_schedule cooling 1.220 / 0.149 (5); mode S 0.274 / 0.117, 0.247
+#                      / 0.070 (1: seed 31); alpha_max 0.3 alone 0.180 / 0.156, 0.114 / 0.091 (0)
+#   aces seeds 1-30    default 0.512 / 0.347, 0.516 / 0.285 (2), as in the eleventh sweep;
+#                      lf_std_hit 0.05 0.557 / 0.384, 0.691 / 0.340 (3); with alpha_max 0.3 0.806
+#                      / 0.376 (2); alpha_max 0.3 alone 0.605 / 0.341 (3)
+#   freiburg-101 1-10  default 0.074 / 0.074; lf_std_hit 0.05 0.067 / 0.067; with alpha_max 0.3
+#                      0.070 / 0.071
+#   Over intel seeds 1-100 lf_std_hit 0.05 gives 0.164 m (1 run over 1 m) against the default's
+#   0.178 m (0), and alpha_max 0.3 with it 0.209 m (2). Its medians (0.121 and 0.131 m) are at the
+#   target and its means are not: what sharpens the likelihood still makes some seeds diverge,
+#   and on aces it is no better. lf_std_hit is shared by every filter, so a new default would
+#   change the baselines too; for a 0.014 m gain on intel alone it stays 0.075.
 # The rows below pin draws: 1 and occ_log_odds_miss: -0.4, the single proposal draw per particle
 # and the miss log-odds the first ten sweeps were measured with (the defaults are 16 since
 # 2026-12-17, bench/draws.yaml, and -0.2 since 2026-12-18, the eleventh sweep above).
