@@ -78,5 +78,16 @@ TEST(ReadYamlFile, SyntaxErrorsNameTheFileAndLineAndKeepNothing) {
     EXPECT_EQ(doc["b"]["c"].as<int>(), 3);
 }
 
+// A file with no document in it is valid YAML: the user's empty config means "no settings".
+TEST(ReadYamlFile, EmptyAndCommentOnlyFilesAreNullDocuments) {
+    test::TempDir dir;
+    for (const char* text : {"", "# settings to come\n", "\n\n   \n"}) {
+        testing::internal::CaptureStderr();
+        const auto doc = readYamlFile(dir.write("empty.yaml", text), "sim config");
+        EXPECT_TRUE(doc.isNullNode()) << '"' << text << '"';
+        EXPECT_EQ(testing::internal::GetCapturedStderr(), "") << '"' << text << '"';
+    }
+}
+
 }  // namespace
 }  // namespace rbpf

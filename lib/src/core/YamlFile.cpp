@@ -5,6 +5,7 @@
 
 #include <libfyaml.h>
 
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -18,12 +19,16 @@ void appendReport(fy_diag*, void* user, const char* text, std::size_t length) {
     static_cast<std::string*>(user)->append(text, length);
 }
 
+constexpr const char* kErrorTag = ": error: ";
+
 // What follows the file name in the message: ":<line>: not valid YAML: <message> (column <c>)"
-// from libfyaml's first report line, "<source>:<line>:<column>: error: <message>", or that
+// from libfyaml's first error line, "<source>:<line>:<column>: error: <message>", or that
 // whole line if it reads otherwise.
 std::string locateReport(const std::string& report) {
-    const std::string line = report.substr(0, report.find('\n'));
-    const std::size_t tag = line.find(": error: ");
+    const std::size_t begin = report.rfind('\n', report.find(kErrorTag));
+    const std::size_t from = begin == std::string::npos ? 0 : begin + 1;
+    const std::string line = report.substr(from, report.find('\n', from) - from);
+    const std::size_t tag = line.find(kErrorTag);
     const std::string where = line.substr(0, tag);
     const std::size_t col_at = tag == std::string::npos ? tag : where.rfind(':');
     const std::size_t line_at = col_at == std::string::npos || col_at == 0
@@ -31,8 +36,8 @@ std::string locateReport(const std::string& report) {
                                     : where.rfind(':', col_at - 1);
     if (line_at == std::string::npos) return ": not valid YAML: " + line;
     return ":" + where.substr(line_at + 1, col_at - line_at - 1) +
-           ": not valid YAML: " + line.substr(tag + 9) + " (column " + where.substr(col_at + 1) +
-           ")";
+           ": not valid YAML: " + line.substr(tag + std::strlen(kErrorTag)) + " (column " +
+           where.substr(col_at + 1) + ")";
 }
 
 // MRPT's reader stops at the first syntax error and keeps what it had read, so an unclosed
@@ -57,6 +62,9 @@ std::optional<std::string> syntaxError(const std::string& text) {
         fy_document_destroy(doc);
         return std::nullopt;
     }
+    // An empty file, or one of comments only, holds no document and is no error: libfyaml
+    // builds nothing and reports no error line; MRPT's reader gives it a null node.
+    if (report.find(kErrorTag) == std::string::npos) return std::nullopt;
     return locateReport(report);
 }
 
