@@ -317,6 +317,15 @@
 #   target and its means are not: what sharpens the likelihood still makes some seeds diverge,
 #   and on aces it is no better. lf_std_hit is shared by every filter, so a new default would
 #   change the baselines too; for a 0.014 m gain on intel alone it stays 0.075.
+#   Resampling deferred while the step's mean match quality is below 0.5 (the weights keep
+#   accumulating; a throwaway build, removed again), intel seeds 1-100: lf_std_hit 0.05 0.181 /
+#   0.126, 0.146 / 0.077 (1: seed 38, 3.65 m; seed 22 now 0.090 m); the default 0.201 / 0.158,
+#   0.127 / 0.090 (1: seed 69). The run that ends far off had already jumped 19-82 deg in steps
+#   where no particle matched well (quality 0.17-0.39, scans 737 and 835-841 of seed 38), and
+#   kept the weight to stay the best: deferring the resampling moves the failure to other seeds.
+#   Intel's updates are about 1 m apart, and the odometry's heading change is off by 1.8-5.7 deg
+#   a step over scans 730-741 and by up to 10.6 deg (scan 840) over 828-844: every step leans on
+#   the scan match.
 # The rows below pin draws: 1 and occ_log_odds_miss: -0.4, the single proposal draw per particle
 # and the miss log-odds the first ten sweeps were measured with (the defaults are 16 since
 # 2026-12-17, bench/draws.yaml, and -0.2 since 2026-12-18, the eleventh sweep above).
