@@ -326,6 +326,11 @@
 #   Intel's updates are about 1 m apart, and the odometry's heading change is off by 1.8-5.7 deg
 #   a step over scans 730-741 and by up to 10.6 deg (scan 840) over 828-844: every step leans on
 #   the scan match.
+#   Match quality over the beams whose endpoint, or the cell two cells back along the beam, is
+#   known (so a scan into unmapped space keeps a low alpha; all beams when under a quarter are;
+#   a throwaway build), intel seeds 1-100: the default 0.202 / 0.148, 0.140 / 0.090 (1: seed 7);
+#   lf_std_hit 0.05 0.321 / 0.130, 0.239 / 0.076 (2: seeds 12, 92). Worse on the mean, same
+#   medians.
 # The rows below pin draws: 1 and occ_log_odds_miss: -0.4, the single proposal draw per particle
 # and the miss log-odds the first ten sweeps were measured with (the defaults are 16 since
 # 2026-12-17, bench/draws.yaml, and -0.2 since 2026-12-18, the eleventh sweep above).
