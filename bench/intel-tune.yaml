@@ -331,6 +331,16 @@
 #   a throwaway build), intel seeds 1-100: the default 0.202 / 0.148, 0.140 / 0.090 (1: seed 7);
 #   lf_std_hit 0.05 0.321 / 0.130, 0.239 / 0.076 (2: seeds 12, 92). Worse on the mean, same
 #   medians.
+#   More particles, intel seeds 1-20 at the defaults: N = 15 0.331 / 0.169, 0.258 / 0.095 (1:
+#   seed 17), 7.2 s; N = 30 0.160 / 0.143, 0.102 / 0.084 (0), 13.2 s; N = 30 with lf_std_hit 0.05
+#   0.139 / 0.138, 0.082 / 0.080 (0), 12.4 s. Even 30 particles stay above GMapping-30's 0.131 /
+#   0.070 m.
+#   The floor again (bench/intel-floor.yaml's intel-exact: the reference as the odometry), at
+#   today's defaults, seeds 1-20: the default 0.174 / 0.170, 0.093 / 0.076 (0), level with its
+#   0.178 m on the real odometry; motion noise 0.01 (srr, srt, str, stt) 0.118 / 0.102, 0.067 /
+#   0.049; with lf_std_hit 0.05 as well 0.100 / 0.088, 0.050 / 0.041. Given exact odometry the
+#   default still ends 0.17 m from the reference: the gap is in the pose each scan match gives
+#   (with the Gaussian's spread around it), not in the particle count or the odometry.
 # The rows below pin draws: 1 and occ_log_odds_miss: -0.4, the single proposal draw per particle
 # and the miss log-odds the first ten sweeps were measured with (the defaults are 16 since
 # 2026-12-17, bench/draws.yaml, and -0.2 since 2026-12-18, the eleventh sweep above).
