@@ -339,8 +339,12 @@
 #   today's defaults, seeds 1-20: the default 0.174 / 0.170, 0.093 / 0.076 (0), level with its
 #   0.178 m on the real odometry; motion noise 0.01 (srr, srt, str, stt) 0.118 / 0.102, 0.067 /
 #   0.049; with lf_std_hit 0.05 as well 0.100 / 0.088, 0.050 / 0.041. Given exact odometry the
-#   default still ends 0.17 m from the reference: the gap is in the pose each scan match gives
-#   (with the Gaussian's spread around it), not in the particle count or the odometry.
+#   default still ends 0.17 m from the reference: the gap is in the pose each scan match gives,
+#   not in the particle count or the odometry. Nor is it E7's floor on the Gaussian's spread: the
+#   K grid at 0.0125 m / 0.0125 rad steps (a quarter of the floor's variance) is worse on the
+#   same runs, 0.205 / 0.197, 0.108 / 0.097 (0) at the default motion noise, 0.167 / 0.119 (1:
+#   seed 12) with noise 0.01, 0.129 / 0.136, 0.078 / 0.050 (0) with noise 0.01 and lf_std_hit
+#   0.05, at 9.3-9.5 s per run against 2.6-2.7 s.
 # The rows below pin draws: 1 and occ_log_odds_miss: -0.4, the single proposal draw per particle
 # and the miss log-odds the first ten sweeps were measured with (the defaults are 16 since
 # 2026-12-17, bench/draws.yaml, and -0.2 since 2026-12-18, the eleventh sweep above).
