@@ -5,11 +5,11 @@
 
 #include <libfyaml.h>
 
-#include <cstring>
 #include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 namespace rbpf {
 
@@ -19,24 +19,24 @@ void appendReport(fy_diag*, void* user, const char* text, std::size_t length) {
     static_cast<std::string*>(user)->append(text, length);
 }
 
-constexpr const char* kErrorTag = ": error: ";
+constexpr std::string_view kErrorTag = ": error: ";
 
 // What follows the file name in the message: ":<line>: not valid YAML: <message> (column <c>)"
-// from libfyaml's first error line, "<source>:<line>:<column>: error: <message>", or that
-// whole line if it reads otherwise.
-std::string locateReport(const std::string& report) {
-    const std::size_t begin = report.rfind('\n', report.find(kErrorTag));
+// from the report line holding kErrorTag at `tag_at`, "<source>:<line>:<column>: error:
+// <message>", or that whole line if its source part reads otherwise.
+std::string locateReport(const std::string& report, std::size_t tag_at) {
+    const std::size_t begin = report.rfind('\n', tag_at);
     const std::size_t from = begin == std::string::npos ? 0 : begin + 1;
-    const std::string line = report.substr(from, report.find('\n', from) - from);
-    const std::size_t tag = line.find(kErrorTag);
-    const std::string where = line.substr(0, tag);
-    const std::size_t col_at = tag == std::string::npos ? tag : where.rfind(':');
+    const std::size_t eol = report.find('\n', tag_at);  // npos - x still reaches the end
+    const std::string where = report.substr(from, tag_at - from);
+    const std::size_t col_at = where.rfind(':');
     const std::size_t line_at = col_at == std::string::npos || col_at == 0
                                     ? std::string::npos
                                     : where.rfind(':', col_at - 1);
-    if (line_at == std::string::npos) return ": not valid YAML: " + line;
+    if (line_at == std::string::npos) return ": not valid YAML: " + report.substr(from, eol - from);
+    const std::size_t message_at = tag_at + kErrorTag.size();
     return ":" + where.substr(line_at + 1, col_at - line_at - 1) +
-           ": not valid YAML: " + line.substr(tag + std::strlen(kErrorTag)) + " (column " +
+           ": not valid YAML: " + report.substr(message_at, eol - message_at) + " (column " +
            where.substr(col_at + 1) + ")";
 }
 
@@ -64,8 +64,9 @@ std::optional<std::string> syntaxError(const std::string& text) {
     }
     // An empty file, or one of comments only, holds no document and is no error: libfyaml
     // builds nothing and reports no error line; MRPT's reader gives it a null node.
-    if (report.find(kErrorTag) == std::string::npos) return std::nullopt;
-    return locateReport(report);
+    const std::size_t tag_at = report.find(kErrorTag);
+    if (tag_at == std::string::npos) return std::nullopt;
+    return locateReport(report, tag_at);
 }
 
 }  // namespace
