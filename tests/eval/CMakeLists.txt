@@ -5,7 +5,8 @@ rbpf_add_test(eval_test
   Ate_test.cpp
   RelativeError_test.cpp
   EvalReport_test.cpp
-  RadishEval_test.cpp)
+  RadishEval_test.cpp
+  MotionNoise_test.cpp)
 target_link_libraries(eval_test PRIVATE ZLIB::ZLIB)
 
 rbpf_add_test(eval_cli_test EvalCli_test.cpp)

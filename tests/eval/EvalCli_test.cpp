@@ -140,3 +140,77 @@ TEST(EvalCli, LogWithOneTimestampForAllScans) {
     EXPECT_NE(r.err.find(rel), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("none can be scored"), std::string::npos) << r.err;
 }
+
+namespace {
+
+/// `timestamp x 0 0` lines, x = step * i for i = 0..n.
+std::string straightLine(double step, int n) {
+    std::string s;
+    for (int i = 0; i <= n; ++i) s += std::to_string(i) + " " + std::to_string(step * i) + " 0 0\n";
+    return s;
+}
+
+}  // namespace
+
+TEST(EvalCli, MotionNoiseScoresTheEstimateAsOdometry) {
+    TempDir dir;
+    // The odometry says 0.25 m a scan, the reference 0.275: at linear_update 0.9 m an update
+    // every 4 scans, each 0.1 m short against sigma_x = 0.1 * 1 m + 0.01 m.
+    const std::string odo = dir.write("odometry.txt", straightLine(0.25, 100));
+    const std::string ref = dir.write("ref.txt", straightLine(0.275, 100));
+    const std::string files = " --estimate " + shellQuote(odo) + " --reference " + shellQuote(ref);
+    CliRun r = rbpfEval(dir, "--motion-noise --set linear_update=0.9" + files);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(
+        r.out.find(
+            "one per update (after 0.9 m travelled or 0.5 rad turned), against E1 with srr 0.1, "
+            "srt 0.2, str 0.1, stt 0.2"),
+        std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("RMS error / sigma  x 0.909  y 0.000  theta 0.000  all 0.525  "
+                         "increments 25  unmatched 0"),
+              std::string::npos)
+        << r.out;
+    // A model twice as wide in x/y reads about half as wide.
+    r = rbpfEval(dir,
+                 "--json --motion-noise --set linear_update=0.9 --set srr=0.2 --set "
+                 "sigma0=0.02" +
+                     files);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("\"motion_noise\": {"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"srr\": 0.2"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"increments\": 25"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"x\": 0.4545"), std::string::npos) << r.out;
+    // Without the flag there is no such section.
+    r = rbpfEval(dir, files);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.find("motion noise"), std::string::npos) << r.out;
+}
+
+TEST(EvalCli, MotionNoiseBadInputIsNamed) {
+    TempDir dir;
+    const std::string odo = dir.write("odometry.txt", straightLine(0.25, 100));
+    const std::string files = " --estimate " + shellQuote(odo) + " --reference " + shellQuote(odo);
+    CliRun r = rbpfEval(dir, "--motion-noise --set resolution=0.1" + files);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--set resolution: not a motion-model key"), std::string::npos) << r.err;
+    r = rbpfEval(dir, "--motion-noise --set srr=abc" + files);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--set srr"), std::string::npos) << r.err;
+    r = rbpfEval(dir, "--motion-noise --set srr=-1" + files);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--set srr"), std::string::npos) << r.err;
+    r = rbpfEval(dir, "--motion-noise --set srr" + files);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("expected key=value"), std::string::npos) << r.err;
+    r = rbpfEval(dir, "--set srr=0.2" + files);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("only with --motion-noise"), std::string::npos) << r.err;
+    // 2.5 m in all: no update at linear_update 5 m.
+    r = rbpfEval(dir, "--motion-noise --set linear_update=5 --set angular_update=5 --estimate " +
+                          shellQuote(dir.write("short.txt", straightLine(0.25, 10))) +
+                          " --reference " + shellQuote(odo));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("short.txt"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("no odometry increment to score"), std::string::npos) << r.err;
+}

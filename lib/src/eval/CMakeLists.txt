@@ -4,4 +4,5 @@ target_sources(rbpf_core PRIVATE
   Ate.cpp
   RelativeError.cpp
   EvalReport.cpp
+  MotionNoise.cpp
 )
