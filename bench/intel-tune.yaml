@@ -345,6 +345,41 @@
 #   same runs, 0.205 / 0.197, 0.108 / 0.097 (0) at the default motion noise, 0.167 / 0.119 (1:
 #   seed 12) with noise 0.01, 0.129 / 0.136, 0.078 / 0.050 (0) with noise 0.01 and lf_std_hit
 #   0.05, at 9.3-9.5 s per run against 2.6-2.7 s.
+# Fifteenth sweep, 2026-12-21 (/tmp/s17, -j 2), intel N = 8, same columns.
+#   Each particle put at its Gaussian's mean instead of a draw from it (GMapping's practice; the
+#   E10 weights unchanged; a throwaway build, removed again), seeds 1-40: the default 0.194 /
+#   0.164, 0.126 / 0.083 (0) against 0.182 / 0.156 drawn; lf_std_hit 0.05 0.168 / 0.163, 0.115 /
+#   0.084 (0) against 0.190 / 0.121 (1). The draws' spread is not the gap either.
+#   The motion model: section 12's noise is 1.7 times as wide as intel's odometry error overall
+#   (`rbpf eval --motion-noise`, bench/intel-motion.yaml). Motion noise (srr, srt, str, stt)
+#   scaled, seeds 1-40: 0.5 0.307 / 0.185, 0.258 / 0.105 (2); 0.33 0.262 / 0.248, 0.182 / 0.121
+#   (0); with lf_std_hit 0.05: 0.5 0.142 / 0.135, 0.086 / 0.076 (0); 0.33 0.292 / 0.131, 0.313 /
+#   0.076 (1: seed 28). With lf_std_hit 0.05, seeds 1-100:
+#     motion 0.6                  0.151 / 0.126, 0.107 / 0.073 (1: seed 30)
+#     motion 0.5                  0.140 / 0.123, 0.092 / 0.070 (0)
+#     motion 0.5, draws 64        0.139 / 0.118, 0.092 / 0.074 (0)
+#     motion 0.5, lf_std_hit 0.045 instead  0.145 / 0.129, 0.096 / 0.071 (0)
+#     motion 0.4                  0.137 / 0.117, 0.089 / 0.070 (0)
+#     motion 0.4, occ_log_odds_hit 1.2  0.163 / 0.124, 0.123 / 0.071 (1: seed 95)
+#     motion 0.4, alpha_max 0.3   0.230 / 0.120, 0.218 / 0.072 (2: seeds 55, 97)
+#     motion 0.4, track_skipped   0.135 / 0.116, 0.082 / 0.064 (0)
+#       with lambda 0.8           0.143 / 0.131, 0.083 / 0.068 (0)
+#       with lambda 0.6           0.161 / 0.132, 0.102 / 0.075 (0)
+#       lf_std_hit 0.04, lambda 0.6  0.352 / 0.138, 0.331 / 0.078 (6)
+#       with draws 64             0.124 / 0.103, 0.076 / 0.060 (0)
+#     motion 0.3                  0.252 / 0.152, 0.223 / 0.085 (3: seeds 13, 43, 50)
+#   Seeds 101-200: motion 0.4 with track_skipped 0.145 / 0.138, 0.088 / 0.072 (0); with draws 64
+#   as well 0.163 / 0.106, 0.106 / 0.065 (1: seed 107, 2.40 m). Over seeds 1-200 they give 0.140
+#   / 0.124, 0.085 / 0.068 (0) and 0.144 / 0.105, 0.091 / 0.061 (1): the draws-64 lead on seeds
+#   1-100 was luck, as the tenth sweep's was. Other logs, lf_std_hit 0.05 with motion 0.4 and
+#   track_skipped: aces seeds 1-30 0.727 / 0.562, 1.018 / 0.922 (7) against the default's 0.512 /
+#   0.347 (2); freiburg-101 seeds 1-10 0.069 / 0.070, 0.065 / 0.065 against 0.074 / 0.074, 0.075
+#   / 0.075. With lf_std_hit 0.05 and motion 0.5: aces 0.577 / 0.491 (2); motion 0.5 alone: aces
+#   1.513 / 0.800 (11). The narrower motion model with the sharper likelihood is the best setting
+#   on intel in fifteen sweeps (mean ATE 0.135-0.140 m over 100-200 seeds against the default's
+#   0.178 m, no run over 1 m), and its medians reach GMapping-30's figures; its means do not, and
+#   on aces it is worse. Neither is a default: the motion noise is the robot's (section 12's
+#   values stay), and lf_std_hit is shared by every filter.
 # The rows below pin draws: 1 and occ_log_odds_miss: -0.4, the single proposal draw per particle
 # and the miss log-odds the first ten sweeps were measured with (the defaults are 16 since
 # 2026-12-17, bench/draws.yaml, and -0.2 since 2026-12-18, the eleventh sweep above).
