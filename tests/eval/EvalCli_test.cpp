@@ -191,23 +191,24 @@ TEST(EvalCli, MotionNoiseBadInputIsNamed) {
     TempDir dir;
     const std::string odo = dir.write("odometry.txt", straightLine(0.25, 100));
     const std::string files = " --estimate " + shellQuote(odo) + " --reference " + shellQuote(odo);
-    CliRun r = rbpfEval(dir, "--motion-noise --set resolution=0.1" + files);
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("--set resolution: not a motion-model key"), std::string::npos) << r.err;
-    r = rbpfEval(dir, "--motion-noise --set srr=abc" + files);
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("--set srr"), std::string::npos) << r.err;
-    r = rbpfEval(dir, "--motion-noise --set srr=-1" + files);
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("--set srr"), std::string::npos) << r.err;
-    r = rbpfEval(dir, "--motion-noise --set srr" + files);
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("expected key=value"), std::string::npos) << r.err;
-    r = rbpfEval(dir, "--set srr=0.2" + files);
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("only with --motion-noise"), std::string::npos) << r.err;
+    const struct {
+        const char* args;
+        const char* message;
+    } cases[] = {
+        {"--motion-noise --set resolution=0.1", "--set resolution: not a motion-model key"},
+        {"--motion-noise --set srr=abc", "--set srr"},
+        {"--motion-noise --set srr=-1", "--set srr"},
+        {"--motion-noise --set srr", "expected key=value"},
+        {"--set srr=0.2", "only with --motion-noise"},
+    };
+    for (const auto& c : cases) {
+        const CliRun r = rbpfEval(dir, c.args + files);
+        EXPECT_EQ(r.exit_code, 1) << c.args;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+    }
     // 2.5 m in all: no update at linear_update 5 m.
-    r = rbpfEval(dir, "--motion-noise --set linear_update=5 --set angular_update=5 --estimate " +
+    const CliRun r =
+        rbpfEval(dir, "--motion-noise --set linear_update=5 --set angular_update=5 --estimate " +
                           shellQuote(dir.write("short.txt", straightLine(0.25, 10))) +
                           " --reference " + shellQuote(odo));
     EXPECT_EQ(r.exit_code, 2);
