@@ -3,7 +3,8 @@
 # odometry (any run's odometry.txt) increment by increment, one per update, as the RMS of its
 # error against the reference over E1's sigmas. At ALGORITHM.md section 12's motion noise (srr
 # 0.1, srt 0.2, str 0.1, stt 0.2) intel gives x 0.418, y 0.833, theta 0.337, all 0.572 (794
-# increments); at 0.4 of it (0.04, 0.08, 0.04, 0.08) x 0.908, y 1.681, theta 0.788, all 1.193.
+# increments); with srr, srt, str and stt at 0.5 of it (the floors kept) all 1.009, the fit; at
+# 0.4 (0.04, 0.08, 0.04, 0.08) x 0.908, y 1.681, theta 0.788, all 1.193; at 0.3 all 1.465.
 # (At the default aces gives 0.546, 0.577, 0.318, all 0.494; freiburg-101 0.319, 0.624, 0.160,
 # all 0.415.) Section 12's model is 1.7 times as wide as intel's odometry error overall, and 2.4-3
 # times in x and heading. The rows: the default; lf_std_hit 0.05 (ALGORITHM.md's lower end); with
