@@ -14,7 +14,7 @@ using rbpf::filter::MotionParams;
 
 namespace {
 
-/// Odometry integrated from `u`, stamped 0, 1, 2, ...
+/// Poses integrated from `increments`, starting at the origin, stamped 0, 1, 2, ...
 std::vector<TimedPose> integrate(const std::vector<Pose2>& increments) {
     std::vector<TimedPose> v{{0.0, Pose2{}}};
     for (const Pose2& u : increments) v.push_back({v.back().t + 1.0, v.back().pose.oplus(u)});
