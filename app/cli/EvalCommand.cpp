@@ -33,16 +33,14 @@ eval::EvalReport::MotionNoise motionNoiseSettings(const std::vector<std::string>
         "srr", "srt", "str", "stt", "sigma0", "sigma0_theta", "linear_update", "angular_update"};
     ParamSet params(filter::rbpfCommonParams());
     for (const std::string& kv : sets) {
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos || eq == 0)
-            throw ConfigError("--set '" + kv + "': expected key=value");
-        const std::string key = kv.substr(0, eq);
+        const std::pair<std::string, std::string> set = splitAssignment(kv);
+        const std::string& key = set.first;
         if (std::find_if(kKeys.begin(), kKeys.end(), [&](const char* k) { return key == k; }) ==
             kKeys.end())
             throw ConfigError("--set " + key +
                               ": not a motion-model key (srr, srt, str, stt, sigma0, "
                               "sigma0_theta, linear_update, angular_update)");
-        params.setFromText(key, kv.substr(eq + 1), "--set " + key);
+        params.setFromText(key, set.second, "--set " + key);
     }
     const filter::RbpfParams p = filter::fromParamSet(params);
     eval::EvalReport::MotionNoise mn;

@@ -67,6 +67,13 @@ ParamSpec ParamSpec::choice(const std::string& name, const std::string& def,
     return s;
 }
 
+std::pair<std::string, std::string> splitAssignment(const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw ConfigError("--set '" + assignment + "': expected key=value");
+    return {assignment.substr(0, eq), assignment.substr(eq + 1)};
+}
+
 std::string toText(const ParamValue& v) {
     struct Visitor {
         std::string operator()(bool b) const { return b ? "true" : "false"; }

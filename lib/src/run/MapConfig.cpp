@@ -96,11 +96,7 @@ void MapConfig::applyYamlFile(const std::string& path) {
 }
 
 void MapConfig::applySet(const std::string& assignment) {
-    const auto eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0)
-        throw ConfigError("--set '" + assignment + "': expected key=value");
-    std::string key = assignment.substr(0, eq);
-    const std::string value = assignment.substr(eq + 1);
+    auto [key, value] = splitAssignment(assignment);
     if (key.find('.') == std::string::npos && key != "filter" && key != "particles" &&
         key != "seed")
         key = "filter.params." + key;

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -62,5 +63,9 @@ class ParamSet {
 
 /// Text form of a value, as written in YAML and listed by `rbpf filters`.
 std::string toText(const ParamValue& v);
+
+/// Splits a `--set key=value` assignment at its first '='. Throws ConfigError
+/// "--set '<assignment>': expected key=value" when there is no '=' or nothing before it.
+std::pair<std::string, std::string> splitAssignment(const std::string& assignment);
 
 }  // namespace rbpf
