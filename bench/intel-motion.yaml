@@ -23,7 +23,8 @@
 # means are not. Seeds 101-200 of the last row (bench/intel-tune.yaml, fifteenth sweep) gave
 # 0.145 / 0.138, 0.088 / 0.072 (0). On aces the same setting is worse than the default (seeds
 # 1-30: 0.727 / 0.562 m, 7 runs over 1 m, against 0.512 / 0.347 m, 2): the motion noise is the
-# robot's, and this spec's is intel's.
+# robot's, and this spec's is intel's. bench/intel-target.yaml adds every beam at lambda 1/3 to
+# the fitted noise (motion 0.5) and its means are under the target as well.
 name: intel-motion
 description: >-
   annealed-ga (mode P) on intel at N = 8 over seeds 1-100: the default, lf_std_hit 0.05, with the

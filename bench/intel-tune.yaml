@@ -380,6 +380,41 @@
 #   0.178 m, no run over 1 m), and its medians reach GMapping-30's figures; its means do not, and
 #   on aces it is worse. Neither is a default: the motion noise is the robot's (section 12's
 #   values stay), and lf_std_hit is shared by every filter.
+# Sixteenth sweep, 2026-12-21 (/tmp/s18, -j 2, --set only), intel N = 8, seeds 1-100, same
+# columns. B is the fifteenth sweep's best: lf_std_hit 0.05, motion 0.4, track_skipped (0.135 /
+# 0.116, 0.082 / 0.064 (0)).
+#   B with lf_hit_means           0.132 / 0.113, 0.084 / 0.060 (0), 10.4 s
+#   B with lf_subcell             0.152 / 0.120, 0.107 / 0.067 (1: seed 97), 7.0 s
+#   B with lf_free_check          0.179 / 0.117, 0.125 / 0.065 (1: seed 59), 4.9 s
+#   B with occ_log_odds_miss -0.15  0.160 / 0.126, 0.114 / 0.063 (1: seed 49)
+#   B, lf_decimation 2, lambda 0.5  0.131 / 0.109, 0.082 / 0.062 (0), 5.1 s
+#   B, lf_decimation 1, lambda 1/3 (below: B with every beam)  0.124 / 0.098, 0.083 / 0.053 (1:
+#                                 seed 89, 2.55 m), 9.3 s; seeds 101-200 0.102 / 0.092, 0.061 /
+#                                 0.053 (0)
+#     with lambda 0.25            0.107 / 0.093, 0.064 / 0.055 (0)
+#     with lambda 0.4             0.102 / 0.090, 0.059 / 0.053 (0)
+#     with motion 0.5 (the fit)   0.101 / 0.094, 0.060 / 0.052 (0), 9.9 s: bench/intel-target.yaml,
+#                                 which gives 0.102 / 0.096, 0.058 / 0.054 (0) on seeds 101-200
+#   lf_decimation 1, lambda 1/3 at the defaults otherwise: 0.212 / 0.154, 0.135 / 0.081 (1: seed
+#   78). Every beam at a third of the weight each changes little by itself; with the sharper
+#   kernel and the narrower motion model the medians fall from 0.116 to 0.090-0.098 m.
+#   Seed 89 of B with every beam: at scan 835 the robot turns in place where scans 71, 520-558 and
+#   698-700 had been, and its best particle's heading jumped 12.8 deg the wrong way; 4 of the 100
+#   runs jumped 10-13 deg there and 3 of them recovered (ATE 0.10-0.12 m); seed 89 collapsed at
+#   scans 841 and 843 (N_eff 1.03 and 1.00, classes 1 / 0 / 7, one ancestor left). At the
+#   defaults 22 of 100 runs jump over 5 deg at scan 835.
+#   Odometry calibrated against the reference (a throwaway copy of intel.clf.gz with each scan's
+#   heading increment replaced by 0.969 dtheta + 0.0593 d, the least-squares fit; in the raw log a
+#   straight metre's heading is off by about +3 to +5 deg), seeds 1-100: B 0.144 / 0.119, 0.090 /
+#   0.062 (0); with motion 0.3 0.200 / 0.170, 0.143 / 0.088 (0). Not better.
+#   Other logs: aces seeds 1-30, the default 0.512 / 0.347 (2, fourteenth sweep); B with every
+#   beam 0.749 / 0.484, 1.025 / 0.667 (10); every beam at the defaults otherwise 0.511 / 0.357,
+#   0.466 / 0.160 (1: seed 20); intel-target's tuned row 0.776 / 0.600, 1.130 / 0.959 (9).
+#   freiburg-101 seeds 1-10, the default 0.074 / 0.074: B with every beam 0.068 / 0.067; every
+#   beam at the defaults 0.075 / 0.073; the tuned row 0.068 / 0.068.
+#   The likelihood and motion settings of B with every beam (without track_skipped, which the
+#   baselines lack), seeds 1-10: basic 8.069 / 9.214 m and gaussian-resampling 9.488 / 9.604 m,
+#   every run over 1 m: the settings alone do not bring the baselines near the target.
 # The rows below pin draws: 1 and occ_log_odds_miss: -0.4, the single proposal draw per particle
 # and the miss log-odds the first ten sweeps were measured with (the defaults are 16 since
 # 2026-12-17, bench/draws.yaml, and -0.2 since 2026-12-18, the eleventh sweep above).
