@@ -1,5 +1,6 @@
 #include <rbpf/eval/MotionNoise.h>
 #include <rbpf/eval/TimeIndex.h>
+#include <rbpf/filter/UpdateTrigger.h>
 
 #include <cmath>
 #include <limits>
@@ -17,13 +18,11 @@ MotionNoiseFit fitMotionNoise(const std::vector<TimedPose>& odometry,
     const filter::MotionModel model(motion);
     double sx = 0.0, sy = 0.0, st = 0.0;
     std::size_t from = 0;  // the match of the last update
-    double travelled = 0.0, turned = 0.0;
+    filter::UpdateTrigger trigger(linear_update, angular_update);
     for (std::size_t k = 1; k < matches.size(); ++k) {
-        const Pose2 step =
-            odometry[matches[k].estimate].pose.ominus(odometry[matches[k - 1].estimate].pose);
-        travelled += std::hypot(step.x, step.y);
-        turned += std::fabs(step.theta);
-        if (!(travelled >= linear_update || turned >= angular_update)) continue;
+        trigger.add(
+            odometry[matches[k].estimate].pose.ominus(odometry[matches[k - 1].estimate].pose));
+        if (!trigger.due()) continue;
         const Pose2 u =
             odometry[matches[k].estimate].pose.ominus(odometry[matches[from].estimate].pose);
         const Pose2 d =
@@ -36,7 +35,7 @@ MotionNoiseFit fitMotionNoise(const std::vector<TimedPose>& odometry,
         st += et * et;
         ++fit.increments;
         from = k;
-        travelled = turned = 0.0;
+        trigger.reset();
     }
     if (fit.increments == 0) {
         fit.x = fit.y = fit.theta = fit.all = std::numeric_limits<double>::quiet_NaN();

@@ -43,7 +43,8 @@ RbpfEngine::RbpfEngine(const RbpfParams& params, std::size_t particles, std::uin
       proposal_(std::move(proposal)),
       resampler_(std::move(resampler)),
       motion_(params.motion),
-      observation_(params.likelihood, params.resolution) {
+      observation_(params.likelihood, params.resolution),
+      trigger_(params.linear_update, params.angular_update) {
     if (n_ == 0) throw ConfigError("particles must be >= 1");
     if (!proposal_ || !resampler_)
         throw RuntimeError("RbpfEngine needs a proposal and a resampler");
@@ -231,15 +232,13 @@ StepStats RbpfEngine::process(const io::Step& step) {
         Pose2 inc;  // odometry since the previous Step
         if (step.has_odometry) {
             inc = step.odometry.ominus(last_odometry_);
-            travelled_ += std::hypot(inc.x, inc.y);
-            turned_ += std::fabs(inc.theta);
+            trigger_.add(inc);
             last_odometry_ = step.odometry;
         }
         partial_ = last_odometry_.ominus(update_odometry_);
         const bool empty = !hasValidBeam(step.scan);
         // Without odometry the motion is unknown: update on every scan.
-        const bool moved = !step.has_odometry || travelled_ >= params_.linear_update ||
-                           turned_ >= params_.angular_update;
+        const bool moved = !step.has_odometry || trigger_.due();
         if (empty || !moved) {
             stats.flags |= empty ? StepStats::kEmptyScan : StepStats::kSkipped;
             follow(step, inc, !empty);
@@ -248,7 +247,7 @@ StepStats RbpfEngine::process(const io::Step& step) {
             partial_ = Pose2{};
             update(step, u, stats);
             update_odometry_ = last_odometry_;
-            travelled_ = turned_ = 0.0;
+            trigger_.reset();
         }
         if (stats.flags & (StepStats::kEmptyScan | StepStats::kSkipped)) {
             for (std::size_t i = 0; i < n_; ++i) particles_[i].ancestor = i;
@@ -317,7 +316,7 @@ struct RbpfEngine::SavedState : EngineState {
     std::size_t steps = 0, updates = 0, best = 0;
     double last_timestamp = 0.0;
     Pose2 last_odometry, update_odometry, partial;
-    double travelled = 0.0, turned = 0.0;
+    UpdateTrigger trigger;
     std::vector<TimedPose> odometry_path;
 };
 
@@ -333,8 +332,7 @@ std::shared_ptr<const EngineState> RbpfEngine::saveState() const {
     s->last_odometry = last_odometry_;
     s->update_odometry = update_odometry_;
     s->partial = partial_;
-    s->travelled = travelled_;
-    s->turned = turned_;
+    s->trigger = trigger_;
     s->odometry_path = odometry_path_;
     return s;
 }
@@ -352,8 +350,7 @@ void RbpfEngine::restoreState(const EngineState& state) {
     last_odometry_ = s->last_odometry;
     update_odometry_ = s->update_odometry;
     partial_ = s->partial;
-    travelled_ = s->travelled;
-    turned_ = s->turned;
+    trigger_ = s->trigger;
     odometry_path_ = s->odometry_path;
 }
 

@@ -6,6 +6,7 @@
 #include <rbpf/filter/Particle.h>
 #include <rbpf/filter/Proposal.h>
 #include <rbpf/filter/RbpfParams.h>
+#include <rbpf/filter/UpdateTrigger.h>
 
 #include <cstdint>
 #include <functional>
@@ -76,11 +77,10 @@ class RbpfEngine : public Engine {
     std::size_t updates_ = 0;
     std::size_t best_ = 0;
     double last_timestamp_ = 0.0;
-    Pose2 last_odometry_;     ///< last odometry seen
-    Pose2 update_odometry_;   ///< odometry at the last update
-    Pose2 partial_;           ///< update_odometry_ -> last_odometry_
-    double travelled_ = 0.0;  ///< m since the last update
-    double turned_ = 0.0;     ///< rad since the last update
+    Pose2 last_odometry_;    ///< last odometry seen
+    Pose2 update_odometry_;  ///< odometry at the last update
+    Pose2 partial_;          ///< update_odometry_ -> last_odometry_
+    UpdateTrigger trigger_;  ///< odometry since the last update
     std::vector<TimedPose> odometry_path_;
 };
 
