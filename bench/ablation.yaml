@@ -36,4 +36,7 @@ filters:
     params: {mode: S, threads: 1}
 particles: [10, 30]
 seeds: [1, 2, 3]
-map_args: [--set, output.octomap=false]
+# Pinned to the update thresholds and weighting these figures were measured with (the
+# defaults before bench/robust.yaml; docs/TUNING.md).
+map_args: [--set, output.octomap=false, --set, linear_update=1, --set, angular_update=0.5,
+           --set, temper_cess=0]

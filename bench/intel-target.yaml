@@ -45,5 +45,8 @@ seeds: [101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 11
         155, 156, 157, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 169, 170, 171, 172,
         173, 174, 175, 176, 177, 178, 179, 180, 181, 182, 183, 184, 185, 186, 187, 188, 189, 190,
         191, 192, 193, 194, 195, 196, 197, 198, 199, 200]
-map_args: [--set, output.octomap=false]
+# Pinned to the update thresholds and weighting these figures were measured with (the
+# defaults before bench/robust.yaml; docs/TUNING.md).
+map_args: [--set, output.octomap=false, --set, linear_update=1, --set, angular_update=0.5,
+           --set, temper_cess=0]
 target: {metric: ate_rmse_m, at_most: 0.131}

@@ -41,4 +41,7 @@ filters:
     params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, matcher: icp, threads: 1}
 particles: [8]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
-map_args: [--set, output.octomap=false]
+# Pinned to the update thresholds and weighting these figures were measured with (the
+# defaults before bench/robust.yaml; docs/TUNING.md).
+map_args: [--set, output.octomap=false, --set, linear_update=1, --set, angular_update=0.5,
+           --set, temper_cess=0]

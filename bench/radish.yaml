@@ -1,5 +1,6 @@
 # The foundation/paper issue's real-data table: three radish logs x seven filter configurations x
-# N in {8, 15, 30} x 3 seeds = 189 `rbpf map` runs.
+# N in {8, 15, 30} x 3 seeds = 189 `rbpf map` runs. The annealed-ga rows are pinned to the update
+# thresholds and weighting these figures were measured with (docs/TUNING.md).
 # Run: rbpf bench bench/radish.yaml --out /tmp/radish -j 2
 # Time on the team machine (2 shared cores): seeds 1-2 without MRPT on intel took 29 min at -j 2;
 # MRPT's RBPF is the slow part (an intel run took 23-370 s at N = 8 and 140-270 s at N = 30,
@@ -25,16 +26,18 @@ filters:
     params: {threads: 1}
   - label: annealed-ga P
     filter: annealed-ga
-    params: {mode: P, threads: 1}
+    params: {mode: P, threads: 1, linear_update: 1, angular_update: 0.5, temper_cess: 0}
   - label: annealed-ga P draws=1
     filter: annealed-ga
-    params: {mode: P, draws: 1, threads: 1}
+    params: {mode: P, draws: 1, threads: 1, linear_update: 1, angular_update: 0.5,
+             temper_cess: 0}
   - label: annealed-ga S
     filter: annealed-ga
-    params: {mode: S, threads: 1}
+    params: {mode: S, threads: 1, linear_update: 1, angular_update: 0.5, temper_cess: 0}
   - label: annealed-ga alpha=0
     filter: annealed-ga
-    params: {mode: P, alpha_schedule: constant, alpha: 0, threads: 1}
+    params: {mode: P, alpha_schedule: constant, alpha: 0, threads: 1, linear_update: 1,
+             angular_update: 0.5, temper_cess: 0}
   - label: mrpt-rbpf
     filter: mrpt-rbpf
 particles: [8, 15, 30]

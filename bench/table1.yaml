@@ -25,7 +25,10 @@ filters:
     params: {threads: 1}
 particles: [10, 20, 40, 80]
 seeds: [1, 2, 3]
-map_args: [--set, output.octomap=false]
+# Pinned to the update thresholds and weighting these figures were measured with (the
+# defaults before bench/robust.yaml; docs/TUNING.md).
+map_args: [--set, output.octomap=false, --set, linear_update=1, --set, angular_update=0.5,
+           --set, temper_cess=0]
 notes: >-
   Paper, Table 1: RMSE 2.492 / 1.864 / 0.967 m with 80 / 58 / 43 particles and
   5.63 / 4.24 / 3.56 s (basic / [11] / improved). Our worlds and logs are not the paper's, so

@@ -19,7 +19,10 @@ filters:
     params: {threads: 1}
 particles: [50, 100]
 seeds: [1, 2, 3, 4, 5]
-map_args: [--set, output.octomap=false]
+# Pinned to the update thresholds and weighting these figures were measured with (the
+# defaults before bench/robust.yaml; docs/TUNING.md).
+map_args: [--set, output.octomap=false, --set, linear_update=1, --set, angular_update=0.5,
+           --set, temper_cess=0]
 notes: >-
   Paper, Table 2 (RMSE at N = 50 / 100): basic 0.600 / 0.294, [11] 0.463 / 0.210,
   improved 0.262 / 0.101.

@@ -24,7 +24,10 @@ filters:
     params: {threads: 1}
 particles: [4, 8, 15, 30, 50]
 seeds: [1, 2, 3]
-map_args: [--set, output.octomap=false]
+# Pinned to the update thresholds and weighting these figures were measured with (the
+# defaults before bench/robust.yaml; docs/TUNING.md).
+map_args: [--set, output.octomap=false, --set, linear_update=1, --set, angular_update=0.5,
+           --set, temper_cess=0]
 target: {metric: map_precision, at_least: 0.95}
 notes: >-
   Paper, Table 3: 50 / 30 / 8 particles and 413 / 213 / 110 s (basic / [11] / improved).

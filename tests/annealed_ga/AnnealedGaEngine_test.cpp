@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -86,6 +87,65 @@ TEST(AnnealedGaEngine, SameSeedSamePathBothModes) {
     }
 }
 
+struct WeightingRun {
+    std::size_t updates = 0, skipped = 0, ga_rounds = 0;
+    double n_eff_sum = 0.0;
+    double tempering_min = 1.0;
+};
+
+WeightingRun runWeighting(const std::string& temper_cess, std::size_t steps) {
+    filter::EngineConfig config;
+    config.particles = 8;
+    config.seed = 4;
+    config.params = ParamSet(annealedGaParamSpecs());
+    config.params.setFromText("temper_cess", temper_cess, "temper_cess");
+    auto engine = makeAnnealedGaEngine(config);
+    auto source = io::openSource(kAces);
+    WeightingRun r;
+    for (std::size_t i = 0; i < steps; ++i) {
+        const auto step = source->next();
+        if (!step) break;
+        const filter::StepStats s = engine->process(*step);
+        if (i == 0) continue;
+        if (s.flags & filter::StepStats::kSkipped) {
+            ++r.skipped;
+            continue;
+        }
+        ++r.updates;
+        r.n_eff_sum += s.n_eff;
+        r.ga_rounds += s.ga_round ? 1 : 0;
+        if (temper_cess == "0") {
+            EXPECT_TRUE(std::isnan(s.tempering)) << "step " << i;
+        } else {
+            EXPECT_GT(s.tempering, 0.0) << "step " << i;
+            EXPECT_LE(s.tempering, 1.0) << "step " << i;
+            r.tempering_min = std::min(r.tempering_min, s.tempering);
+        }
+    }
+    return r;
+}
+
+TEST(AnnealedGaEngine, DefaultsUpdateOnEveryMovingScanAndTemperTheWeights) {
+    const ParamSet ps(annealedGaParamSpecs());
+    EXPECT_DOUBLE_EQ(ps.getDouble("linear_update"), 0.05);
+    EXPECT_DOUBLE_EQ(ps.getDouble("angular_update"), 0.025);
+    EXPECT_DOUBLE_EQ(ps.getDouble("temper_cess"), 0.9);
+    const std::size_t n = 60;
+    const WeightingRun on = runWeighting("0.9", n), off = runWeighting("0", n);
+    std::printf(
+        "aces, %zu scans: %zu updates; GA rounds %zu tempered, %zu untempered; mean "
+        "N_eff %.2f / %.2f of 8; smallest exponent %.4f\n",
+        n, on.updates, on.ga_rounds, off.ga_rounds, on.n_eff_sum / on.updates,
+        off.n_eff_sum / off.updates, on.tempering_min);
+    // aces' scans are 0.7 m apart: every one of them is an update.
+    EXPECT_EQ(on.skipped, 0u);
+    EXPECT_EQ(on.updates, n - 1);
+    // The raw increments collapse the weights; tempered, the GA is needed far less often.
+    EXPECT_LT(on.tempering_min, 0.5);
+    EXPECT_GT(on.n_eff_sum, 1.3 * off.n_eff_sum);
+    EXPECT_LT(2 * on.ga_rounds, off.ga_rounds);
+}
+
 TEST(AnnealedGaEngine, RejectsInconsistentAlphaBounds) {
     filter::EngineConfig config;
     config.params = ParamSet(annealedGaParamSpecs());
@@ -144,6 +204,9 @@ TrackedRun runAces(bool track_skipped, std::size_t steps) {
     config.seed = 3;
     config.params = ParamSet(annealedGaParamSpecs());
     config.params.setFromText("track_skipped", track_skipped ? "true" : "false", "track_skipped");
+    // GMapping's thresholds, so that aces has skipped scans to track.
+    config.params.setFromText("linear_update", "1", "linear_update");
+    config.params.setFromText("angular_update", "0.5", "angular_update");
     EXPECT_EQ(annealedGaParamsFrom(config.params).proposal.track_skipped, track_skipped);
     auto engine = makeAnnealedGaEngine(config);
     auto source = io::openSource(kAces);

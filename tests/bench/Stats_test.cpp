@@ -54,3 +54,20 @@ TEST(Stats, TQuantileTableAndExpansionAgree) {
 }
 
 }  // namespace
+
+TEST(Stats, SpreadGivesMedianWorstAndCountOverTheLimit) {
+    using rbpf::bench::spreadOf;
+    const auto odd = spreadOf({0.2, 3.0, 0.1, std::nan(""), 1.0}, 1.0);
+    EXPECT_EQ(odd.n, 4u);
+    EXPECT_DOUBLE_EQ(odd.mean, 1.075);
+    EXPECT_DOUBLE_EQ(odd.median, 0.6);  // (0.2 + 1.0) / 2: four finite values
+    EXPECT_DOUBLE_EQ(odd.worst, 3.0);
+    EXPECT_EQ(odd.over, 1u);  // 1.0 itself is not over
+    const auto three = spreadOf({5.0, 1.5, 0.5}, 1.0);
+    EXPECT_DOUBLE_EQ(three.median, 1.5);
+    EXPECT_EQ(three.over, 2u);
+    const auto none = spreadOf({std::nan("")}, 1.0);
+    EXPECT_EQ(none.n, 0u);
+    EXPECT_TRUE(std::isnan(none.median));
+    EXPECT_TRUE(std::isnan(none.worst));
+}

@@ -143,6 +143,41 @@ void table(std::ostringstream& md, const BenchSpec& spec, const std::vector<RunR
     md << "\n";
 }
 
+/// Per filter and N: ATE and loop error as mean / median / worst over the seeds, the runs whose
+/// ATE is over 1 m, and mean CPU seconds: what a default is judged on (docs/TUNING.md).
+void robustnessTable(std::ostringstream& md, const BenchSpec& spec,
+                     const std::vector<RunResult>& results, const std::string& dataset) {
+    const auto groups = groupRuns(results);
+    const bool loops = anyFinite(results, dataset, &RunResult::loop_trans_m);
+    md << "| filter | N | ok/runs | ATE mean / median / worst (m) |"
+       << (loops ? " loop err mean / median / worst (m) |" : "")
+       << " runs over 1 m | CPU (s) |\n|---|---:|---:|---:|" << (loops ? "---:|" : "")
+       << "---:|---:|\n";
+    const auto triple = [](const Spread& s) {
+        return s.n ? fixed(s.mean, 3) + " / " + fixed(s.median, 3) + " / " + fixed(s.worst, 3)
+                   : std::string("-");
+    };
+    for (const auto& f : spec.filters)
+        for (std::size_t n : sortedParticles(spec)) {
+            const auto it = groups.find({dataset, f.label, n});
+            if (it == groups.end()) continue;
+            std::vector<double> ate, loop, cpu;
+            for (const auto* r : it->second)
+                if (r->ok) {
+                    ate.push_back(r->ate_rmse);
+                    loop.push_back(r->loop_trans_m);
+                    cpu.push_back(r->cpu_s);
+                }
+            const Spread a = spreadOf(ate, 1.0);
+            md << "| " << f.label << " | " << n << " | " << ate.size() << "/" << it->second.size()
+               << " | " << triple(a) << " |";
+            if (loops) md << " " << triple(spreadOf(loop, 1.0)) << " |";
+            md << " " << (a.n ? std::to_string(a.over) : std::string("-")) << " | "
+               << fixed(spreadOf(cpu, 0.0).mean, 2) << " |\n";
+        }
+    md << "\n";
+}
+
 }  // namespace
 
 BenchContext collectContext(const BenchSpec& spec, const BenchOptions& options) {
@@ -226,7 +261,10 @@ std::string reportMarkdown(const BenchSpec& spec, const BenchContext& context,
     if (!spec.notes.empty()) md << spec.notes << "\n\n";
 
     for (const auto& d : spec.datasets) {
-        md << "## " << d.name << "\n\n### Accuracy\n\n";
+        md << "## " << d.name << "\n\n### Robustness\n\n";
+        if (anyFinite(results, d.name, &RunResult::ate_rmse))
+            robustnessTable(md, spec, results, d.name);
+        md << "### Accuracy\n\n";
         table(md, spec, results, d.name,
               {"ate_rmse_m", "local_trans_m", "local_rot_deg", "loop_trans_m", "loop_rot_deg",
                "map_precision", "map_recall", "map_false_occupied"});

@@ -1,5 +1,6 @@
 #include <rbpf/bench/Stats.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -41,6 +42,29 @@ Interval meanInterval95(const std::vector<double>& samples) {
     const double s = std::sqrt(ss / static_cast<double>(r.n - 1));
     r.half_width = tQuantile975(r.n - 1) * s / std::sqrt(static_cast<double>(r.n));
     return r;
+}
+
+Spread spreadOf(const std::vector<double>& samples, double limit) {
+    std::vector<double> v;
+    for (double x : samples)
+        if (std::isfinite(x)) v.push_back(x);
+    Spread s;
+    s.n = v.size();
+    if (v.empty()) {
+        s.mean = s.median = s.worst = std::numeric_limits<double>::quiet_NaN();
+        return s;
+    }
+    std::sort(v.begin(), v.end());
+    double sum = 0.0;
+    for (double x : v) {
+        sum += x;
+        s.over += x > limit ? 1 : 0;
+    }
+    s.mean = sum / static_cast<double>(v.size());
+    const std::size_t h = v.size() / 2;
+    s.median = v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+    s.worst = v.back();
+    return s;
 }
 
 }  // namespace rbpf::bench

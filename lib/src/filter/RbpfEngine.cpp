@@ -168,6 +168,16 @@ void RbpfEngine::follow(const io::Step& step, const Pose2& inc, bool with_scan) 
     });
 }
 
+void RbpfEngine::temper(const std::vector<double>& prev_log_w, StepStats& stats) {
+    // The increments the proposal added, raised to gamma (Weights.h cessTemperingExponent).
+    std::vector<double> inc(n_);
+    for (std::size_t i = 0; i < n_; ++i) inc[i] = particles_[i].log_weight - prev_log_w[i];
+    const double gamma = cessTemperingExponent(prev_log_w, inc, params_.temper_cess);
+    for (std::size_t i = 0; i < n_; ++i)
+        if (std::isfinite(inc[i])) particles_[i].log_weight = prev_log_w[i] + gamma * inc[i];
+    stats.tempering = gamma;
+}
+
 void RbpfEngine::update(const io::Step& step, const Pose2& u, StepStats& stats) {
     ++updates_;
     const ScanPoints points = observation_.prepare(step.scan, usableRange(step.scan));
@@ -181,6 +191,8 @@ void RbpfEngine::update(const io::Step& step, const Pose2& u, StepStats& stats) 
         p.origin = ParticleOrigin::Proposal;
         p.weight_class = WeightClass::None;
     }
+    std::vector<double> prev_log_w(n_);
+    for (std::size_t i = 0; i < n_; ++i) prev_log_w[i] = particles_[i].log_weight;
     proposal_->beginStep(ctx);
     forEachParticle([&](std::size_t i) {
         Random rng = Random::stream(seed_, updates_, i);
@@ -191,6 +203,8 @@ void RbpfEngine::update(const io::Step& step, const Pose2& u, StepStats& stats) 
     stats.alpha_mean = meanOfFinite(particles_, &ProposalInfo::alpha);
     stats.match_quality_mean = meanOfFinite(particles_, &ProposalInfo::match_quality);
     for (const auto& p : particles_) stats.match_failures += p.info.match_failed ? 1 : 0;
+
+    if (params_.temper_cess > 0.0) temper(prev_log_w, stats);
 
     std::vector<double> log_w(n_);
     for (std::size_t i = 0; i < n_; ++i) log_w[i] = particles_[i].log_weight;

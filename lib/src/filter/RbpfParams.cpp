@@ -44,6 +44,9 @@ std::vector<ParamSpec> rbpfCommonParams() {
         real("lambda", d.likelihood.lambda, 1e-6, 1.0,
              "tempering exponent of the likelihood, the same everywhere"),
         real("beta", d.beta, 0.0, 1.0, "resample when N_eff < beta N (E16)"),
+        real("temper_cess", d.temper_cess, 0.0, 0.999,
+             "adaptive tempering: each update's weight increments are raised to the largest "
+             "exponent in (0, 1] whose conditional ESS is at least this fraction of N (0: off)"),
         real("linear_update", d.linear_update, 0.0, 100.0,
              "odometry travel (m) that triggers a filter update; below it scans are skipped"),
         real("angular_update", d.angular_update, 0.0, 100.0,
@@ -79,6 +82,7 @@ RbpfParams fromParamSet(const ParamSet& ps) {
     p.likelihood.free_check = ps.getBool("lf_free_check");
     p.likelihood.lambda = ps.getDouble("lambda");
     p.beta = ps.getDouble("beta");
+    p.temper_cess = ps.getDouble("temper_cess");
     p.linear_update = ps.getDouble("linear_update");
     p.angular_update = ps.getDouble("angular_update");
     p.max_usable_range = ps.getDouble("max_usable_range");

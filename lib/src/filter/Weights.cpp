@@ -56,4 +56,45 @@ std::vector<std::size_t> systematicIndices(const std::vector<double>& weights, R
     return idx;
 }
 
+namespace {
+
+/// CESS(gamma) / N for normalised previous weights `w` and finite increments `v`.
+double cessFraction(const std::vector<double>& w, const std::vector<double>& v, double gamma) {
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (w[i] > 0.0) top = std::max(top, gamma * v[i]);
+    double s1 = 0.0, s2 = 0.0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (!(w[i] > 0.0)) continue;
+        const double e = std::exp(gamma * v[i] - top);
+        s1 += w[i] * e;
+        s2 += w[i] * e * e;
+    }
+    return s2 > 0.0 ? s1 * s1 / s2 : 1.0;
+}
+
+}  // namespace
+
+double cessTemperingExponent(const std::vector<double>& prev_log_weights,
+                             const std::vector<double>& increments, double target) {
+    if (target <= 0.0) return 1.0;
+    if (target >= 1.0) return 0.0;
+    const std::size_t n = std::min(prev_log_weights.size(), increments.size());
+    std::vector<double> lw(n), v(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool ok = std::isfinite(increments[i]);
+        lw[i] = ok ? prev_log_weights[i] : -std::numeric_limits<double>::infinity();
+        v[i] = ok ? increments[i] : 0.0;
+    }
+    double unused = 0.0;
+    const std::vector<double> w = normaliseLogWeights(lw, unused);
+    if (cessFraction(w, v, 1.0) >= target) return 1.0;
+    double lo = 0.0, hi = 1.0;  // CESS(lo) >= target > CESS(hi)
+    while (hi - lo > 1e-4) {
+        const double mid = 0.5 * (lo + hi);
+        (cessFraction(w, v, mid) >= target ? lo : hi) = mid;
+    }
+    return lo;
+}
+
 }  // namespace rbpf::filter

@@ -37,6 +37,7 @@ void writeStep(JsonWriter& j, const filter::StepStats& s) {
     j.key("resampled").value(s.resampled);
     if (s.ga_round) j.key("ga_round").value(true);
     j.key("ms").value(s.ms);
+    writeMean(j, "tempering", s.tempering);
     writeMean(j, "alpha_mean", s.alpha_mean);
     writeMean(j, "match_quality_mean", s.match_quality_mean);
     writeCount(j, "match_failures", s.match_failures);

@@ -12,6 +12,10 @@ constexpr auto integer = &ParamSpec::integer;
 constexpr auto flag = &ParamSpec::flag;
 constexpr auto choice = &ParamSpec::choice;
 
+constexpr double kLinearUpdate = 0.05;    ///< m: one cell at the default resolution
+constexpr double kAngularUpdate = 0.025;  ///< rad: the K grid's angular step
+constexpr double kTemperCess = 0.9;
+
 const char* scheduleName(AlphaSchedule s) {
     switch (s) {
         case AlphaSchedule::Constant:
@@ -30,6 +34,13 @@ std::vector<ParamSpec> annealedGaParamSpecs() {
     const ProposalParams p;
     const GaParams g;
     std::vector<ParamSpec> s = filter::rbpfCommonParams();
+    // docs/TUNING.md: every scan in which the robot moved by a cell or turned by one K-grid
+    // step is used, and weight increments are tempered to a conditional ESS of 0.9 N.
+    for (ParamSpec& c : s) {
+        if (c.name == "linear_update") c.default_value = kLinearUpdate;
+        if (c.name == "angular_update") c.default_value = kAngularUpdate;
+        if (c.name == "temper_cess") c.default_value = kTemperCess;
+    }
     const std::vector<ParamSpec> own = {
         choice("mode", g.mode == GaMode::P ? "P" : "S", {"P", "S"},
                "P: the paper's genetic resampling, weights E27; S: resample-move, MH (E28-E30)"),

@@ -22,4 +22,14 @@ double tQuantile975(std::size_t dof);
 /// The 95 % t-interval of the finite values in `samples`.
 Interval meanInterval95(const std::vector<double>& samples);
 
+/// Mean, median, largest and how many exceed a limit, over the finite values of a sample.
+struct Spread {
+    std::size_t n = 0;
+    double mean = 0.0, median = 0.0, worst = 0.0;  ///< NaN when n = 0
+    std::size_t over = 0;                          ///< values > the limit
+};
+
+/// The Spread of the finite values in `samples`, counting those above `limit`.
+Spread spreadOf(const std::vector<double>& samples, double limit);
+
 }  // namespace rbpf::bench

@@ -57,6 +57,9 @@ class RbpfEngine : public Engine {
     /// (`with_scan`) the proposal may refine where it is (Proposal::refine).
     void follow(const io::Step& step, const Pose2& inc, bool with_scan);
     void update(const io::Step& step, const Pose2& u, StepStats& stats);
+    /// Raises this update's weight increments (log-weights now minus `prev_log_w`) to the
+    /// exponent cessTemperingExponent gives for params_.temper_cess.
+    void temper(const std::vector<double>& prev_log_w, StepStats& stats);
     void insertScan(const io::Step& step);
     double usableRange(const io::Scan& scan) const;
     void forEachParticle(const std::function<void(std::size_t)>& fn);

@@ -15,7 +15,10 @@ struct RbpfParams {
     MotionParams motion;
     LikelihoodParams likelihood;
     map::OccupancyUpdate occupancy;
-    double beta = 0.5;               ///< resample when N_eff < beta N (E16)
+    double beta = 0.5;  ///< resample when N_eff < beta N (E16)
+    /// Adaptive tempering of each update's weight increments: the largest exponent in (0, 1]
+    /// that keeps their conditional ESS at or above this fraction of N (0: off). ALGORITHM.md.
+    double temper_cess = 0.0;
     double linear_update = 1.0;      ///< m of odometry travel that triggers an update
     double angular_update = 0.5;     ///< rad of odometry rotation that triggers an update
     double max_usable_range = 30.0;  ///< m; longer beams carry free space only (<= 0: sensor max)

@@ -26,6 +26,7 @@ struct StepStats {
     double timestamp = 0.0;
     std::size_t particles = 0;
     double n_eff = kNaN;               ///< E15, after the weight update, before resampling
+    double tempering = kNaN;           ///< the exponent of the weight increments (temper_cess)
     bool resampled = false;            ///< a systematic resampling happened
     bool ga_round = false;             ///< a genetic resampling round happened (annealed-ga)
     double alpha_mean = kNaN;          ///< mean motion-model share in the proposal (E9)
