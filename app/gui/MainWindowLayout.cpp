@@ -144,7 +144,7 @@ void MainWindow::buildActions() {
             const QString p = askSavePath(tr("Export trajectory"), tr("Text (*.txt)"), "txt");
             if (!p.isEmpty()) exportTrajectory(p);
         },
-        QKeySequence(tr("Ctrl+T")));
+        QKeySequence(tr("Ctrl+Shift+T")));  // Ctrl+T is Live > Stop live session
     file->addAction(
         tr("Export screenshot..."), this,
         [this] {

@@ -1,7 +1,8 @@
 # GUI tests: the real MainWindow driven through its public API, under a virtual X server.
 # One CTest entry per test group, each `xvfb-run -a <exe> --gtest_filter=...`.
 add_executable(gui_tests MainWindow_test.cpp MainWindowFiles_test.cpp MainWindowLive_test.cpp
-                         ParamForm_test.cpp StudioCommandLine_test.cpp)
+                         ParamForm_test.cpp StudioCommandLine_test.cpp
+                         MainWindowShortcuts_test.cpp)
 rbpf_target_defaults(gui_tests)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(gui_tests PRIVATE rbpf_studio_gui Qt5::Test GTest::gtest_main)
@@ -42,7 +43,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowFilesTest.SettingsComeBackInTheNextWindow
               MainWindowFilesTest.RecentFilesMostRecentFirstAtMostEight
               MainWindowFilesTest.MapImageShowsTheExportedGrid
-              ParamFormTest.* StudioCommandLine.*)
+              ParamFormTest.* StudioCommandLine.* MainWindowShortcutsTest.*)
   add_test(NAME gui.${group} COMMAND ${gui_launcher} $<TARGET_FILE:gui_tests> --gtest_filter=${group})
   set_tests_properties(gui.${group} PROPERTIES
     ENVIRONMENT "RBPF_PLUGIN_PATH=;QT_QPA_PLATFORM=${gui_platform}" TIMEOUT 300)
