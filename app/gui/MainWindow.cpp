@@ -159,6 +159,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
 
     status_cursor_ = new QLabel(this);
     status_run_ = new QLabel(this);
+    status_run_->setObjectName("runStatus");
     statusBar()->addWidget(status_run_, 1);
     statusBar()->addPermanentWidget(status_cursor_);
     connect(map_view_, &MapView::cursorMoved, this, [this](double x, double y) {
@@ -231,10 +232,13 @@ void MainWindow::showError(const QString& message) {
 
 void MainWindow::stopCompare() {
     stopWorker(compare_worker_, compare_thread_);
+    ++compare_session_;  // a frame of it still queued is dropped
+    compare_frame_.reset();
     if (compare_view_) {
         delete compare_view_;
         compare_view_ = nullptr;
     }
+    compare_label_->setText(tr("No comparison running."));
 }
 
 void MainWindow::clearViewsForNewLog() {
@@ -242,6 +246,13 @@ void MainWindow::clearViewsForNewLog() {
     plots_->reset();
     scores_->clear();
     map_view_->setReference({});
+    clearInspector();
+}
+
+void MainWindow::clearInspector() {
+    inspected_.reset();
+    map_view_->clearSelection();
+    inspector_->setText(tr("Click a particle in the map."));
 }
 
 void MainWindow::openLog(const QString& path) {
@@ -249,7 +260,6 @@ void MainWindow::openLog(const QString& path) {
         showError(tr("%1: no such file").arg(path));
         return;
     }
-    stopCompare();
     SessionConfig config;
     try {
         config = filter_panel_->config();
@@ -257,16 +267,21 @@ void MainWindow::openLog(const QString& path) {
         showError(QString::fromStdString(e.what()));
         return;
     }
-    config.session = ++session_;
-    clearViewsForNewLog();
-    summary_->setPlainText(tr("Reading %1 ...").arg(path));
-    step_label_->setText(tr("reading log..."));
+    // The old log stays shown, and running in the worker, until the new one has been read
+    // (onLogOpened): a file that cannot be opened leaves everything as it was.
+    config.session = ++next_session_;
+    statusBar()->showMessage(tr("Reading %1 ...").arg(path));
     QMetaObject::invokeMethod(
         worker_, [w = worker_, path, config] { w->openLog(path, config); }, Qt::QueuedConnection);
 }
 
 void MainWindow::onLogOpened(const QString& path, const QString& summary, quint64 scans,
-                             std::shared_ptr<StepCache> cache) {
+                             std::shared_ptr<StepCache> cache, quint64 session) {
+    stopCompare();
+    clearViewsForNewLog();
+    // A restart asked for while the log was read has the larger id, and is the run to show.
+    session_ = std::max(session_, session);
+    statusBar()->clearMessage();
     log_path_ = path;
     total_scans_ = scans;
     cache_ = std::move(cache);
@@ -334,16 +349,7 @@ void MainWindow::onFrame(const FramePtr& frame) {
         slider_->setMaximum(std::max(slider_->maximum(), static_cast<int>(frame->processed)));
     slider_->setValue(static_cast<int>(frame->processed));
     slider_->blockSignals(false);
-    step_label_->setText(tr("step %1 / %2   t = %3 s")
-                             .arg(frame->processed)
-                             .arg(live_ ? tr("live") : QString::number(total_scans_))
-                             .arg(frame->step
-                                      ? frame->step->timestamp -
-                                            (frame->snapshot && !frame->snapshot->odometry.empty()
-                                                 ? frame->snapshot->odometry.front().t
-                                                 : 0.0)
-                                      : 0.0,
-                                  0, 'f', 1));
+    updateStepLabel();
     if (inspected_) onParticleClicked(static_cast<int>(*inspected_));
     if (compare_worker_) {
         // Lockstep: the comparison follows the main run's step.
@@ -357,6 +363,7 @@ void MainWindow::onFrame(const FramePtr& frame) {
 }
 
 void MainWindow::onCompareFrame(const FramePtr& frame) {
+    if (frame->session != compare_session_) return;  // of a comparison since stopped
     compare_frame_ = frame;
     if (compare_view_) compare_view_->setFrame(frame);
     const QString right = QString::fromStdString(filter_panel_->compareConfig().filter);
@@ -412,6 +419,17 @@ void MainWindow::onParticleClicked(int index) {
 
 QString MainWindow::inspectorText() const { return inspector_->text(); }
 QString MainWindow::summaryText() const { return summary_->toPlainText(); }
+
+void MainWindow::updateStepLabel() {
+    const FramePtr& f = last_frame_;
+    if (!f) return;
+    const double t0 =
+        f->snapshot && !f->snapshot->odometry.empty() ? f->snapshot->odometry.front().t : 0.0;
+    step_label_->setText(tr("step %1 / %2   t = %3 s")
+                             .arg(f->processed)
+                             .arg(live_ ? tr("live") : QString::number(total_scans_))
+                             .arg(f->step ? f->step->timestamp - t0 : 0.0, 0, 'f', 1));
+}
 
 void MainWindow::updateStatus() {
     QString s = playing_ ? tr("playing") : tr("paused");
@@ -507,11 +525,12 @@ void MainWindow::restartSession() {
         s.setValue("filter/particles", static_cast<int>(config.engine.particles));
         s.setValue("filter/seed", static_cast<qulonglong>(config.engine.seed));
     }
-    config.session = ++session_;
+    session_ = ++next_session_;
+    config.session = session_;
     last_frame_.reset();
     plots_->reset();
     updateThreshold();
-    inspected_.reset();
+    clearInspector();
     QMetaObject::invokeMethod(
         worker_, [w = worker_, config] { w->restart(config); }, Qt::QueuedConnection);
 }
@@ -531,7 +550,8 @@ void MainWindow::startCompare() {
     connect(compare_worker_, &SessionWorker::frameReady, this, &MainWindow::onCompareFrame);
     connect(compare_worker_, &SessionWorker::error, this, &MainWindow::showError);
     compare_thread_ = startWorker(compare_worker_, this);
-    const SessionConfig config = filter_panel_->compareConfig();
+    SessionConfig config = filter_panel_->compareConfig();
+    config.session = ++compare_session_;
     QMetaObject::invokeMethod(
         compare_worker_,
         [w = compare_worker_, c = cache_, config, k = processedSteps()] {

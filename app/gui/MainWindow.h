@@ -135,17 +135,23 @@ class MainWindow : public QMainWindow {
     void onLiveStarted(std::shared_ptr<live::LiveSession> session);
     void onLiveFinished(const QString& dir, const QString& message);
     void onLiveFailed();
+    /// Ends the comparison: no second view, frame or result is left of it.
     void stopCompare();
-    /// A new log or live session: no frame, plots, scores or reference of the old one.
+    /// A new log or live session: no frame, plots, scores, reference or inspected particle
+    /// of the old one.
     void clearViewsForNewLog();
+    /// No particle inspected: a restart or a new log numbers its particles anew.
+    void clearInspector();
     void endLiveForShutdown();
     void onFrame(const FramePtr& frame);
     void onCompareFrame(const FramePtr& frame);
     void onLogOpened(const QString& path, const QString& summary, quint64 scans,
-                     std::shared_ptr<StepCache> cache);
+                     std::shared_ptr<StepCache> cache, quint64 session);
     void onParticleClicked(int index);
     void showError(const QString& message);
     void updateStatus();
+    /// "step K / N   t = T s" of the last frame (N: the log's scans, "live" while recording).
+    void updateStepLabel();
     void updateRecentMenu();
     void addRecent(const QString& path);
     /// Opens a recent entry; one whose file is gone gets a dialog and leaves the list.
@@ -194,7 +200,11 @@ class MainWindow : public QMainWindow {
     std::optional<std::size_t> inspected_;
     bool playing_ = false;
     quint64 frames_shown_ = 0;
-    quint64 session_ = 0;  ///< id of the current main run; frames of older runs are dropped
+    quint64 session_ = 0;  ///< id of the current main run; frames of other runs are dropped
+    /// The last id handed out: an open takes one but the run becomes current only when the log
+    /// has been read (a failed open leaves the old log running and shown).
+    quint64 next_session_ = 0;
+    quint64 compare_session_ = 0;  ///< id of the comparison run; frames of older ones dropped
     qint64 last_score_ms_ = 0;
     QStringList recent_;
     double rate_window_start_s_ = 0.0;

@@ -58,6 +58,7 @@ void MainWindow::buildTransport() {
     });
     h->addWidget(slider_, 1);
     step_label_ = new QLabel(tr("no log"), bar);
+    step_label_->setObjectName("stepLabel");
     step_label_->setMinimumWidth(220);
     h->addWidget(step_label_);
 }
@@ -81,19 +82,22 @@ void MainWindow::buildDocks() {
     auto* sd = dock(tr("Log summary"), "summaryDock", summary_, Qt::LeftDockWidgetArea);
     tabifyDockWidget(fd, sd);
     fd->raise();
-    inspector_ = new QLabel(tr("Click a particle in the map."), this);
+    inspector_ = new QLabel(this);
+    inspector_->setObjectName("inspector");
     inspector_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     inspector_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     dock(tr("Particle inspector"), "inspectorDock", inspector_, Qt::RightDockWidgetArea);
     scores_ = new ScorePanel(this);
     dock(tr("Scores"), "scoreDock", scores_, Qt::RightDockWidgetArea);
-    compare_label_ = new QLabel(tr("No comparison running."), this);
+    compare_label_ = new QLabel(this);
     compare_label_->setObjectName("compareLabel");
     compare_label_->setWordWrap(true);
     compare_label_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     dock(tr("Compare"), "compareDock", compare_label_, Qt::RightDockWidgetArea);
     plots_ = new PlotPanel(this);
     dock(tr("Plots"), "plotDock", plots_, Qt::BottomDockWidgetArea);
+    clearInspector();  // their texts before any run
+    stopCompare();
 }
 
 void MainWindow::buildActions() {

@@ -7,6 +7,7 @@
 #include "PlotPanel.h"
 #include "ScorePanel.h"
 #include "SessionWorker.h"
+#include "StepCache.h"
 #include "TeleopPad.h"
 
 #include <rbpf/core/Errors.h>
@@ -23,6 +24,7 @@
 #include <QMenuBar>
 #include <QPlainTextEdit>
 #include <QSettings>
+#include <QSlider>
 #include <QStatusBar>
 #include <QTimer>
 
@@ -110,7 +112,8 @@ void MainWindow::startLive(const live::LiveConfig& config) {
         return;
     }
     stopCompare();
-    session.session = ++session_;
+    session_ = ++next_session_;
+    session.session = session_;
     clearViewsForNewLog();
     const QString dir = newLiveFolder();
     live_starting_ = true;
@@ -195,6 +198,12 @@ void MainWindow::onLiveFinished(const QString& dir, const QString& message) {
     live_status_->stop();
     live_.reset();
     live_starting_ = false;
+    // What was recorded is a log of its own now: its length is every Step the source gave.
+    total_scans_ = cache_ ? cache_->cached() : 0;
+    slider_->blockSignals(true);
+    slider_->setMaximum(static_cast<int>(total_scans_));
+    slider_->blockSignals(false);
+    updateStepLabel();
     last_live_dir_ = dir;
     teleop_->setStatus(message);
     statusBar()->showMessage(message, 30000);

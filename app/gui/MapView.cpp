@@ -242,6 +242,11 @@ void MapView::selectParticle(std::size_t index) {
     update();
 }
 
+void MapView::clearSelection() {
+    selected_.reset();
+    update();
+}
+
 void MapView::resizeEvent(QResizeEvent*) {
     if (auto_fit_ && frame_ && !frame_->map_image.isNull()) fit();
 }

@@ -53,6 +53,8 @@ class MapView : public QWidget {
     std::optional<std::size_t> selectedParticle() const { return selected_; }
     /// Selects particle `index` of the current frame (as a click on it does).
     void selectParticle(std::size_t index);
+    /// No particle selected (a new run or log: its indices name other particles).
+    void clearSelection();
 
     static inline const QColor kMatchRegionColour{0, 200, 220};
     static inline const QColor kGaussianColour{255, 110, 0};

@@ -1,6 +1,7 @@
 #include "SessionWorker.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/io/LogFormat.h>
 #include <rbpf/io/LogSummary.h>
 #include <rbpf/live/LiveConfig.h>
 #include <rbpf/live/LiveOutputs.h>
@@ -15,6 +16,19 @@ namespace rbpf::gui {
 
 namespace {
 constexpr qint64 kFrameIntervalMs = 33;  // ~30 frames per second at most
+
+/// Opens `path` as `rbpf info` does (io::openSource: io::detectLogFormat refuses a binary file
+/// that is no MRPT rawlog as "unknown log format: neither CARMEN text nor an MRPT rawlog").
+/// A text file is taken for CARMEN there; one without a single laser line, which the CARMEN
+/// reader would report as "no laser scans in this CARMEN log", is refused in the same words.
+std::unique_ptr<io::Source> openLogSource(const std::string& path) {
+    auto source = io::openSource(path);
+    // Before anything is read, a CARMEN source's progress is 1 only when its first pass over
+    // the file counted no FLASER, RLASER or ROBOTLASER1 line.
+    if (io::detectLogFormat(path) == io::LogFormat::Carmen && source->progress() >= 1.0)
+        throw IoError::at(path, 0, "unknown log format: neither CARMEN text nor an MRPT rawlog");
+    return source;
+}
 
 }  // namespace
 
@@ -42,10 +56,11 @@ void SessionWorker::openLog(const QString& path, const SessionConfig& config) {
     if (live_) finishLive("another log was opened");
     try {
         const std::string p = path.toStdString();
+        auto source = openLogSource(p);
         const io::LogSummary summary = io::summarizeLog(p);
-        auto cache = std::make_shared<StepCache>(io::openSource(p));
+        auto cache = std::make_shared<StepCache>(std::move(source));
         emit logOpened(path, QString::fromStdString(io::formatText(summary)),
-                       static_cast<quint64>(summary.scans), cache);
+                       static_cast<quint64>(summary.scans), cache, config.session);
         openCache(cache, config);
     } catch (const std::exception& e) {
         fail(e);
@@ -288,7 +303,7 @@ void SessionWorker::openLive(std::shared_ptr<const live::LiveConfig> live, const
                 .arg(QString::fromStdString(c.lidar.driver))
                 .arg(QString::fromStdString(c.lidar.port))
                 .arg(QString::fromStdString(rawlog));
-        emit logOpened(QString::fromStdString(rawlog), summary, 0, cache);
+        emit logOpened(QString::fromStdString(rawlog), summary, 0, cache, config.session);
         speed_ = 0.0;  // Steps come at the sensor's pace: process each as soon as it arrives
         openCache(cache, config);
         play();

@@ -90,8 +90,9 @@ class SessionWorker : public QObject {
     void shutdown();
 
    signals:
+    /// `session`: the id of the run that starts on it (SessionConfig::session).
     void logOpened(const QString& path, const QString& summary, quint64 scans,
-                   std::shared_ptr<rbpf::gui::StepCache> cache);
+                   std::shared_ptr<rbpf::gui::StepCache> cache, quint64 session);
     void frameReady(const rbpf::gui::FramePtr& frame);
     void playingChanged(bool playing);
     void error(const QString& message);

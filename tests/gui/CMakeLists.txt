@@ -2,7 +2,7 @@
 # One CTest entry per test group, each `xvfb-run -a <exe> --gtest_filter=...`.
 add_executable(gui_tests MainWindow_test.cpp MainWindowFiles_test.cpp MainWindowLive_test.cpp
                          ParamForm_test.cpp StudioCommandLine_test.cpp
-                         MainWindowShortcuts_test.cpp)
+                         MainWindowShortcuts_test.cpp MainWindowStaleState_test.cpp)
 rbpf_target_defaults(gui_tests)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(gui_tests PRIVATE rbpf_studio_gui Qt5::Test GTest::gtest_main)
@@ -36,6 +36,8 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               LiveWindowTest.TeleopIntoAWallStopsAtItWithTheBumperShown
               LiveWindowTest.ClosingTheWindowWhileDrivingSavesEverything
               LiveWindowTest.DevicesThatDoNotAnswerGiveADialog
+              LiveWindowTest.StoppedSessionCountsTheStepsItRecorded
+              LiveWindowTest.ALiveSessionEndsTheComparisonOfTheLogBefore
               MainWindowFilesTest.DragEnterAcceptsOnlyLocalFiles MainWindowFilesTest.DropOpensLogs
               MainWindowFilesTest.DropOfNonLogShowsDialog
               MainWindowFilesTest.OpenDialogOpensTheTypedPath
@@ -43,7 +45,8 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowFilesTest.SettingsComeBackInTheNextWindow
               MainWindowFilesTest.RecentFilesMostRecentFirstAtMostEight
               MainWindowFilesTest.MapImageShowsTheExportedGrid
-              ParamFormTest.* StudioCommandLine.* MainWindowShortcutsTest.*)
+              ParamFormTest.* StudioCommandLine.* MainWindowShortcutsTest.*
+              MainWindowStaleStateTest.*)
   add_test(NAME gui.${group} COMMAND ${gui_launcher} $<TARGET_FILE:gui_tests> --gtest_filter=${group})
   set_tests_properties(gui.${group} PROPERTIES
     ENVIRONMENT "RBPF_PLUGIN_PATH=;QT_QPA_PLATFORM=${gui_platform}" TIMEOUT 300)

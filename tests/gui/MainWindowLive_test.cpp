@@ -5,6 +5,7 @@
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "TeleopPad.h"
+#include "WindowDriver.h"
 
 #include <rbpf/live/LiveSession.h>
 #include <rbpf/live/SimulatedRobot.h>
@@ -258,4 +259,39 @@ TEST_F(LiveWindowTest, DevicesThatDoNotAnswerGiveADialog) {
     visibleErrorBox(window_.get())->close();
     // Still alive: the simulated robot starts.
     startSimulated(2);
+}
+
+// Issue 24, bug 6: once stopped, the session is a log of the Steps it recorded: the counter
+// read "step 902 / 0".
+TEST_F(LiveWindowTest, StoppedSessionCountsTheStepsItRecorded) {
+    startSimulated(5);
+    const QString folder = stopAndWaitForFolder();
+    ASSERT_FALSE(folder.isEmpty());
+    // The last frame comes after the folder is written, with every recorded Step mapped.
+    ASSERT_TRUE(test::waitFor([&] { return window_->lastFrame()->at_end; }, 20000));
+    const std::size_t n = window_->processedSteps();
+    EXPECT_GE(n, 5u);
+    const QString label = test::labelText(*window_, "stepLabel");
+    EXPECT_TRUE(label.startsWith(QString("step %1 / %1 ").arg(n))) << label.toStdString();
+    test::screenshot(window_.get(), "live_stopped_step_counter");
+    // A step back and forth again stays within the recording.
+    window_->seekTo(n - 1);
+    ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == n - 1; }));
+    EXPECT_TRUE(test::labelText(*window_, "stepLabel")
+                    .startsWith(QString("step %1 / %2 ").arg(n - 1).arg(n)));
+}
+
+// Issue 24, bug 4: a comparison on a log does not survive into a live session.
+TEST_F(LiveWindowTest, ALiveSessionEndsTheComparisonOfTheLogBefore) {
+    test::openAndWait(*window_, test::dataset("aces.clf.gz"));
+    test::stepTo(*window_, 2);
+    window_->startCompare();
+    ASSERT_TRUE(test::waitFor([&] { return window_->lastCompareFrame() != nullptr; }));
+    ASSERT_TRUE(test::labelText(*window_, "compareLabel").startsWith("Left:"));
+    startSimulated(3);
+    EXPECT_EQ(window_->compareView(), nullptr);
+    EXPECT_EQ(window_->lastCompareFrame(), nullptr);
+    EXPECT_EQ(test::labelText(*window_, "compareLabel"), "No comparison running.");
+    test::screenshot(window_.get(), "live_after_compare");
+    ASSERT_FALSE(stopAndWaitForFolder().isEmpty());
 }

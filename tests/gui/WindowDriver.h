@@ -14,6 +14,10 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <ostream>
+
+/// QStrings in gtest's failure messages as text, not as arrays of 2-byte objects.
+inline void PrintTo(const QString& s, std::ostream* os) { *os << '"' << s.toStdString() << '"'; }
 
 namespace rbpf::gui::test {
 
