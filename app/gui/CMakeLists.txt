@@ -8,6 +8,7 @@ add_library(rbpf_studio_gui STATIC
   PlotPanel.cpp
   ParamForm.cpp
   FilterPanel.cpp
+  WrappingLabel.cpp
   ScorePanel.cpp
   MainWindow.cpp
   MainWindowLayout.cpp

@@ -4,6 +4,7 @@
 #include "MapView.h"
 #include "PlotPanel.h"
 #include "ScorePanel.h"
+#include "WrappingLabel.h"
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/eval/Ate.h>
@@ -25,6 +26,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QScreen>
 #include <QSettings>
 #include <QSlider>
 #include <QSplitter>
@@ -54,6 +56,13 @@ std::shared_ptr<const plugin::FilterRegistry> discoverFilters(const MainWindowOp
         warnings << QString::fromStdString(e.what());
         return std::make_shared<plugin::FilterRegistry>(plugin::FilterRegistry::discover());
     }
+}
+
+/// The size a window starts at: 1280 x 720, or 90 % of the screen's available area where that
+/// is smaller (a 1366 x 768 laptop with its panel).
+QSize startSize(const QScreen* screen) {
+    const QSize preferred(1280, 720);
+    return screen ? preferred.boundedTo(screen->availableGeometry().size() * 0.9) : preferred;
 }
 
 QString originName(filter::ParticleOrigin o) {
@@ -179,11 +188,14 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     thread_ = startWorker(worker_, this);
     buildLive();
 
-    resize(1400, 900);
+    resize(startSize(screen()));
     if (options_.use_settings) {
         QSettings s;
         restoreGeometry(s.value("window/geometry").toByteArray());
         restoreState(s.value("window/state").toByteArray());
+        // A size saved on a larger screen is brought within this one.
+        if (screen() && !isMaximized() && !isFullScreen())
+            resize(size().boundedTo(screen()->availableGeometry().size()));
         recent_ = s.value("recent").toStringList().mid(0, kMaxRecent);
         filter_panel_->selectFilter(s.value("filter/name", run::kDefaultFilter).toString());
         filter_panel_->setParticles(s.value("filter/particles", 30).toInt());

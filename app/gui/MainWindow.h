@@ -42,6 +42,7 @@ class MapView;
 class PlotPanel;
 class ScorePanel;
 class TeleopPad;
+class WrappingLabel;
 
 struct MainWindowOptions {
     std::vector<std::string> plugin_paths;  ///< searched before RBPF_PLUGIN_PATH and the default
@@ -127,6 +128,9 @@ class MainWindow : public QMainWindow {
    private:
     void buildActions();
     void buildDocks();
+    /// `content` in a scroll area: a dock's content whose minimum size (charts, the teleop pad,
+    /// long text) must not make the window larger than a laptop's screen.
+    QWidget* scrollable(QWidget* content);
     void buildTransport();
     void buildLive();
     void updateLiveActions();
@@ -174,8 +178,8 @@ class MainWindow : public QMainWindow {
     FilterPanel* filter_panel_ = nullptr;
     ScorePanel* scores_ = nullptr;
     QPlainTextEdit* summary_ = nullptr;
-    QLabel* inspector_ = nullptr;
-    QLabel* compare_label_ = nullptr;
+    WrappingLabel* inspector_ = nullptr;  ///< in a scroll area
+    WrappingLabel* compare_label_ = nullptr;
     QSlider* slider_ = nullptr;
     QLabel* step_label_ = nullptr;
     QComboBox* speed_ = nullptr;

@@ -5,6 +5,7 @@
 #include "MapView.h"
 #include "PlotPanel.h"
 #include "ScorePanel.h"
+#include "WrappingLabel.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -16,18 +17,23 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QPlainTextEdit>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QToolButton>
+#include <QVBoxLayout>
 
 #include <algorithm>
 
 namespace rbpf::gui {
 
 void MainWindow::buildTransport() {
+    // The timeline on a row of its own, the buttons, speed and step counter below it: in one
+    // row they left the timeline a few pixels between the docks of a laptop-sized window.
     auto* bar = new QWidget(this);
-    auto* h = new QHBoxLayout(bar);
-    h->setContentsMargins(0, 0, 0, 0);
+    auto* rows = new QVBoxLayout(bar);
+    rows->setContentsMargins(0, 0, 0, 0);
+    auto* h = new QHBoxLayout;
     auto button = [&](const QString& text, auto slot) {
         auto* b = new QToolButton(bar);
         b->setText(text);
@@ -53,14 +59,26 @@ void MainWindow::buildTransport() {
     slider_->setObjectName("timeline");
     slider_->setRange(0, 0);
     slider_->setTracking(false);
+    slider_->setMinimumWidth(160);
     connect(slider_, &QSlider::valueChanged, this, [this](int v) {
         if (static_cast<std::size_t>(v) != processedSteps()) seekTo(static_cast<std::size_t>(v));
     });
-    h->addWidget(slider_, 1);
+    rows->addWidget(slider_);
+    rows->addLayout(h);
+    h->addStretch(1);
     step_label_ = new QLabel(tr("no log"), bar);
     step_label_->setObjectName("stepLabel");
     step_label_->setMinimumWidth(220);
     h->addWidget(step_label_);
+}
+
+QWidget* MainWindow::scrollable(QWidget* content) {
+    auto* area = new QScrollArea(this);
+    area->setObjectName(content->objectName() + "Scroll");
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    area->setWidget(content);
+    return area;
 }
 
 void MainWindow::buildDocks() {
@@ -82,20 +100,19 @@ void MainWindow::buildDocks() {
     auto* sd = dock(tr("Log summary"), "summaryDock", summary_, Qt::LeftDockWidgetArea);
     tabifyDockWidget(fd, sd);
     fd->raise();
-    inspector_ = new QLabel(this);
+    // A particle's text runs to ten long lines: it scrolls in its dock rather than make the
+    // docks, and with them the window, taller than the screen.
+    inspector_ = new WrappingLabel(this);
     inspector_->setObjectName("inspector");
-    inspector_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-    inspector_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    dock(tr("Particle inspector"), "inspectorDock", inspector_, Qt::RightDockWidgetArea);
+    dock(tr("Particle inspector"), "inspectorDock", scrollable(inspector_),
+         Qt::RightDockWidgetArea);
     scores_ = new ScorePanel(this);
     dock(tr("Scores"), "scoreDock", scores_, Qt::RightDockWidgetArea);
-    compare_label_ = new QLabel(this);
+    compare_label_ = new WrappingLabel(this);
     compare_label_->setObjectName("compareLabel");
-    compare_label_->setWordWrap(true);
-    compare_label_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     dock(tr("Compare"), "compareDock", compare_label_, Qt::RightDockWidgetArea);
     plots_ = new PlotPanel(this);
-    dock(tr("Plots"), "plotDock", plots_, Qt::BottomDockWidgetArea);
+    dock(tr("Plots"), "plotDock", scrollable(plots_), Qt::BottomDockWidgetArea);
     clearInspector();  // their texts before any run
     stopCompare();
 }

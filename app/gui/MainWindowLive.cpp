@@ -40,7 +40,7 @@ void MainWindow::buildLive() {
     teleop_->setObjectName("teleopPad");
     auto* d = new QDockWidget(tr("Teleoperation"), this);
     d->setObjectName("teleopDock");
-    d->setWidget(teleop_);
+    d->setWidget(scrollable(teleop_));
     addDockWidget(Qt::RightDockWidgetArea, d);
     connect(teleop_, &TeleopPad::drive, this, [this](double v, double w) {
         if (live_) live_->teleop(v, w);

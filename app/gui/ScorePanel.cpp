@@ -1,17 +1,16 @@
 #include "ScorePanel.h"
 
+#include "WrappingLabel.h"
+
 #include <QFileInfo>
-#include <QLabel>
 #include <QVBoxLayout>
 
 namespace rbpf::gui {
 
 ScorePanel::ScorePanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
-    label_ = new QLabel(this);
-    label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    label_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-    label_->setWordWrap(true);
+    label_ = new WrappingLabel(this);
+    label_->setObjectName("scoreText");
     layout->addWidget(label_);
     label_->setText(text());
 }

@@ -14,9 +14,9 @@
 #include <optional>
 #include <vector>
 
-class QLabel;
-
 namespace rbpf::gui {
+
+class WrappingLabel;
 
 class ScorePanel : public QWidget {
     Q_OBJECT
@@ -44,7 +44,7 @@ class ScorePanel : public QWidget {
     QString reference_path_, relations_path_;
     std::optional<eval::AteResult> ate_;
     std::optional<eval::RelativeErrorResult> relative_;
-    QLabel* label_ = nullptr;
+    WrappingLabel* label_ = nullptr;
 };
 
 }  // namespace rbpf::gui

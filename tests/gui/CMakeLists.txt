@@ -2,7 +2,8 @@
 # One CTest entry per test group, each `xvfb-run -a <exe> --gtest_filter=...`.
 add_executable(gui_tests MainWindow_test.cpp MainWindowFiles_test.cpp MainWindowLive_test.cpp
                          ParamForm_test.cpp StudioCommandLine_test.cpp
-                         MainWindowShortcuts_test.cpp MainWindowStaleState_test.cpp)
+                         MainWindowShortcuts_test.cpp MainWindowStaleState_test.cpp
+                         MainWindowLayout_test.cpp)
 rbpf_target_defaults(gui_tests)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(gui_tests PRIVATE rbpf_studio_gui Qt5::Test GTest::gtest_main)
@@ -51,6 +52,16 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
   set_tests_properties(gui.${group} PROPERTIES
     ENVIRONMENT "RBPF_PLUGIN_PATH=;QT_QPA_PLATFORM=${gui_platform}" TIMEOUT 300)
 endforeach()
+# The window's size on a 1366 x 768 laptop screen.
+if(RBPF_XVFB_RUN)
+  set(laptop_launcher ${gui_launcher} -s "-screen 0 1366x768x24")
+else()
+  set(laptop_launcher)
+endif()
+add_test(NAME gui.MainWindowLayoutTest.OnALaptopScreen
+         COMMAND ${laptop_launcher} $<TARGET_FILE:gui_tests> --gtest_filter=MainWindowLayoutTest.*)
+set_tests_properties(gui.MainWindowLayoutTest.OnALaptopScreen PROPERTIES
+  ENVIRONMENT "RBPF_PLUGIN_PATH=;QT_QPA_PLATFORM=${gui_platform}" TIMEOUT 300)
 # The filter-switch and compare tests load the plugins from the build tree.
 foreach(plugin rbpf_plugin_annealed_ga rbpf_plugin_gaussian_resampling)
   if(TARGET ${plugin})

@@ -6,6 +6,8 @@
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "MapView.h"
+#include "ScopedSettings.h"
+#include "WindowDriver.h"
 
 #include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/export/MapImage.h>
@@ -63,12 +65,6 @@ std::unique_ptr<MainWindow> showWindow(bool use_settings) {
     return w;
 }
 
-QMessageBox* visibleErrorBox(QWidget* w) {
-    for (QMessageBox* box : w->findChildren<QMessageBox*>())
-        if (box->isVisible()) return box;
-    return nullptr;
-}
-
 QAction* action(QWidget* w, const QString& text) {
     for (QAction* a : w->findChildren<QAction*>())
         if (a->text() == text) return a;
@@ -123,27 +119,9 @@ std::shared_ptr<DialogSeen> answerFileDialog(const QString& path) {
     return seen;
 }
 
-/// Opens `path` with openLog() and waits for the run's first frame.
-void openAndWait(MainWindow& w, const QString& path) {
-    w.openLog(path);
-    ASSERT_TRUE(test::waitFor(
-        [&] {
-            return QFileInfo(w.currentLog()).absoluteFilePath() ==
-                       QFileInfo(path).absoluteFilePath() &&
-                   w.lastFrame() && w.processedSteps() == 0;
-        },
-        60000))
-        << path.toStdString();
-}
-
-void stepTo(MainWindow& w, std::size_t n) {
-    while (w.processedSteps() < n) {
-        const std::size_t before = w.processedSteps();
-        w.stepOnce();
-        ASSERT_TRUE(test::waitFor([&] { return w.processedSteps() == before + 1; }))
-            << "stuck at step " << before;
-    }
-}
+using test::openAndWait;
+using test::stepTo;
+using test::visibleErrorBox;
 
 /// Sends a drag-enter with `mime` to the window; true when the window accepted it.
 bool dragEnterAccepted(MainWindow& w, QMimeData& mime) {
@@ -178,30 +156,6 @@ std::vector<double> yamlNumbers(const QString& yaml, const QString& key) {
         if (!m.captured(i).isEmpty()) out.push_back(m.captured(i).toDouble());
     return out;
 }
-
-/// Points QSettings at a temporary folder for one test and restores the names afterwards.
-class ScopedSettings {
-   public:
-    explicit ScopedSettings(const QString& dir) {
-        test::app();
-        org_ = QCoreApplication::organizationName();
-        name_ = QCoreApplication::applicationName();
-        QCoreApplication::setOrganizationName("rbpf-studio-test");
-        QCoreApplication::setApplicationName("gui_tests");
-        QSettings::setDefaultFormat(QSettings::IniFormat);
-        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir);
-        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir);
-        QSettings().clear();
-    }
-    ~ScopedSettings() {
-        QCoreApplication::setOrganizationName(org_);
-        QCoreApplication::setApplicationName(name_);
-    }
-    QString file() const { return QSettings().fileName(); }
-
-   private:
-    QString org_, name_;
-};
 
 }  // namespace
 
@@ -384,7 +338,7 @@ TEST(MainWindowFilesTest, ExportDialogsWriteDecodableFiles) {
 TEST(MainWindowFilesTest, SettingsComeBackInTheNextWindow) {
     QTemporaryDir settings_dir, export_dir;
     ASSERT_TRUE(settings_dir.isValid() && export_dir.isValid());
-    ScopedSettings scoped(settings_dir.path());
+    test::ScopedSettings scoped(settings_dir.path());
     const QString aces = test::dataset("aces.clf.gz");
     const QString radish = QFileInfo(aces).absolutePath();
     std::string filter;
@@ -393,10 +347,11 @@ TEST(MainWindowFilesTest, SettingsComeBackInTheNextWindow) {
         auto w = showWindow(true);
         for (const auto& n : w->registry().names())
             if (n != run::kDefaultFilter) filter = n;  // a filter other than the default
-        w->resize(1234, 1000);                         // not the default size (1400 x 900)
+        const QSize start_size = w->size();
+        w->resize(1234, 1000);  // not the size a window starts at
         QTest::qWait(50);
         first_size = w->size();
-        EXPECT_NE(first_size, QSize(1400, 900));
+        EXPECT_NE(first_size, start_size);
         openAndWait(*w, aces);
         stepTo(*w, 3);
         ASSERT_TRUE(w->filterPanel()->selectFilter(QString::fromStdString(filter)));

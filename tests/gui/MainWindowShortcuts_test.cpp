@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QMap>
+#include <QMenu>
 #include <QShortcut>
 
 #include <gtest/gtest.h>
@@ -24,4 +25,10 @@ TEST(MainWindowShortcutsTest, NoTwoActionsShareAShortcut) {
     // The README documents Ctrl+T for Live > Stop live session.
     ASSERT_TRUE(owners.contains("Ctrl+T"));
     EXPECT_EQ(owners["Ctrl+T"], QStringList{"Stop live session"});
+    EXPECT_EQ(owners["Ctrl+Shift+T"], QStringList{"Export trajectory..."});
+    for (QMenu* menu : w->findChildren<QMenu*>()) {
+        if (menu->title() != "&File") continue;
+        menu->adjustSize();
+        test::screenshot(menu, "file_menu_shortcuts");
+    }
 }
