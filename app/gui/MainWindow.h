@@ -24,6 +24,7 @@ class QComboBox;
 class QLabel;
 class QMenu;
 class QPlainTextEdit;
+class QScrollArea;
 class QSlider;
 class QSplitter;
 class QThread;
@@ -130,7 +131,7 @@ class MainWindow : public QMainWindow {
     void buildDocks();
     /// `content` in a scroll area: a dock's content whose minimum size (charts, the teleop pad,
     /// long text) must not make the window larger than a laptop's screen.
-    QWidget* scrollable(QWidget* content);
+    QScrollArea* scrollable(QWidget* content);
     void buildTransport();
     void buildLive();
     void updateLiveActions();

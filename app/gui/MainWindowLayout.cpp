@@ -27,6 +27,10 @@
 
 namespace rbpf::gui {
 
+namespace {
+constexpr int kTextDockMinWidth = 200;  ///< pixels, the Scores and Compare docks' content
+}  // namespace
+
 void MainWindow::buildTransport() {
     // The timeline on a row of its own, the buttons, speed and step counter below it: in one
     // row they left the timeline a few pixels between the docks of a laptop-sized window.
@@ -72,7 +76,7 @@ void MainWindow::buildTransport() {
     h->addWidget(step_label_);
 }
 
-QWidget* MainWindow::scrollable(QWidget* content) {
+QScrollArea* MainWindow::scrollable(QWidget* content) {
     auto* area = new QScrollArea(this);
     area->setObjectName(content->objectName() + "Scroll");
     area->setWidgetResizable(true);
@@ -110,6 +114,10 @@ void MainWindow::buildDocks() {
     dock(tr("Scores"), "scoreDock", scores_, Qt::RightDockWidgetArea);
     compare_label_ = new WrappingLabel(this);
     compare_label_->setObjectName("compareLabel");
+    // Their text's height grows as their width shrinks (WrappingLabel): too narrow a column and
+    // their lines would make the window taller.
+    scores_->setMinimumWidth(kTextDockMinWidth);
+    compare_label_->setMinimumWidth(kTextDockMinWidth);
     dock(tr("Compare"), "compareDock", compare_label_, Qt::RightDockWidgetArea);
     plots_ = new PlotPanel(this);
     dock(tr("Plots"), "plotDock", scrollable(plots_), Qt::BottomDockWidgetArea);

@@ -21,7 +21,7 @@ QColor weightColour(double relative) {
 
 MapView::MapView(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
-    setMinimumSize(320, 240);
+    setMinimumSize(240, 180);  // two side by side (a comparison) still fit a laptop-sized window
     setAutoFillBackground(false);
     setFocusPolicy(Qt::ClickFocus);
 }

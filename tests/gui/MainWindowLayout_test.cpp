@@ -65,6 +65,15 @@ TEST(MainWindowLayoutTest, LongInspectorTextScrollsInsteadOfGrowingTheWindow) {
     EXPECT_EQ(w->size(), start);
     EXPECT_LE(w->frameGeometry().height(), available(*w).height());
     test::screenshot(w.get(), "inspector_long_text_laptop");
+
+    // A comparison splits the map area; its wrapped text and the scores' must not grow it.
+    w->startCompare();
+    ASSERT_TRUE(test::waitFor([&] {
+        return w->lastCompareFrame() && w->lastCompareFrame()->processed == w->processedSteps();
+    }));
+    settleLayout();
+    EXPECT_EQ(w->size(), start);
+    test::screenshot(w.get(), "compare_laptop");
 }
 
 TEST(MainWindowLayoutTest, SizeSavedOnALargerScreenIsBroughtWithinThisOne) {
@@ -105,4 +114,20 @@ TEST(MainWindowLayoutTest, ScoresShowTheirLastLineWhenTheAteLineWraps) {
     EXPECT_GE(text->visibleRegion().boundingRect().height(), needed)
         << "label " << text->width() << "x" << text->height() << ", text needs " << needed;
     test::screenshot(w->findChild<QDockWidget*>("scoreDock"), "scores_wrapped_laptop");
+}
+
+TEST(MainWindowLayoutTest, ComparisonAndWrappedScoresDoNotGrowANarrowWindow) {
+    auto w = test::showWindow();
+    w->resize(1152, 720);  // where a 1280 x 1024 screen starts it
+    settleLayout();
+    const QSize start = w->size();
+    ASSERT_EQ(start, QSize(1152, 720));
+    test::openAndWait(*w, test::dataset("aces.clf.gz"));
+    test::stepTo(*w, 10);
+    w->startCompare();
+    ASSERT_TRUE(test::waitFor(
+        [&] { return w->lastCompareFrame() && w->lastCompareFrame()->processed == 10; }));
+    settleLayout();
+    EXPECT_EQ(w->size(), start);
+    test::screenshot(w.get(), "compare_narrow_window");
 }

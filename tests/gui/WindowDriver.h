@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
+#include <QSize>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@
 
 /// QStrings in gtest's failure messages as text, not as arrays of 2-byte objects.
 inline void PrintTo(const QString& s, std::ostream* os) { *os << '"' << s.toStdString() << '"'; }
+inline void PrintTo(const QSize& s, std::ostream* os) { *os << s.width() << "x" << s.height(); }
 
 namespace rbpf::gui::test {
 
