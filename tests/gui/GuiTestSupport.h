@@ -26,8 +26,16 @@ inline bool waitFor(const std::function<bool()>& done, int timeout_ms = 30000) {
     return QTest::qWaitFor(done, timeout_ms);
 }
 
-/// Saves `widget` as RBPF_GUI_SCREENSHOT_DIR/<name>.png; returns the path (empty on failure).
+/// Lets the widgets settle after a change of text or size: the layout requests and resizes it
+/// posted, and those that these post in turn, are handled.
+inline void settleLayout() {
+    for (int i = 0; i < 3; ++i) QCoreApplication::processEvents();
+}
+
+/// Saves `widget` (its layout settled) as RBPF_GUI_SCREENSHOT_DIR/<name>.png; returns the path
+/// (empty on failure).
 inline QString screenshot(QWidget* widget, const QString& name) {
+    settleLayout();
     QDir().mkpath(RBPF_GUI_SCREENSHOT_DIR);
     const QString path = QString(RBPF_GUI_SCREENSHOT_DIR) + "/" + name + ".png";
     return widget->grab().save(path, "PNG", 0) ? path : QString();  // 0: smallest file

@@ -19,11 +19,6 @@ namespace {
 
 QRect available(const QWidget& w) { return w.screen()->availableGeometry(); }
 
-/// Lets the docks settle after a change of text or size (posted layout requests and resizes).
-void settleLayout() {
-    for (int i = 0; i < 3; ++i) QCoreApplication::processEvents();
-}
-
 }  // namespace
 
 TEST(MainWindowLayoutTest, StartsWithinTheScreen) {
@@ -61,7 +56,7 @@ TEST(MainWindowLayoutTest, LongInspectorTextScrollsInsteadOfGrowingTheWindow) {
     ASSERT_TRUE(longText()) << "no match in 60 steps";
     w->mapView()->selectParticle(w->lastFrame()->snapshot->best_index);
     ASSERT_TRUE(w->inspectorText().contains("Gaussian mu"));
-    settleLayout();
+    test::settleLayout();
     EXPECT_EQ(w->size(), start);
     EXPECT_LE(w->frameGeometry().height(), available(*w).height());
     test::screenshot(w.get(), "inspector_long_text_laptop");
@@ -71,7 +66,7 @@ TEST(MainWindowLayoutTest, LongInspectorTextScrollsInsteadOfGrowingTheWindow) {
     ASSERT_TRUE(test::waitFor([&] {
         return w->lastCompareFrame() && w->lastCompareFrame()->processed == w->processedSteps();
     }));
-    settleLayout();
+    test::settleLayout();
     EXPECT_EQ(w->size(), start);
     test::screenshot(w.get(), "compare_laptop");
 }
@@ -85,7 +80,7 @@ TEST(MainWindowLayoutTest, SizeSavedOnALargerScreenIsBroughtWithinThisOne) {
         o.use_settings = true;
         auto w = test::showWindow(o);
         w->resize(1900, 1150);  // as a 1920 x 1200 screen would let it be
-        settleLayout();
+        test::settleLayout();
         ASSERT_EQ(w->size(), QSize(1900, 1150));
         w->close();
     }
@@ -106,7 +101,7 @@ TEST(MainWindowLayoutTest, ScoresShowTheirLastLineWhenTheAteLineWraps) {
     ASSERT_TRUE(text->text().contains("Relative error")) << text->text().toStdString();
     // A narrow right column: the ATE line wraps.
     w->resizeDocks({w->findChild<QDockWidget*>("scoreDock")}, {240}, Qt::Horizontal);
-    settleLayout();
+    test::settleLayout();
     const int lines = text->text().count('\n') + 1;
     const int needed = text->heightForWidth(text->width());
     ASSERT_GT(needed, lines * text->fontMetrics().lineSpacing()) << "no line wraps";
@@ -119,7 +114,7 @@ TEST(MainWindowLayoutTest, ScoresShowTheirLastLineWhenTheAteLineWraps) {
 TEST(MainWindowLayoutTest, ComparisonAndWrappedScoresDoNotGrowANarrowWindow) {
     auto w = test::showWindow();
     w->resize(1152, 720);  // where a 1280 x 1024 screen starts it
-    settleLayout();
+    test::settleLayout();
     const QSize start = w->size();
     ASSERT_EQ(start, QSize(1152, 720));
     test::openAndWait(*w, test::dataset("aces.clf.gz"));
@@ -127,7 +122,7 @@ TEST(MainWindowLayoutTest, ComparisonAndWrappedScoresDoNotGrowANarrowWindow) {
     w->startCompare();
     ASSERT_TRUE(test::waitFor(
         [&] { return w->lastCompareFrame() && w->lastCompareFrame()->processed == 10; }));
-    settleLayout();
+    test::settleLayout();
     EXPECT_EQ(w->size(), start);
     test::screenshot(w.get(), "compare_narrow_window");
 }
