@@ -21,7 +21,7 @@ QColor weightColour(double relative) {
 
 MapView::MapView(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
-    setMinimumSize(320, 240);
+    setMinimumSize(240, 180);  // two side by side (a comparison) still fit a laptop-sized window
     setAutoFillBackground(false);
     setFocusPolicy(Qt::ClickFocus);
 }
@@ -239,6 +239,11 @@ void MapView::paintEvent(QPaintEvent*) {
 void MapView::selectParticle(std::size_t index) {
     selected_ = index;
     emit particleClicked(static_cast<int>(index));
+    update();
+}
+
+void MapView::clearSelection() {
+    selected_.reset();
     update();
 }
 
