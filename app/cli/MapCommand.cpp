@@ -22,7 +22,8 @@ namespace {
 
 constexpr const char* kMapUsage =
     "usage: rbpf map INPUT --out DIR [--filter F] [--particles N] [--seed S] [--config C.yaml]\n"
-    "                [--set key=value]... [--plugin-path DIR]... [--quiet] [--print-config]\n";
+    "                [--set key=value]... [--plugin-path DIR]... [--strict] [--quiet]\n"
+    "                [--print-config]\n";
 
 run::MapConfig buildConfig(const Args& args) {
     run::MapConfig config;
@@ -36,7 +37,11 @@ run::MapConfig buildConfig(const Args& args) {
         if (*s < 0) throw ConfigError("option --seed: must be >= 0");
         config.seed = static_cast<std::uint64_t>(*s);
     }
+    if (args.flag("strict")) config.source.limits.strict = true;
     for (const auto& kv : args.values("set")) config.applySet(kv);
+    config.source.warn = [](const std::string& message) {
+        std::fprintf(stderr, "rbpf map: warning: %s\n", message.c_str());
+    };
     return config;
 }
 
@@ -44,7 +49,7 @@ run::MapConfig buildConfig(const Args& args) {
 
 int runMap(const std::vector<std::string>& argv) {
     const Args args(argv, {"out", "filter", "particles", "seed", "config", "set", "plugin-path"},
-                    {"quiet", "print-config", "help"});
+                    {"quiet", "print-config", "help", "strict"});
     if (args.flag("help")) {
         std::fputs(kMapUsage, stdout);
         return 0;

@@ -177,7 +177,7 @@ std::vector<Step> syntheticSteps() {
     for (int i = 0; i < 6; ++i) {
         Step s;
         s.index = static_cast<std::size_t>(i);
-        s.timestamp = 200.0 + 0.2 * i;
+        s.timestamp = 200.0 + 0.5 * i;  // at most 2.1 m/s: plausible motion
         s.has_odometry = true;
         s.odometry = {3.0 + 0.5 * i, -1.0 + 0.1 * i * i, wrapAngle(2.5 + 0.4 * i)};
         s.scan.timestamp = s.timestamp;

@@ -53,6 +53,8 @@ std::vector<ParamSpec> rbpfCommonParams() {
              "odometry rotation (rad) that triggers a filter update"),
         real("max_usable_range", d.max_usable_range, 0.0, 1000.0,
              "beams longer than this (m) carry free space only; 0: the sensor's max range"),
+        real("max_map_extent", d.max_map_extent, 10.0, 1e6,
+             "widest and tallest a map may grow (m); beyond it the run stops with an error"),
         real("occ_log_odds_hit", d.occupancy.hit, 0.0, 20.0, "log-odds added at a beam endpoint"),
         real("occ_log_odds_miss", d.occupancy.miss, -20.0, 0.0,
              "log-odds added to each cell a beam crosses"),
@@ -86,6 +88,7 @@ RbpfParams fromParamSet(const ParamSet& ps) {
     p.linear_update = ps.getDouble("linear_update");
     p.angular_update = ps.getDouble("angular_update");
     p.max_usable_range = ps.getDouble("max_usable_range");
+    p.max_map_extent = ps.getDouble("max_map_extent");
     p.occupancy.hit = ps.getDouble("occ_log_odds_hit");
     p.occupancy.miss = ps.getDouble("occ_log_odds_miss");
     p.occupancy.clamp = ps.getDouble("occ_log_odds_clamp");

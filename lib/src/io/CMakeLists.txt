@@ -5,6 +5,7 @@ target_sources(rbpf_core PRIVATE
   LogFormat.cpp
   LogSummary.cpp
   MrptTime.cpp
+  InputGuard.cpp
   OdometryInterpolator.cpp
   OpenSource.cpp
   RawlogSource.cpp

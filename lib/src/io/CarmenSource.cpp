@@ -33,7 +33,7 @@ bool isLaser(const std::string& t) { return t == "FLASER" || t == "RLASER" || t 
 }  // namespace
 
 CarmenSource::CarmenSource(const std::string& path, const SourceOptions& options)
-    : path_(path), options_(options), in_(path) {
+    : path_(path), options_(options), in_(path), interp_(InputGuard(path, options)) {
     // First pass: the message names, for progress and the odometry policy.
     std::string line;
     std::vector<std::string> tok;
@@ -90,7 +90,7 @@ void CarmenSource::pushScan(const std::string& label, Scan scan, const Pose2& od
     step.timestamp = scan.timestamp;
     step.observation = makeObservation(scan, label);
     step.scan = std::move(scan);
-    interp_.addScan(std::move(step));
+    interp_.addScan(std::move(step), line_no_);
     labels_.push_back(label);
 }
 
@@ -128,8 +128,10 @@ void CarmenSource::parseLine(const std::vector<std::string>& tok) {
         // ODOM x y theta tv rv accel ipc_ts host logger_ts
         need(tok, 10);
         const TimedPose rec{number(tok, 7), pose(1)};
+        if (!std::isfinite(rec.t))
+            throw IoError::at(path_, line_no_, "ODOM: timestamp is not finite");
         if (!has_odom_lines_) return;  // timestamps that repeat: laser lines' odometry instead
-        interp_.addOdometry(rec);
+        interp_.addOdometry(rec, line_no_);
         ++odometry_records_;
         return;
     }

@@ -4,7 +4,8 @@
 
 namespace rbpf::io {
 
-void OdometryInterpolator::addOdometry(const TimedPose& record) {
+void OdometryInterpolator::addOdometry(const TimedPose& checked, std::size_t line) {
+    const TimedPose record = guard_ ? guard_->odometry(checked, line) : checked;
     ++odometry_count_;
     if (!odometry_.empty() && record.t < odometry_.back().t) {
         // The log's clock stepped back (intel's ODOM lines do, 4 times). The scans read so far
@@ -20,7 +21,10 @@ void OdometryInterpolator::addOdometry(const TimedPose& record) {
     odometry_.push_back(record);
 }
 
-void OdometryInterpolator::addScan(Step step) { pending_.push_back(std::move(step)); }
+void OdometryInterpolator::addScan(Step step, std::size_t line) {
+    if (guard_) guard_->scan(step, line);
+    pending_.push_back(std::move(step));
+}
 
 bool OdometryInterpolator::hasReady() const {
     if (pending_.empty()) return false;

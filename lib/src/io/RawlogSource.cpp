@@ -17,14 +17,15 @@
 namespace rbpf::io::detail {
 
 RawlogSource::RawlogSource(const std::string& path, const SourceOptions& options)
-    : path_(path), options_(options), in_(path) {}
+    : path_(path), options_(options), in_(path), interp_(InputGuard(path, options)) {}
 
 void RawlogSource::handleObservation(const mrpt::obs::CObservation& obs) {
     if (const auto* odo = dynamic_cast<const mrpt::obs::CObservationOdometry*>(&obs)) {
         if (odometry_kind_ == OdometryKind::None) odometry_kind_ = OdometryKind::Observations;
         if (odometry_kind_ != OdometryKind::Observations) return;
         interp_.addOdometry({toSeconds(odo->timestamp),
-                             {odo->odometry.x(), odo->odometry.y(), odo->odometry.phi()}});
+                             {odo->odometry.x(), odo->odometry.y(), odo->odometry.phi()}},
+                            records_);
         ++odometry_records_;
         return;
     }
@@ -35,16 +36,16 @@ void RawlogSource::handleObservation(const mrpt::obs::CObservation& obs) {
     step.scan = normalizeObservation(*copy, options_);
     step.timestamp = step.scan.timestamp;
     if (untimed_odometry_) {
-        interp_.addOdometry({step.timestamp, *untimed_odometry_});
+        interp_.addOdometry({step.timestamp, *untimed_odometry_}, records_);
         untimed_odometry_.reset();
     } else if (format_ == LogFormat::RawlogSensoryFrames && odometry_kind_ == OdometryKind::None) {
         // No action yet: the robot is where the accumulated increments start, the origin.
         odometry_kind_ = OdometryKind::Actions;
-        interp_.addOdometry({step.timestamp, accumulated_});
+        interp_.addOdometry({step.timestamp, accumulated_}, records_);
     }
     step.observation = std::move(copy);
     labels_.push_back(laser->sensorLabel);
-    interp_.addScan(std::move(step));
+    interp_.addScan(std::move(step), records_);
     ++scans_seen_;
 }
 
@@ -59,7 +60,7 @@ void RawlogSource::handleActions(const mrpt::obs::CActionCollection& acts) {
     accumulated_ = accumulated_.oplus({inc.x(), inc.y(), inc.phi()});
     ++odometry_records_;
     if (move->timestamp != INVALID_TIMESTAMP)
-        interp_.addOdometry({toSeconds(move->timestamp), accumulated_});
+        interp_.addOdometry({toSeconds(move->timestamp), accumulated_}, records_);
     else
         untimed_odometry_ = accumulated_;
 }

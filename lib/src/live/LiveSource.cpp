@@ -31,7 +31,10 @@ struct LiveSource::Impl {
     LiveSourceStats st;
 
     Impl(KobukiDriver& b, LidarDevice& l, LiveSourceOptions o)
-        : base(b), lidar(l), opt(std::move(o)), interpolator(opt.max_pending_scans) {}
+        : base(b),
+          lidar(l),
+          opt(std::move(o)),
+          interpolator(io::InputGuard("live", opt.source), opt.max_pending_scans) {}
 
     void run();
     void drain(bool take_scans = true);

@@ -1,9 +1,12 @@
 #include <rbpf/map/TiledGrid.h>
 
+#include <rbpf/core/Errors.h>
+
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <unordered_set>
@@ -71,8 +74,22 @@ void regrid(std::vector<std::shared_ptr<const T>>& tiles, int tx0, int ty0, int 
 
 }  // namespace
 
-TiledGrid::TiledGrid(double resolution, bool hit_means)
-    : resolution_(resolution), inv_resolution_(1.0 / resolution), hit_means_(hit_means) {}
+TiledGrid::TiledGrid(double resolution, bool hit_means, double max_extent)
+    : resolution_(resolution),
+      inv_resolution_(1.0 / resolution),
+      max_extent_(max_extent),
+      hit_means_(hit_means) {}
+
+void TiledGrid::checkExtent(double x0, double y0, double x1, double y1) const {
+    const double w = (x1 - x0 + 1.0) * resolution_, h = (y1 - y0 + 1.0) * resolution_;
+    if (max_extent_ > 0.0 && !(w <= max_extent_ && h <= max_extent_)) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "the map would span %.6g m x %.6g m, beyond max_map_extent = %.6g m", w, h,
+                      max_extent_);
+        throw RuntimeError(buf);
+    }
+}
 
 void TiledGrid::reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max) {
     if (ntx_ > 0 && tx_min >= tx0_ && ty_min >= ty0_ && tx_max < tx0_ + ntx_ &&
@@ -85,6 +102,8 @@ void TiledGrid::reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max) {
         ny0 = std::min(ny0, ty0_);
         nx1 = std::max(nx1, tx0_ + ntx_ - 1);
         ny1 = std::max(ny1, ty0_ + nty_ - 1);
+        checkExtent(0.0, 0.0, (nx1 - nx0 + 1.0) * kTileSize - 1.0,
+                    (ny1 - ny0 + 1.0) * kTileSize - 1.0);
         if (nx0 < tx0_) nx0 -= 2;
         if (ny0 < ty0_) ny0 -= 2;
         if (nx1 >= tx0_ + ntx_) nx1 += 2;
@@ -174,7 +193,6 @@ void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
                            const OccupancyUpdate& update) {
     const Pose2 sensor = robot.oplus(sensor_on_robot);
     const double usable = max_usable_range > 0.0 ? max_usable_range : sensor_max_range;
-    const int sx = cellX(sensor.x), sy = cellY(sensor.y);
 
     struct Ray {
         int x, y;
@@ -183,7 +201,10 @@ void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
     };
     std::vector<Ray> rays;
     rays.reserve(ranges.size());
-    int min_x = sx, max_x = sx, min_y = sy, max_y = sy;
+    // Bounds in cells, as doubles: checked against the extent before any becomes an int.
+    double lo_x = std::floor(sensor.x * inv_resolution_),
+           lo_y = std::floor(sensor.y * inv_resolution_);
+    double hi_x = lo_x, hi_y = lo_y;
     for (std::size_t k = 0; k < ranges.size(); ++k) {
         const double r = ranges[k];
         if (!std::isfinite(r) || r <= 0.0) continue;
@@ -197,14 +218,33 @@ void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
         const double a = sensor.theta + angle_min + static_cast<double>(k) * angle_increment;
         const double wx = (sensor.x + len * std::cos(a)) * inv_resolution_;
         const double wy = (sensor.y + len * std::sin(a)) * inv_resolution_;
-        const int ex = static_cast<int>(std::floor(wx)), ey = static_cast<int>(std::floor(wy));
-        rays.push_back({ex, ey, hit, wx - ex, wy - ey});
-        min_x = std::min(min_x, ex);
-        max_x = std::max(max_x, ex);
-        min_y = std::min(min_y, ey);
-        max_y = std::max(max_y, ey);
+        rays.push_back({0, 0, hit, wx, wy});
+        lo_x = std::min(lo_x, std::floor(wx));
+        hi_x = std::max(hi_x, std::floor(wx));
+        lo_y = std::min(lo_y, std::floor(wy));
+        hi_y = std::max(hi_y, std::floor(wy));
     }
     if (rays.empty()) return;
+    if (ntx_ > 0)
+        checkExtent(std::min(lo_x, static_cast<double>(tx0_) * kTileSize),
+                    std::min(lo_y, static_cast<double>(ty0_) * kTileSize),
+                    std::max(hi_x, (static_cast<double>(tx0_) + ntx_) * kTileSize - 1.0),
+                    std::max(hi_y, (static_cast<double>(ty0_) + nty_) * kTileSize - 1.0));
+    else
+        checkExtent(lo_x, lo_y, hi_x, hi_y);
+    const int sx = cellX(sensor.x), sy = cellY(sensor.y);
+    int min_x = sx, max_x = sx, min_y = sy, max_y = sy;
+    for (Ray& ray : rays) {
+        const double wx = ray.fx, wy = ray.fy;
+        ray.x = static_cast<int>(std::floor(wx));
+        ray.y = static_cast<int>(std::floor(wy));
+        ray.fx = wx - ray.x;
+        ray.fy = wy - ray.y;
+        min_x = std::min(min_x, ray.x);
+        max_x = std::max(max_x, ray.x);
+        min_y = std::min(min_y, ray.y);
+        max_y = std::max(max_y, ray.y);
+    }
     reserveTiles(min_x >> kTileBits, min_y >> kTileBits, max_x >> kTileBits, max_y >> kTileBits);
     const std::int16_t miss = toRaw(update.miss), hit = toRaw(update.hit),
                        clamp = toRaw(update.clamp);

@@ -30,6 +30,14 @@ long long parseInt(const std::string& text, const std::string& key, long long mi
     return v;
 }
 
+/// The field of `limits` that key "source.<name>" sets.
+double& limitsField(io::InputLimits& limits, const std::string& key) {
+    if (key == "source.max_speed") return limits.max_speed;
+    if (key == "source.max_turn_rate") return limits.max_turn_rate;
+    if (key == "source.max_time_gap") return limits.max_time_gap;
+    return limits.max_range;
+}
+
 bool parseBool(const std::string& text, const std::string& key) {
     if (const auto b = parseBoolean(text)) return *b;
     throw ConfigError("key '" + key + "': '" + text + "' is not a boolean");
@@ -49,6 +57,13 @@ void setKey(MapConfig& c, const std::string& key, const std::string& value) {
         c.params.push_back({key.substr(kParams.size()), value, key});
     } else if (key == "source.min_range") {
         c.source.min_range = parseReal(value, key);
+    } else if (key == "source.max_speed" || key == "source.max_turn_rate" ||
+               key == "source.max_time_gap" || key == "source.max_range") {
+        const double v = parseReal(value, key);
+        if (!(v > 0.0)) throw ConfigError("key '" + key + "' must be > 0");
+        limitsField(c.source.limits, key) = v;
+    } else if (key == "source.strict") {
+        c.source.limits.strict = parseBool(value, key);
     } else if (key == "output.octomap") {
         c.write_octomap = parseBool(value, key);
     } else if (key == "output.octomap_height") {
@@ -58,7 +73,8 @@ void setKey(MapConfig& c, const std::string& key, const std::string& value) {
         throw ConfigError(
             "unknown key '" + key +
             "' (known: filter.name, filter.particles, filter.seed, filter.params.<name>, "
-            "source.min_range, output.octomap, "
+            "source.min_range, source.max_speed, source.max_turn_rate, source.max_time_gap, "
+            "source.max_range, source.strict, output.octomap, "
             "output.octomap_height)");
     }
 }
@@ -125,6 +141,11 @@ std::string MapConfig::toYaml(const ParamSet& resolved) const {
         o << "    " << name << ": " << toText(value) << "\n";
     o << "source:\n"
       << "  min_range: " << source.min_range << "\n"
+      << "  max_speed: " << source.limits.max_speed << "\n"
+      << "  max_turn_rate: " << source.limits.max_turn_rate << "\n"
+      << "  max_time_gap: " << source.limits.max_time_gap << "\n"
+      << "  max_range: " << source.limits.max_range << "\n"
+      << "  strict: " << (source.limits.strict ? "true" : "false") << "\n"
       << "output:\n"
       << "  octomap: " << (write_octomap ? "true" : "false") << "\n"
       << "  octomap_height: " << octomap_height << "\n";

@@ -1,5 +1,9 @@
 #include <rbpf/run/Runner.h>
 
+#include <rbpf/core/Errors.h>
+
+#include <cstdio>
+#include <string>
 #include <utility>
 
 namespace rbpf::run {
@@ -10,7 +14,16 @@ Runner::Runner(std::unique_ptr<io::Source> source, filter::EnginePtr engine)
 std::optional<filter::StepStats> Runner::step() {
     std::optional<io::Step> s = source_->next();
     if (!s) return std::nullopt;
-    filter::StepStats stats = engine_->process(*s);
+    filter::StepStats stats;
+    try {
+        stats = engine_->process(*s);
+    } catch (const RuntimeError& e) {
+        // Name the step: which scan of which input the engine could not process.
+        char at[64];
+        std::snprintf(at, sizeof at, " (t = %.3f s)", s->timestamp);
+        throw RuntimeError(source_->name() + ": step " + std::to_string(s->index + 1) + at + ": " +
+                           e.what());
+    }
     record_.steps.push_back(stats);
     record_.online.push_back({s->timestamp, stats.best_pose});
     record_.odometry.push_back({s->timestamp, s->odometry});

@@ -23,6 +23,7 @@ struct RbpfParams {
     double angular_update = 0.5;     ///< rad of odometry rotation that triggers an update
     double max_usable_range = 30.0;  ///< m; longer beams carry free space only (<= 0: sensor max)
     int threads = 2;                 ///< worker threads for per-particle work (1 or 2)
+    double max_map_extent = 2000.0;  ///< m; a map wider or taller than this stops the run
 };
 
 /// ParamSpecs of RbpfParams, for plugins to extend with their own.

@@ -52,7 +52,9 @@ class TiledGrid {
     };
     static constexpr std::uint32_t kMeanCount = 1024;
 
-    explicit TiledGrid(double resolution = 0.05, bool hit_means = false);
+    /// A grid that would grow wider or taller than `max_extent` metres (<= 0: no limit) throws
+    /// RuntimeError instead, before allocating.
+    explicit TiledGrid(double resolution = 0.05, bool hit_means = false, double max_extent = 0.0);
 
     double resolution() const { return resolution_; }
     bool keepsHitMeans() const { return hit_means_; }
@@ -132,8 +134,12 @@ class TiledGrid {
     void castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss, std::int16_t hit,
                  std::int16_t clamp);
 
+    /// Throws RuntimeError when a grid spanning cells [x0, x1] x [y0, y1] exceeds max_extent_.
+    void checkExtent(double x0, double y0, double x1, double y1) const;
+
     double resolution_;
     double inv_resolution_;
+    double max_extent_;
     int tx0_ = 0, ty0_ = 0;  ///< tile coordinates of tiles_[0]
     int ntx_ = 0, nty_ = 0;
     std::vector<std::shared_ptr<const Tile>> tiles_;  ///< row-major, nullptr = unknown
