@@ -17,19 +17,6 @@ namespace rbpf::gui {
 namespace {
 constexpr qint64 kFrameIntervalMs = 33;  // ~30 frames per second at most
 
-/// Opens `path` as `rbpf info` does (io::openSource: io::detectLogFormat refuses a binary file
-/// that is no MRPT rawlog as "unknown log format: neither CARMEN text nor an MRPT rawlog").
-/// A text file is taken for CARMEN there; one without a single laser line, which the CARMEN
-/// reader would report as "no laser scans in this CARMEN log", is refused in the same words.
-std::unique_ptr<io::Source> openLogSource(const std::string& path) {
-    auto source = io::openSource(path);
-    // Before anything is read, a CARMEN source's progress is 1 only when its first pass over
-    // the file counted no FLASER, RLASER or ROBOTLASER1 line.
-    if (io::detectLogFormat(path) == io::LogFormat::Carmen && source->progress() >= 1.0)
-        throw IoError::at(path, 0, "unknown log format: neither CARMEN text nor an MRPT rawlog");
-    return source;
-}
-
 }  // namespace
 
 SessionWorker::SessionWorker(std::shared_ptr<const plugin::FilterRegistry> registry,
@@ -56,7 +43,8 @@ void SessionWorker::openLog(const QString& path, const SessionConfig& config) {
     if (live_) finishLive("another log was opened");
     try {
         const std::string p = path.toStdString();
-        auto source = openLogSource(p);
+        // As `rbpf info` opens it: a file of no known format is refused by io::openSource.
+        auto source = io::openSource(p);
         const io::LogSummary summary = io::summarizeLog(p);
         auto cache = std::make_shared<StepCache>(std::move(source));
         emit logOpened(path, QString::fromStdString(io::formatText(summary)),

@@ -110,3 +110,29 @@ TEST(BadInputCli, MissingOutFolder) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Times `needle` occurs in `text`.
+std::size_t occurrences(const std::string& text, const std::string& needle) {
+    std::size_t n = 0;
+    for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+    return n;
+}
+
+// Issue 24, bug 7: a text file that is no log (like /etc/hostname) is named so, once, by every
+// command, in the words of the reader (the GUI shows the same message).
+TEST(BadInputCli, TextFileThatIsNoLogIsOfNoKnownFormat) {
+    const auto p = tempFile("hostname", "build-host\n");
+    const std::string expected =
+        p.string() + ": unknown log format: neither CARMEN text nor an MRPT rawlog";
+    for (const std::string& command :
+         {rbpfExe() + " info " + shellQuote(p.string()), mapCommand(p.string())}) {
+        const auto r = runCommand(command);
+        EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+        EXPECT_EQ(occurrences(r.output, expected), 1u) << command << "\n" << r.output;
+        EXPECT_EQ(r.output.find("no laser scans"), std::string::npos) << r.output;
+    }
+}
+
+}  // namespace

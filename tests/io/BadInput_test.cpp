@@ -180,8 +180,19 @@ TEST(BadInput, RawlogWithoutLaserScans) {
 TEST(BadInput, CarmenLogWithoutScans) {
     test::TempDir dir;
     const std::string path = dir.file("odom.log");
-    test::writeText(path, "# nothing\nODOM 0 0 0 0 0 0 1 h 1\n");
-    expectMentions(ioErrorOf(path), "no laser scans");
+    test::writeText(path,
+                    "# nothing\nPARAM robot_front_laser_max 80 h 0\nODOM 0 0 0 0 0 0 1 h 1\n");
+    const std::string msg = ioErrorOf(path);
+    expectMentions(msg, "no laser scans in this CARMEN log");
+    EXPECT_EQ(msg.find("unknown log format"), std::string::npos) << msg;
+}
+
+TEST(BadInput, TextWithoutACarmenMessageIsOfNoKnownFormat) {
+    test::TempDir dir;
+    const std::string path = dir.file("hostname");
+    test::writeText(path, "build-host\n# a comment\nFLASERS are not lines of a log\n");
+    const std::string msg = ioErrorOf(path);
+    EXPECT_EQ(msg, path + ": unknown log format: neither CARMEN text nor an MRPT rawlog");
 }
 
 TEST(BadInput, CarmenLineWithTooFewFieldsNamesFileAndLine) {

@@ -7,9 +7,11 @@
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <sstream>
 
 namespace rbpf::io::detail {
@@ -30,6 +32,16 @@ void split(const std::string& line, std::vector<std::string>& tok) {
 
 bool isLaser(const std::string& t) { return t == "FLASER" || t == "RLASER" || t == "ROBOTLASER1"; }
 
+/// A CARMEN message name (carmen/logger's, as far as logs of laser robots hold them).
+bool isCarmenMessage(const std::string& t) {
+    static const char* const kNames[] = {
+        "PARAM",     "SYNC",        "ODOM",        "TRUEPOS",      "FLASER",    "RLASER",
+        "LASER3",    "LASER4",      "RAWLASER1",   "RAWLASER2",    "RAWLASER3", "RAWLASER4",
+        "RAWLASER5", "ROBOTLASER1", "ROBOTLASER2", "SONAR",        "BUMPER",    "GPSNMEA",
+        "NMEAGGA",   "NMEARMC",     "IMU",         "BASEVELOCITY", "ARM",       "VECTORMOVE"};
+    return std::any_of(std::begin(kNames), std::end(kNames), [&](const char* n) { return t == n; });
+}
+
 }  // namespace
 
 CarmenSource::CarmenSource(const std::string& path, const SourceOptions& options)
@@ -39,11 +51,13 @@ CarmenSource::CarmenSource(const std::string& path, const SourceOptions& options
     std::vector<std::string> tok;
     bool odom_times_increase = true;
     double last_odom_t = 0.0;
+    bool any_message = false;
     while (in_.readLine(line)) {
         std::size_t s = line.find_first_not_of(" \t");
         if (s == std::string::npos || line[s] == '#') continue;
         const std::size_t e = line.find_first_of(" \t", s);
         const std::string type = line.substr(s, e == std::string::npos ? e : e - s);
+        any_message = any_message || isCarmenMessage(type);
         if (isLaser(type)) ++total_scans_;
         if (type == "ODOM") {
             // Interpolating ODOM at scan times needs its timestamps to increase: intel's step
@@ -58,6 +72,9 @@ CarmenSource::CarmenSource(const std::string& path, const SourceOptions& options
             has_odom_lines_ = true;
         }
     }
+    // Text that is taken for CARMEN by its content (LogFormat) but holds not one CARMEN message.
+    if (!any_message)
+        throw IoError::at(path_, 0, "unknown log format: neither CARMEN text nor an MRPT rawlog");
     // Otherwise each laser line's own odometry fields (CARMEN's odometry at that scan) are used.
     has_odom_lines_ = has_odom_lines_ && odom_times_increase;
     in_.rewind();
