@@ -160,7 +160,7 @@ TEST(AnnealedGaEngine, RejectsInconsistentAlphaBounds) {
 
 TEST(AnnealedGaEngine, ParamSpecsCoverSectionTwelve) {
     const ParamSet ps(annealedGaParamSpecs());
-    EXPECT_EQ(ps.getString("mode"), "P");
+    EXPECT_EQ(ps.getString("mode"), "S");  // docs/TUNING.md; P is the paper's method
     EXPECT_EQ(ps.getString("alpha_schedule"), "quality");
     EXPECT_EQ(ps.getString("proposal_form"), "linear");
     EXPECT_DOUBLE_EQ(ps.getDouble("alpha_max"), 0.6);

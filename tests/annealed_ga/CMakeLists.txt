@@ -4,7 +4,8 @@ rbpf_add_test(annealed_ga_tests
   GaOperators_test.cpp
   GaResampler_test.cpp
   MoveSweep_test.cpp
-  AnnealedGaEngine_test.cpp)
+  AnnealedGaEngine_test.cpp
+  ParticleCount_test.cpp)
 target_link_libraries(annealed_ga_tests PRIVATE rbpf_annealed_ga)
 
 rbpf_add_test(annealed_ga_plugin_tests PluginEndToEnd_test.cpp)

@@ -64,6 +64,7 @@ TEST(GaResampler, ModePKeepsTheBestAndReplacesOnlyLow) {
             const filter::Particle best_before = pop.particles[best];
             const std::vector<filter::Particle> before = pop.particles;
             GaParams gp;
+            gp.mode = GaMode::P;
             gp.resample_after_ga = after;
             GaResampler r(gp);
             filter::StepStats stats;
@@ -111,7 +112,9 @@ TEST(GaResampler, EmptyLowClassFallsBackToSystematic) {
     w[4] = 1.0 - 9 * 0.051;
     double sq = 0.0;
     for (double v : w) sq += v * v;
-    GaResampler r{GaParams{}};
+    GaParams mode_p;
+    mode_p.mode = GaMode::P;
+    GaResampler r{mode_p};
     filter::StepStats stats;
     filter::Random rng(5);
     r.resample(room.ctx, pop.particles, w, 1.0 / sq, rng, stats);
