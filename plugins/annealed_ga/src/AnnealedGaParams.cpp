@@ -69,10 +69,6 @@ std::vector<ParamSpec> annealedGaParamSpecs() {
              "a skipped scan (below linear/angular_update) puts in each particle's path the climb "
              "on log L + log p_mot from its odometry pose (the scan's E3 target); no weight "
              "change, no map insert, and the next update still predicts from odometry"),
-        flag("match_prior", p.match_prior,
-             "E5 climbs on log L + log p_mot (the mode of the step's target E3) from the "
-             "prediction instead of on log L alone, so the match leaves the prediction only as "
-             "far as the scan's evidence outweighs the motion model"),
         integer("draws", p.draws, 1, 1024,
                 "draws from the proposal per particle: one is kept with probability "
                 "proportional to its weight (E10), and the particle's weight grows by their mean "
@@ -131,7 +127,6 @@ AnnealedGaParams annealedGaParamsFrom(const ParamSet& ps) {
     p.grid_arange = ps.getDouble("grid_angular_range");
     p.grid_astep = ps.getDouble("grid_angular_step");
     p.track_skipped = ps.getBool("track_skipped");
-    p.match_prior = ps.getBool("match_prior");
     p.draws = static_cast<int>(ps.getInt("draws"));
     if (p.alpha_min > p.alpha_max)
         throw ConfigError("parameter 'alpha_min' (" + std::to_string(p.alpha_min) +

@@ -152,12 +152,9 @@ void AnnealedProposal::propose(const filter::StepContext& ctx, filter::Particle&
 
     // E4-E5: predict with the motion mean, then climb the likelihood from there.
     const Pose2 x_pred = p.prev_pose.oplus(ctx.u);
-    std::function<double(const Pose2&)> prior;
-    if (p_.match_prior)
-        prior = [&](const Pose2& x) { return ctx.motion->logDensity(x, p.prev_pose, ctx.u); };
     const MatchResult m = p_.matcher == Matcher::Icp
                               ? icp_.match(*ctx.observation, p.map, *ctx.points, x_pred)
-                              : matcher_.match(*ctx.observation, p.map, *ctx.points, x_pred, prior);
+                              : matcher_.match(*ctx.observation, p.map, *ctx.points, x_pred);
     info.match_quality = m.quality;
     info.match_failed = failed(m);
     info.has_match = !info.match_failed;

@@ -36,8 +36,6 @@ struct ProposalParams {
     double grid_arange = 0.05;   ///< R_a, rad
     double grid_astep = 0.025;   ///< s_a, rad
     bool track_skipped = false;  ///< skipped scans' path poses: climb on L p_mot (no weight)
-    /// E5 climbs on log L + log p_mot, the mode of the step's target E3, instead of log L alone.
-    bool match_prior = false;
     /// M draws from q per particle, one kept (keepOneDraw in AnnealedProposal.h); 1 is the
     /// paper's single draw. 16: bench/draws.yaml.
     int draws = 16;
@@ -46,9 +44,9 @@ struct ProposalParams {
 /// The genetic resampler's options (ALGORITHM.md sections 4-7 and 12).
 struct GaParams {
     GaMode mode = GaMode::S;  ///< docs/TUNING.md: S is the default, P the paper's method
-    double beta = 0.5;    ///< act when N_eff < beta N (E16)
-    double k_high = 1.0;  ///< k_H of c_H = 1 + k_H sqrt(N/N_eff - 1) (E18)
-    double c_low = 0.5;   ///< c_L (E18), in units of 1/N
+    double beta = 0.5;        ///< act when N_eff < beta N (E16)
+    double k_high = 1.0;      ///< k_H of c_H = 1 + k_H sqrt(N/N_eff - 1) (E18)
+    double c_low = 0.5;       ///< c_L (E18), in units of 1/N
     double k1 = 1.0, k2 = 0.5, k3 = 1.0, k4 = 0.5;  ///< Srinivas-Patnaik constants (E19, E20)
     double pm_floor = 0.005;  ///< p_m >= this (E20); in mode S also p_c >= this
     double epsilon = 1e-9;    ///< skip the GA when f_max - f_avg < epsilon
