@@ -110,9 +110,9 @@ TEST(MapCliConfig, PrintConfigEchoesSetValues) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("particles: 12"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("seed: 3"), std::string::npos) << r.output;
-    // With no --filter, the paper's filter at its defaults.
+    // With no --filter, annealed-ga at its defaults: resample-move (docs/TUNING.md).
     EXPECT_NE(r.output.find("name: annealed-ga"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("mode: P"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("mode: S"), std::string::npos) << r.output;
 }
 
 TEST(MapCliConfig, YamlFileAndSetOverride) {
