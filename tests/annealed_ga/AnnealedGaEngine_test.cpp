@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rbpf::annealed_ga {
@@ -15,18 +16,24 @@ namespace {
 
 const std::string kAces = std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz";
 
+/// annealed-ga at 8 particles with `seed`, its defaults but for `settings` (name, value).
+filter::EngineConfig acesConfig(std::uint64_t seed,
+                                const std::vector<std::pair<std::string, std::string>>& settings) {
+    filter::EngineConfig config;
+    config.particles = 8;
+    config.seed = seed;
+    config.params = ParamSet(annealedGaParamSpecs());
+    for (const auto& [name, value] : settings) config.params.setFromText(name, value, name);
+    return config;
+}
+
 struct RunResult {
     std::vector<TimedPose> path;
     std::size_t ga_rounds = 0, resamplings = 0, failures = 0, updates = 0;
 };
 
 RunResult run(const std::string& mode, std::uint64_t seed, std::size_t steps) {
-    filter::EngineConfig config;
-    config.particles = 8;
-    config.seed = seed;
-    config.params = ParamSet(annealedGaParamSpecs());
-    config.params.setFromText("mode", mode, "mode");
-    auto engine = makeAnnealedGaEngine(config);
+    auto engine = makeAnnealedGaEngine(acesConfig(seed, {{"mode", mode}}));
     auto source = io::openSource(kAces);
     RunResult r;
     for (std::size_t i = 0; i < steps; ++i) {
@@ -94,12 +101,7 @@ struct WeightingRun {
 };
 
 WeightingRun runWeighting(const std::string& temper_cess, std::size_t steps) {
-    filter::EngineConfig config;
-    config.particles = 8;
-    config.seed = 4;
-    config.params = ParamSet(annealedGaParamSpecs());
-    config.params.setFromText("temper_cess", temper_cess, "temper_cess");
-    auto engine = makeAnnealedGaEngine(config);
+    auto engine = makeAnnealedGaEngine(acesConfig(4, {{"temper_cess", temper_cess}}));
     auto source = io::openSource(kAces);
     WeightingRun r;
     for (std::size_t i = 0; i < steps; ++i) {
@@ -199,14 +201,11 @@ struct TrackedRun {
 };
 
 TrackedRun runAces(bool track_skipped, std::size_t steps) {
-    filter::EngineConfig config;
-    config.particles = 8;
-    config.seed = 3;
-    config.params = ParamSet(annealedGaParamSpecs());
-    config.params.setFromText("track_skipped", track_skipped ? "true" : "false", "track_skipped");
     // GMapping's thresholds, so that aces has skipped scans to track.
-    config.params.setFromText("linear_update", "1", "linear_update");
-    config.params.setFromText("angular_update", "0.5", "angular_update");
+    const filter::EngineConfig config =
+        acesConfig(3, {{"track_skipped", track_skipped ? "true" : "false"},
+                       {"linear_update", "1"},
+                       {"angular_update", "0.5"}});
     EXPECT_EQ(annealedGaParamsFrom(config.params).proposal.track_skipped, track_skipped);
     auto engine = makeAnnealedGaEngine(config);
     auto source = io::openSource(kAces);

@@ -95,11 +95,16 @@ std::map<Key, std::vector<const RunResult*>> groupRuns(const std::vector<RunResu
     return g;
 }
 
-Interval metricInterval(const std::vector<const RunResult*>& runs, double RunResult::*field) {
+/// `field` of the runs that finished, in order.
+std::vector<double> okValues(const std::vector<const RunResult*>& runs, double RunResult::*field) {
     std::vector<double> v;
     for (const auto* r : runs)
         if (r->ok) v.push_back(r->*field);
-    return meanInterval95(v);
+    return v;
+}
+
+Interval metricInterval(const std::vector<const RunResult*>& runs, double RunResult::*field) {
+    return meanInterval95(okValues(runs, field));
 }
 
 bool anyFinite(const std::vector<RunResult>& results, const std::string& dataset,
@@ -161,19 +166,15 @@ void robustnessTable(std::ostringstream& md, const BenchSpec& spec,
         for (std::size_t n : sortedParticles(spec)) {
             const auto it = groups.find({dataset, f.label, n});
             if (it == groups.end()) continue;
-            std::vector<double> ate, loop, cpu;
-            for (const auto* r : it->second)
-                if (r->ok) {
-                    ate.push_back(r->ate_rmse);
-                    loop.push_back(r->loop_trans_m);
-                    cpu.push_back(r->cpu_s);
-                }
+            const std::vector<double> ate = okValues(it->second, &RunResult::ate_rmse);
             const Spread a = spreadOf(ate, 1.0);
             md << "| " << f.label << " | " << n << " | " << ate.size() << "/" << it->second.size()
                << " | " << triple(a) << " |";
-            if (loops) md << " " << triple(spreadOf(loop, 1.0)) << " |";
+            if (loops)
+                md << " " << triple(spreadOf(okValues(it->second, &RunResult::loop_trans_m), 1.0))
+                   << " |";
             md << " " << (a.n ? std::to_string(a.over) : std::string("-")) << " | "
-               << fixed(spreadOf(cpu, 0.0).mean, 2) << " |\n";
+               << fixed(metricInterval(it->second, &RunResult::cpu_s).mean, 2) << " |\n";
         }
     md << "\n";
 }
