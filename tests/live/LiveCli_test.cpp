@@ -6,6 +6,7 @@
 #include "RunCommand.h"
 
 #include <rbpf/core/Pose2.h>
+#include <rbpf/eval/Ate.h>
 #include <rbpf/sim/World.h>
 #include <rbpf/sim/WorldGenerator.h>
 
@@ -113,7 +114,7 @@ TEST(LiveCli, SimulatedTourMapsTheWorldAndReplaysToTheSameTrajectory) {
     const std::string out = dir.file("session");
     const auto r =
         runCommand("timeout 60 " + rbpfExe() + " live " + shellQuote(dir.file("live.yaml")) +
-                   " --simulated --out " + shellQuote(out) + " --particles 8 --seed 3");
+                   " --simulated --out " + shellQuote(out) + " --particles 30 --seed 3");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     for (const char* f : {"map.png", "map.pgm", "map.yaml", "trajectory.txt", "trajectory.tum",
                           "trajectory-online.txt", "odometry.txt", "report.json", "live.rawlog",
@@ -126,7 +127,30 @@ TEST(LiveCli, SimulatedTourMapsTheWorldAndReplaysToTheSameTrajectory) {
     EXPECT_EQ(jsonInt(live, "scans_received"), recorded) << live;
     EXPECT_EQ(jsonInt(live, "steps_processed"), recorded) << live;
 
-    // The map against the world: the odometry frame is the world seen from the start pose.
+    // The trajectory against the ground truth (same frame, same timestamps), after the best
+    // rigid alignment: a map may sit rotated by a fraction of a degree about the start (the
+    // start pose is all that fixes its frame), and that is no error.
+    const auto est = readTrajectory(out + "/trajectory.txt");
+    const auto truth = readTrajectory(out + "/ground-truth.txt");
+    ASSERT_EQ(est.size(), truth.size());
+    ASSERT_EQ(static_cast<long long>(est.size()), recorded);
+    std::vector<rbpf::Pose2> est_poses, truth_poses;
+    for (std::size_t i = 0; i < est.size(); ++i) {
+        est_poses.push_back({est[i].x, est[i].y, est[i].theta});
+        truth_poses.push_back({truth[i].x, truth[i].y, truth[i].theta});
+    }
+    const rbpf::Pose2 align = rbpf::eval::alignSE2(est_poses, truth_poses);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < est.size(); ++i) {
+        const auto p = align.oplus({est[i].x, est[i].y, 0.0});
+        worst = std::max(worst, std::hypot(p.x - truth[i].x, p.y - truth[i].y));
+    }
+    std::printf("trajectory: %zu poses, worst position error %.3f m after alignment (%.3f rad)\n",
+                est.size(), worst, align.theta);
+    EXPECT_LT(worst, 0.15);  // observed 0.031-0.052 m in the same 4 sessions
+
+    // The map against the world, in the same alignment: the odometry frame is the world seen
+    // from the start pose.
     const auto world = rbpf::sim::generateWorld(rbpf::sim::worldPreset("lab"), 1);
     const auto clearance = rbpf::sim::clearanceMap(world);
     double sx = 0, sy = 0, sth = 0;
@@ -138,27 +162,16 @@ TEST(LiveCli, SimulatedTourMapsTheWorldAndReplaysToTheSameTrajectory) {
     ASSERT_GT(pts.size(), 300u) << "occupied cells in map.pgm";
     std::size_t on_wall = 0;
     for (const auto& [x, y] : pts) {
-        const auto p = start.oplus({x, y, 0.0});
+        const auto p = start.oplus(align.oplus({x, y, 0.0}));
         const int cx = world.cellX(p.x), cy = world.cellY(p.y);
         if (!world.inside(cx, cy) || clearance[world.index(cx, cy)] <= 0.10) ++on_wall;
     }
     const double fraction = static_cast<double>(on_wall) / static_cast<double>(pts.size());
     std::printf("map: %zu occupied cells, %.1f %% within 0.10 m of a world wall\n", pts.size(),
                 100.0 * fraction);
-    // Observed 82.6-97.3 % over 8 sessions (live timing varies the filter's draws); a broken
-    // scan geometry or time base falls far below.
-    EXPECT_GT(fraction, 0.75);
-
-    // The trajectory against the ground truth (same frame, same timestamps).
-    const auto est = readTrajectory(out + "/trajectory.txt");
-    const auto truth = readTrajectory(out + "/ground-truth.txt");
-    ASSERT_EQ(est.size(), truth.size());
-    ASSERT_EQ(static_cast<long long>(est.size()), recorded);
-    double worst = 0.0;
-    for (std::size_t i = 0; i < est.size(); ++i)
-        worst = std::max(worst, std::hypot(est[i].x - truth[i].x, est[i].y - truth[i].y));
-    std::printf("trajectory: %zu poses, worst position error %.3f m\n", est.size(), worst);
-    EXPECT_LT(worst, 0.25);
+    // Observed 99.0-100 % over 4 sessions beside another test on 2 cores (live timing varies
+    // the data); a broken scan geometry or time base falls far below.
+    EXPECT_GT(fraction, 0.9);
 
     // The live odometry (driver + interpolation to scan times) against the ground truth.
     const auto odo = readTrajectory(out + "/odometry.txt");
@@ -174,7 +187,7 @@ TEST(LiveCli, SimulatedTourMapsTheWorldAndReplaysToTheSameTrajectory) {
     const auto m = runCommand("timeout 60 " + rbpfExe() + " map " +
                               shellQuote(out + "/live.rawlog") + " --out " + shellQuote(replay) +
                               " --filter basic --set linear_update=0.3 --set angular_update=0.25"
-                              " --set srr=0.01 --set stt=0.02 --particles 8 --seed 3 --quiet");
+                              " --set srr=0.01 --set stt=0.02 --particles 30 --seed 3 --quiet");
     ASSERT_EQ(m.exit_code, 0) << m.output;
     const auto again = readTrajectory(replay + "/trajectory.txt");
     ASSERT_EQ(again.size(), est.size());
