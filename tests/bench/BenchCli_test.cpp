@@ -118,7 +118,7 @@ void checkReportHasIntervalsAndProvenance(const fs::path& dir) {
 }
 
 void checkPlotsDecodeAsPng(const fs::path& dir) {
-    for (const char* name : {"ate", "time", "neff", "alpha"}) {
+    for (const char* name : {"ate", "time", "neff", "alpha", "error", "resampling"}) {
         const fs::path p = dir / "out" / "plots" / (std::string("corridor-") + name + ".png");
         ASSERT_TRUE(fs::exists(p)) << p;
         EXPECT_EQ(readFile(p).substr(1, 3), "PNG") << p;

@@ -86,6 +86,13 @@ TEST(Ate, HandComputedBentTrackWithUnmatchedPoses) {
     EXPECT_NEAR(r.median, std::sqrt(0.8), 1e-12);
     EXPECT_NEAR(r.max, 1.0, 1e-12);
     EXPECT_NEAR(r.alignment.theta, std::atan2(-0.6, 0.8), 1e-12);
+    // Per matched pose, in the estimate's order: its time and error.
+    ASSERT_EQ(r.errors.size(), 3u);
+    ASSERT_EQ(r.times.size(), 3u);
+    EXPECT_NEAR(r.errors[0], std::sqrt(0.2), 1e-12);
+    EXPECT_NEAR(r.errors[1], 1.0, 1e-12);
+    EXPECT_NEAR(r.errors[2], std::sqrt(0.8), 1e-12);
+    EXPECT_DOUBLE_EQ(r.times[2], 101.0);
 }
 
 TEST(Ate, AlignmentMinimisesSquaredError) {

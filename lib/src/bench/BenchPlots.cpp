@@ -4,6 +4,8 @@
 #include <rbpf/bench/Plot.h>
 #include <rbpf/bench/Stats.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/eval/Ate.h>
+#include <rbpf/eval/TrajectoryIO.h>
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +42,8 @@ Series perParticles(const std::vector<RunResult>& results, const std::string& da
     return s;
 }
 
-// Per-step `key` of a run's report.json against seconds since the first step.
+// Per-step `key` of a run's report.json against seconds since the first step (a boolean reads
+// as 0 or 1).
 Series overTime(const RunResult& run, const std::string& key) {
     Series s;
     s.label = run.label + " (N" + std::to_string(run.particles) + ")";
@@ -57,7 +60,10 @@ Series overTime(const RunResult& run, const std::string& key) {
     }
     double t0 = std::nan("");
     for (const auto& step : report["steps"].items) {
-        const double t = step["t"].number(), v = step[key].number();
+        const JsonValue& value = step[key];
+        const double t = step["t"].number();
+        const double v =
+            value.type == JsonValue::Type::Bool ? (value.boolean ? 1.0 : 0.0) : value.number();
         if (!std::isfinite(t)) continue;
         if (!std::isfinite(t0)) t0 = t;
         if (!std::isfinite(v)) continue;
@@ -67,14 +73,79 @@ Series overTime(const RunResult& run, const std::string& key) {
     return s;
 }
 
+// Logs without timestamps (all times equal): each point's index instead. True when it did.
+bool indexIfUntimed(std::vector<Series>& series) {
+    for (const Series& s : series)
+        if (!s.x.empty() && *std::max_element(s.x.begin(), s.x.end()) > 0.0) return false;
+    for (Series& s : series)
+        for (std::size_t i = 0; i < s.x.size(); ++i) s.x[i] = static_cast<double>(i);
+    return true;
+}
+
+// A run's position error per pose after the ATE alignment against `reference`, over seconds
+// since its first pose; empty when either file cannot be read.
+Series errorOverTime(const RunResult& run, const std::string& reference) {
+    Series s;
+    s.label = run.label + " (N" + std::to_string(run.particles) + ", seed " +
+              std::to_string(run.seed) + ")";
+    try {
+        const auto ate =
+            eval::computeAte(eval::readTrajectory((fs::path(run.dir) / "trajectory.txt").string()),
+                             eval::readTrajectory(reference));
+        for (std::size_t i = 0; i < ate.errors.size(); ++i) {
+            s.x.push_back(ate.times[i] - ate.times.front());
+            s.y.push_back(ate.errors[i]);
+        }
+    } catch (const IoError&) {
+        s.x.clear();
+        s.y.clear();
+    }
+    return s;
+}
+
+// Resampling rounds so far (report.json's per-step `resampled`) over seconds since the first step.
+Series resamplingsOverTime(const RunResult& run) {
+    Series s = overTime(run, "resampled");
+    s.label = run.label + " (N" + std::to_string(run.particles) + ", seed " +
+              std::to_string(run.seed) + ")";
+    double so_far = 0.0;
+    for (double& v : s.y) v = so_far += v;
+    return s;
+}
+
+// Per filter and particle count, the finished run with the largest ATE: the failures are
+// what the per-step error and resampling plots are for.
+std::vector<const RunResult*> worstRuns(const std::vector<RunResult>& results,
+                                        const std::string& dataset, const std::string& label) {
+    std::vector<const RunResult*> worst;
+    for (const auto& r : results) {
+        if (!r.ok || r.dataset != dataset || r.label != label || !std::isfinite(r.ate_rmse))
+            continue;
+        auto it = std::find_if(worst.begin(), worst.end(),
+                               [&](const RunResult* w) { return w->particles == r.particles; });
+        if (it == worst.end())
+            worst.push_back(&r);
+        else if (r.ate_rmse > (*it)->ate_rmse)
+            *it = &r;
+    }
+    std::sort(worst.begin(), worst.end(),
+              [](const RunResult* a, const RunResult* b) { return a->particles < b->particles; });
+    return worst;
+}
+
 }  // namespace
 
 std::vector<std::string> writePlots(const BenchSpec& spec, const std::vector<RunResult>& results,
                                     const std::string& plots_dir) {
     std::vector<std::string> written;
     for (const auto& d : spec.datasets) {
-        std::vector<Series> ate, time, neff, alpha;
+        std::vector<Series> ate, time, neff, alpha, error, resampled;
         for (const auto& f : spec.filters) {
+            for (const RunResult* w : worstRuns(results, d.name, f.label)) {
+                if (!d.reference.empty())
+                    if (Series e = errorOverTime(*w, d.reference); !e.x.empty()) error.push_back(e);
+                resampled.push_back(resamplingsOverTime(*w));
+            }
             ate.push_back(perParticles(results, d.name, f.label, &RunResult::ate_rmse));
             time.push_back(perParticles(results, d.name, f.label, &RunResult::wall_s));
             const RunResult* rep = nullptr;
@@ -92,12 +163,29 @@ std::vector<std::string> writePlots(const BenchSpec& spec, const std::vector<Run
                       "particles", "ATE RMSE (m)", ate);
         writeLinePlot(base + "-time.png", d.name + ": wall time vs particles (mean over seeds)",
                       "particles", "wall time (s)", time);
+        const auto axis = [](std::vector<Series>& series, const char* what) {
+            return indexIfUntimed(series) ? std::string(what) : std::string("log time (s)");
+        };
+        std::string x_label = axis(neff, "filter update");
         writeLinePlot(base + "-neff.png", d.name + ": N_eff per filter update (one run each)",
-                      "log time (s)", "N_eff", neff);
+                      x_label, "N_eff", neff);
+        x_label = axis(alpha, "filter update");
         writeLinePlot(base + "-alpha.png", d.name + ": mean alpha per filter update (one run each)",
-                      "log time (s)", "alpha", alpha);
+                      x_label, "alpha", alpha);
         for (const char* k : {"-ate.png", "-time.png", "-neff.png", "-alpha.png"})
             written.push_back(base + k);
+        if (!error.empty()) {
+            x_label = axis(error, "pose");
+            writeLinePlot(base + "-error.png",
+                          d.name + ": position error after alignment, worst seed per N", x_label,
+                          "error (m)", error);
+            written.push_back(base + "-error.png");
+        }
+        x_label = axis(resampled, "filter update");
+        writeLinePlot(base + "-resampling.png",
+                      d.name + ": resampling rounds so far, worst seed per N", x_label, "rounds",
+                      resampled);
+        written.push_back(base + "-resampling.png");
     }
     return written;
 }

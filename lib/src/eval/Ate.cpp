@@ -53,17 +53,19 @@ AteResult computeAte(const std::vector<TimedPose>& estimate,
     }
     r.alignment = alignSE2(est, ref);
 
-    std::vector<double> errors;
-    errors.reserve(matches.size());
+    r.times.reserve(matches.size());
+    r.errors.reserve(matches.size());
     double sum = 0.0, sum_sq = 0.0;
     for (std::size_t i = 0; i < est.size(); ++i) {
         // Only the position of alignment (+) estimate matters here; its heading is not scored.
         const Pose2 moved = r.alignment.oplus(Pose2{est[i].x, est[i].y, 0.0});
         const double e = std::hypot(moved.x - ref[i].x, moved.y - ref[i].y);
-        errors.push_back(e);
+        r.times.push_back(estimate[matches[i].estimate].t);
+        r.errors.push_back(e);
         sum += e;
         sum_sq += e * e;
     }
+    std::vector<double> errors = r.errors;
     const double n = static_cast<double>(errors.size());
     r.rmse = std::sqrt(sum_sq / n);
     r.mean = sum / n;
