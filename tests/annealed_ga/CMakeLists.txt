@@ -5,7 +5,8 @@ rbpf_add_test(annealed_ga_tests
   GaResampler_test.cpp
   MoveSweep_test.cpp
   AnnealedGaEngine_test.cpp
-  ParticleCount_test.cpp)
+  ParticleCount_test.cpp
+  TwoHypotheses_test.cpp)
 target_link_libraries(annealed_ga_tests PRIVATE rbpf_annealed_ga)
 
 rbpf_add_test(annealed_ga_plugin_tests PluginEndToEnd_test.cpp)
