@@ -22,7 +22,7 @@ TEST(MainWindowShortcutsTest, NoTwoActionsShareAShortcut) {
     for (auto it = owners.cbegin(); it != owners.cend(); ++it)
         EXPECT_EQ(it.value().size(), 1)
             << it.key().toStdString() << " is bound to " << it.value().join(", ").toStdString();
-    // The README documents Ctrl+T for Live > Stop live session.
+    // docs/LIVE.md documents Ctrl+T for Live > Stop live session.
     ASSERT_TRUE(owners.contains("Ctrl+T"));
     EXPECT_EQ(owners["Ctrl+T"], QStringList{"Stop live session"});
     EXPECT_EQ(owners["Ctrl+Shift+T"], QStringList{"Export trajectory..."});
