@@ -1,6 +1,8 @@
 # Issue 3: can annealed-ga with N = 8 reach GMapping-30's ATE 0.131 m / loop 0.070 m on intel?
+# The likelihood options lf_subcell, lf_hit_means and lf_free_check measured below were removed
+# (docs/TUNING.md: no default used them and none was better on every log); their rows are gone.
 # The default against the settings ALGORITHM.md leaves open that came closest in the hand sweep
-# of 2026-12-13 (/tmp/tune, one job at a time, niced). 10 seeds x 9 configurations = 90 runs.
+# of 2026-12-13 (/tmp/tune, one job at a time, niced). 10 seeds x 6 configurations = 60 runs.
 # Run: rbpf bench bench/intel-tune.yaml --out /tmp/intel-tune -j 2 --quiet
 # Time (shared machine): about 5 s CPU per run (lf_subcell about 9 s, lf_hit_means about 13 s),
 # 90 runs, so about 6 min with -j 2.
@@ -448,15 +450,6 @@ filters:
   - label: max_usable_range=15
     filter: annealed-ga
     params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, max_usable_range: 15, threads: 1}
-  - label: lf_subcell
-    filter: annealed-ga
-    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, lf_subcell: true, threads: 1}
-  - label: lf_hit_means
-    filter: annealed-ga
-    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, lf_hit_means: true, threads: 1}
-  - label: lf_free_check
-    filter: annealed-ga
-    params: {mode: P, draws: 1, occ_log_odds_miss: -0.4, lf_free_check: true, threads: 1}
 particles: [8]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 # Pinned to the update thresholds and weighting these figures were measured with (the

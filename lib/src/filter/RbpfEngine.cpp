@@ -49,7 +49,7 @@ RbpfEngine::RbpfEngine(const RbpfParams& params, std::size_t particles, std::uin
     if (!proposal_ || !resampler_)
         throw RuntimeError("RbpfEngine needs a proposal and a resampler");
     particles_.assign(
-        n_, Particle(params_.resolution, params_.likelihood.hit_means, params_.max_map_extent));
+        n_, Particle(params_.resolution, params_.max_map_extent));
 }
 
 RbpfEngine::~RbpfEngine() = default;

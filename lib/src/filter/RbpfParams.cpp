@@ -32,15 +32,6 @@ std::vector<ParamSpec> rbpfCommonParams() {
              "likelihood field: nearest-obstacle search radius (m)"),
         integer("lf_decimation", d.likelihood.decimation, 1, 1000,
                 "likelihood field: use every n-th valid beam"),
-        flag("lf_subcell", d.likelihood.subcell,
-             "likelihood field: distance from the point itself (not its cell centre) to the "
-             "nearest occupied cell centre, so the likelihood is continuous in the pose (E2)"),
-        flag("lf_hit_means", d.likelihood.hit_means,
-             "likelihood field: distance from the point to the mean of the beam endpoints in the "
-             "nearest occupied cell (GMapping's cell mean; the maps keep per-cell endpoint means)"),
-        flag("lf_free_check", d.likelihood.free_check,
-             "likelihood field: an occupied cell counts only if the cell at the same offset from "
-             "a point sqrt(2) cells back along the beam is not occupied (GMapping's free test)"),
         real("lambda", d.likelihood.lambda, 1e-6, 1.0,
              "tempering exponent of the likelihood, the same everywhere"),
         real("beta", d.beta, 0.0, 1.0, "resample when N_eff < beta N (E16)"),
@@ -79,9 +70,6 @@ RbpfParams fromParamSet(const ParamSet& ps) {
     p.likelihood.z_max = ps.getDouble("lf_z_max");
     p.likelihood.max_corr_dist = ps.getDouble("lf_max_corr_dist");
     p.likelihood.decimation = static_cast<int>(ps.getInt("lf_decimation"));
-    p.likelihood.subcell = ps.getBool("lf_subcell");
-    p.likelihood.hit_means = ps.getBool("lf_hit_means");
-    p.likelihood.free_check = ps.getBool("lf_free_check");
     p.likelihood.lambda = ps.getDouble("lambda");
     p.beta = ps.getDouble("beta");
     p.temper_cess = ps.getDouble("temper_cess");

@@ -74,11 +74,8 @@ void regrid(std::vector<std::shared_ptr<const T>>& tiles, int tx0, int ty0, int 
 
 }  // namespace
 
-TiledGrid::TiledGrid(double resolution, bool hit_means, double max_extent)
-    : resolution_(resolution),
-      inv_resolution_(1.0 / resolution),
-      max_extent_(max_extent),
-      hit_means_(hit_means) {}
+TiledGrid::TiledGrid(double resolution, double max_extent)
+    : resolution_(resolution), inv_resolution_(1.0 / resolution), max_extent_(max_extent) {}
 
 void TiledGrid::checkExtent(double x0, double y0, double x1, double y1) const {
     const double w = (x1 - x0 + 1.0) * resolution_, h = (y1 - y0 + 1.0) * resolution_;
@@ -111,7 +108,6 @@ void TiledGrid::reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max) {
     }
     const int nw = nx1 - nx0 + 1, nh = ny1 - ny0 + 1;
     regrid(tiles_, tx0_, ty0_, ntx_, nty_, nx0, ny0, nw, nh);
-    if (hit_means_) regrid(means_, tx0_, ty0_, ntx_, nty_, nx0, ny0, nw, nh);
     tx0_ = nx0;
     ty0_ = ny0;
     ntx_ = nw;
@@ -120,24 +116,6 @@ void TiledGrid::reserveTiles(int tx_min, int ty_min, int tx_max, int ty_max) {
 
 TiledGrid::Tile& TiledGrid::writableTile(int cx, int cy) {
     return writableSlot(tiles_[static_cast<std::size_t>(slotOf(cx, cy))]);
-}
-
-void TiledGrid::addHitMean(int cx, int cy, double fx, double fy) {
-    HitMean& m =
-        writableSlot(means_[static_cast<std::size_t>(slotOf(cx, cy))]).cells[index(cx, cy)];
-    m.n = std::min(m.n + 1, kMeanCount);
-    m.x += static_cast<float>((fx - m.x) / m.n);
-    m.y += static_cast<float>((fy - m.y) / m.n);
-}
-
-bool TiledGrid::hitMean(int cx, int cy, double& wx, double& wy) const {
-    const MeanTile* t = meanTileOf(cx, cy);
-    if (!t) return false;
-    const HitMean& m = t->cells[index(cx, cy)];
-    if (m.n == 0) return false;
-    wx = (cx + static_cast<double>(m.x)) * resolution_;
-    wy = (cy + static_cast<double>(m.y)) * resolution_;
-    return true;
 }
 
 void TiledGrid::addLogOdds(int cx, int cy, double delta, double clamp) {
@@ -197,7 +175,7 @@ void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
     struct Ray {
         int x, y;
         bool hit;
-        double fx, fy;  ///< the endpoint in its cell, from the corner (cells)
+        double wx, wy;  ///< the endpoint (cells)
     };
     std::vector<Ray> rays;
     rays.reserve(ranges.size());
@@ -235,11 +213,8 @@ void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
     const int sx = cellX(sensor.x), sy = cellY(sensor.y);
     int min_x = sx, max_x = sx, min_y = sy, max_y = sy;
     for (Ray& ray : rays) {
-        const double wx = ray.fx, wy = ray.fy;
-        ray.x = static_cast<int>(std::floor(wx));
-        ray.y = static_cast<int>(std::floor(wy));
-        ray.fx = wx - ray.x;
-        ray.fy = wy - ray.y;
+        ray.x = static_cast<int>(std::floor(ray.wx));
+        ray.y = static_cast<int>(std::floor(ray.wy));
         min_x = std::min(min_x, ray.x);
         max_x = std::max(max_x, ray.x);
         min_y = std::min(min_y, ray.y);
@@ -248,10 +223,7 @@ void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
     reserveTiles(min_x >> kTileBits, min_y >> kTileBits, max_x >> kTileBits, max_y >> kTileBits);
     const std::int16_t miss = toRaw(update.miss), hit = toRaw(update.hit),
                        clamp = toRaw(update.clamp);
-    for (const Ray& ray : rays) {
-        castRay(sx, sy, ray.x, ray.y, ray.hit, miss, hit, clamp);
-        if (hit_means_ && ray.hit) addHitMean(ray.x, ray.y, ray.fx, ray.fy);
-    }
+    for (const Ray& ray : rays) castRay(sx, sy, ray.x, ray.y, ray.hit, miss, hit, clamp);
 }
 
 bool TiledGrid::bounds(int& cx_min, int& cy_min, int& cx_max, int& cy_max) const {
@@ -279,24 +251,18 @@ std::size_t TiledGrid::tileCount() const {
 }
 
 std::size_t TiledGrid::bytes() const {
-    const auto mean_tiles =
-        std::count_if(means_.begin(), means_.end(), [](const auto& t) { return t != nullptr; });
-    return tileCount() * sizeof(Tile) + static_cast<std::size_t>(mean_tiles) * sizeof(MeanTile) +
-           (tiles_.size() + means_.size()) * sizeof(tiles_[0]) + sizeof(*this);
+    return tileCount() * sizeof(Tile) + tiles_.size() * sizeof(tiles_[0]) + sizeof(*this);
 }
 
 std::size_t TiledGrid::sharedBytes(const std::vector<const TiledGrid*>& grids) {
     std::unordered_set<const Tile*> unique;
-    std::unordered_set<const MeanTile*> unique_means;
     std::size_t index_bytes = 0;
     for (const TiledGrid* g : grids) {
-        index_bytes += (g->tiles_.size() + g->means_.size()) * sizeof(g->tiles_[0]) + sizeof(*g);
+        index_bytes += g->tiles_.size() * sizeof(g->tiles_[0]) + sizeof(*g);
         for (const auto& t : g->tiles_)
             if (t) unique.insert(t.get());
-        for (const auto& t : g->means_)
-            if (t) unique_means.insert(t.get());
     }
-    return unique.size() * sizeof(Tile) + unique_means.size() * sizeof(MeanTile) + index_bytes;
+    return unique.size() * sizeof(Tile) + index_bytes;
 }
 
 bool TiledGrid::sharesTileWith(const TiledGrid& other, int cx, int cy) const {

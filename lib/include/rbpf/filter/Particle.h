@@ -69,8 +69,8 @@ struct Particle {
     bool tracked = false;
     Pose2 track;
 
-    explicit Particle(double resolution = 0.05, bool hit_means = false, double max_extent = 0.0)
-        : map(resolution, hit_means, max_extent) {}
+    explicit Particle(double resolution = 0.05, double max_extent = 0.0)
+        : map(resolution, max_extent) {}
 };
 
 }  // namespace rbpf::filter

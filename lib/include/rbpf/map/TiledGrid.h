@@ -27,9 +27,6 @@ struct OccupancyUpdate {
 /// [cx*res, (cx+1)*res) x [cy*res, (cy+1)*res) in the world frame (metres). The grid grows as
 /// cells are written; unwritten cells read as log-odds 0 (p = 0.5). Not thread-safe for one
 /// object; distinct grids sharing tiles may be written from different threads.
-/// A grid made with `hit_means` also keeps, per cell, the mean position of the beam endpoints
-/// that fell in it (GMapping's cell.mean(), ALGORITHM.md section 10), in tiles of their own
-/// (only where endpoints fell), shared and copied on write the same way.
 class TiledGrid {
    public:
     static constexpr int kTileBits = 5;
@@ -40,24 +37,12 @@ class TiledGrid {
     struct Tile {
         std::array<std::int16_t, kTileSize * kTileSize> cells{};
     };
-    /// Running mean of the endpoints in a cell, from the cell's lower-left corner in cells;
-    /// n endpoints so far (capped at kMeanCount, after which the mean keeps following new
-    /// endpoints with weight 1 / kMeanCount); n = 0: none.
-    struct HitMean {
-        float x = 0.0f, y = 0.0f;
-        std::uint32_t n = 0;
-    };
-    struct MeanTile {
-        std::array<HitMean, kTileSize * kTileSize> cells{};
-    };
-    static constexpr std::uint32_t kMeanCount = 1024;
 
     /// A grid that would grow wider or taller than `max_extent` metres (<= 0: no limit) throws
     /// RuntimeError instead, before allocating.
-    explicit TiledGrid(double resolution = 0.05, bool hit_means = false, double max_extent = 0.0);
+    explicit TiledGrid(double resolution = 0.05, double max_extent = 0.0);
 
     double resolution() const { return resolution_; }
-    bool keepsHitMeans() const { return hit_means_; }
     int cellX(double x) const { return static_cast<int>(std::floor(x * inv_resolution_)); }
     int cellY(double y) const { return static_cast<int>(std::floor(y * inv_resolution_)); }
 
@@ -102,21 +87,12 @@ class TiledGrid {
         const std::ptrdiff_t i = slotOf(cx, cy);
         return i < 0 ? nullptr : tiles_[static_cast<std::size_t>(i)].get();
     }
-    /// Hit-mean tile by cell, nullptr when no endpoint fell in it (or no means are kept).
-    const MeanTile* meanTileOf(int cx, int cy) const {
-        const std::ptrdiff_t i = means_.empty() ? -1 : slotOf(cx, cy);
-        return i < 0 ? nullptr : means_[static_cast<std::size_t>(i)].get();
-    }
-    /// World position of the mean endpoint of a cell; false (wx, wy untouched) when none fell in
-    /// it.
-    bool hitMean(int cx, int cy, double& wx, double& wy) const;
-
     static int index(int cx, int cy) {
         return ((cy & (kTileSize - 1)) << kTileBits) | (cx & (kTileSize - 1));
     }
 
    private:
-    /// Index in tiles_ (and means_) of the tile holding cell (cx, cy); -1 outside the index.
+    /// Index in tiles_ of the tile holding cell (cx, cy); -1 outside the index.
     std::ptrdiff_t slotOf(int cx, int cy) const {
         const int tx = (cx >> kTileBits) - tx0_, ty = (cy >> kTileBits) - ty0_;
         if (static_cast<unsigned>(tx) >= static_cast<unsigned>(ntx_) ||
@@ -129,8 +105,6 @@ class TiledGrid {
     /// The writable tile holding (cx, cy), which must lie inside the index: allocates an
     /// unknown tile or clones a shared one.
     Tile& writableTile(int cx, int cy);
-    /// Adds an endpoint at (fx, fy) cells from the corner of cell (cx, cy) to its mean.
-    void addHitMean(int cx, int cy, double fx, double fy);
     void castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss, std::int16_t hit,
                  std::int16_t clamp);
 
@@ -143,8 +117,6 @@ class TiledGrid {
     int tx0_ = 0, ty0_ = 0;  ///< tile coordinates of tiles_[0]
     int ntx_ = 0, nty_ = 0;
     std::vector<std::shared_ptr<const Tile>> tiles_;  ///< row-major, nullptr = unknown
-    bool hit_means_ = false;
-    std::vector<std::shared_ptr<const MeanTile>> means_;  ///< as tiles_ when hit_means_, else empty
 };
 
 }  // namespace rbpf::map
