@@ -16,8 +16,7 @@ bool isOccupied(const map::TiledGrid& grid, int x, int y) {
 
 }  // namespace
 
-LikelihoodField::LikelihoodField(const LikelihoodParams& params, double resolution)
-    : p_(params) {
+LikelihoodField::LikelihoodField(const LikelihoodParams& params, double resolution) : p_(params) {
     if (!(resolution > 0.0)) throw ConfigError("resolution must be > 0");
     if (!(p_.std_hit > 0.0)) throw ConfigError("lf_std_hit must be > 0");
     if (p_.decimation < 1) throw ConfigError("lf_decimation must be >= 1");

@@ -48,8 +48,7 @@ RbpfEngine::RbpfEngine(const RbpfParams& params, std::size_t particles, std::uin
     if (n_ == 0) throw ConfigError("particles must be >= 1");
     if (!proposal_ || !resampler_)
         throw RuntimeError("RbpfEngine needs a proposal and a resampler");
-    particles_.assign(
-        n_, Particle(params_.resolution, params_.max_map_extent));
+    particles_.assign(n_, Particle(params_.resolution, params_.max_map_extent));
 }
 
 RbpfEngine::~RbpfEngine() = default;
