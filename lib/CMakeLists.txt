@@ -1,5 +1,7 @@
-# rbpf_core: the Qt-free library every app and plugin links.
-find_package(mrpt-hwdrivers REQUIRED)  # live lidars (src/live)
+# The libraries, by role (docs/ARCHITECTURE.md): rbpf_core (io, map, filter, plugin, eval,
+# export, run), which every front end and plugin links, and beside it rbpf_sim (the world
+# simulator), rbpf_bench, rbpf_live (the drivers), rbpf_devsim (the device simulators) and
+# rbpf_live_session (live sessions). Only rbpf_live links MRPT's hwdrivers.
 add_library(rbpf_core SHARED)
 add_library(rbpf::core ALIAS rbpf_core)
 rbpf_target_defaults(rbpf_core)
@@ -9,8 +11,7 @@ target_include_directories(rbpf_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rbpf_core
   PUBLIC mrpt::maps mrpt::obs mrpt::poses mrpt::containers mrpt::system Eigen3::Eigen
-  PRIVATE mrpt::io mrpt::slam mrpt::hwdrivers ${OpenCV_LIBS} octomap ZLIB::ZLIB PkgConfig::FYAML
-  ${CMAKE_DL_LIBS})
+  PRIVATE mrpt::io ${OpenCV_LIBS} octomap ZLIB::ZLIB PkgConfig::FYAML ${CMAKE_DL_LIBS})
 target_include_directories(rbpf_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(rbpf_core PRIVATE
   RBPF_VERSION="${PROJECT_VERSION}"
@@ -20,6 +21,18 @@ target_precompile_headers(rbpf_core PRIVATE
   <mrpt/maps/COccupancyGridMap2D.h>
   <mrpt/obs/CObservation2DRangeScan.h>
   <vector> <string> <memory>)
+
+# rbpf_add_library(name SOURCES... [LINK libs...]): one of the libraries beside the core.
+function(rbpf_add_library target)
+  cmake_parse_arguments(LIB "" "" "SOURCES;LINK" ${ARGN})
+  add_library(${target} SHARED ${LIB_SOURCES})
+  rbpf_target_defaults(${target})
+  string(REPLACE "_" "-" file_name "${target}")
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${file_name} VERSION ${PROJECT_VERSION})
+  target_link_libraries(${target} PUBLIC rbpf_core ${LIB_LINK})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
 
 add_subdirectory(src/core)
 add_subdirectory(src/io)
@@ -35,4 +48,6 @@ add_subdirectory(src/bench)
 
 install(TARGETS rbpf_core EXPORT rbpfTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/rbpf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The core's public headers (what plugins build against); the other libraries' stay in the tree.
+install(DIRECTORY include/rbpf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  PATTERN "live" EXCLUDE PATTERN "sim" EXCLUDE PATTERN "bench" EXCLUDE)

@@ -1,15 +1,29 @@
-add_executable(rbpf
-  main.cpp
-  Args.cpp
+# `rbpf` (main.cpp) only dispatches: each command runs in the tool that links what it needs.
+# The tools live in <prefix>/libexec, beside bin/, in the build tree as in the install tree.
+add_executable(rbpf main.cpp)
+rbpf_target_defaults(rbpf)
+install(TARGETS rbpf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_library(rbpf_cli_common STATIC Args.cpp ProgressLine.cpp ToolMain.cpp)
+rbpf_target_defaults(rbpf_cli_common)
+target_link_libraries(rbpf_cli_common PUBLIC rbpf::core)
+
+set(rbpf_tool_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBEXECDIR}")
+add_executable(rbpf-tools
+  ToolsMain.cpp
   MapCommand.cpp
-  ProgressLine.cpp
   EvalCommand.cpp
   ConvertCommand.cpp
   InfoCommand.cpp
   FiltersCommand.cpp
   SimCommand.cpp
-  BenchCommand.cpp
-  LiveCommand.cpp)
-rbpf_target_defaults(rbpf)
-target_link_libraries(rbpf PRIVATE rbpf::core)
-install(TARGETS rbpf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  BenchCommand.cpp)
+add_executable(rbpf-live LiveMain.cpp LiveCommand.cpp)
+target_link_libraries(rbpf-tools PRIVATE rbpf_cli_common rbpf_sim rbpf_bench)
+target_link_libraries(rbpf-live PRIVATE rbpf_cli_common rbpf_live_session)
+foreach(tool rbpf-tools rbpf-live)
+  rbpf_target_defaults(${tool})
+  set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${rbpf_tool_dir}")
+  install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR})
+endforeach()
+add_dependencies(rbpf rbpf-tools rbpf-live)

@@ -1,12 +1,15 @@
-#include "Commands.h"
-
-#include <rbpf/core/Errors.h>
-
+// `rbpf`: the command line's front door. It prints the usage and hands every command to the
+// tool that runs it, so that `rbpf --help` loads nothing and `rbpf map` does not load the live
+// stack: rbpf-tools (map, eval, convert, info, filters, sim, bench) and rbpf-live (live), both in
+// <prefix>/libexec beside <prefix>/bin (the build tree has the same layout).
+#include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
-#include <exception>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace {
 
@@ -36,6 +39,16 @@ constexpr const char* kUsage =
     "exit codes: 0 success, 1 bad usage or config, 2 unreadable or invalid input, 3 runtime "
     "failure\n";
 
+/// <this executable's folder>/../libexec/<tool>; empty when /proc/self/exe cannot be read.
+std::string toolPath(const char* tool) {
+    char buf[PATH_MAX];
+    const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+    if (n <= 0) return {};
+    std::string exe(buf, static_cast<std::size_t>(n));
+    const auto slash = exe.rfind('/');
+    return exe.substr(0, slash == std::string::npos ? 0 : slash) + "/../libexec/" + tool;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,26 +58,20 @@ int main(int argc, char** argv) {
         return argc < 2 ? 1 : 0;
     }
     const std::string command = argv[1];
-    const std::vector<std::string> args(argv + 2, argv + argc);
-    try {
-        if (command == "map") return rbpf::cli::runMap(args);
-        if (command == "eval") return rbpf::cli::runEval(args);
-        if (command == "convert") return rbpf::cli::runConvert(args);
-        if (command == "info") return rbpf::cli::runInfo(args);
-        if (command == "filters") return rbpf::cli::runFilters(args);
-        if (command == "sim") return rbpf::cli::runSim(args);
-        if (command == "live") return rbpf::cli::runLive(args);
-        if (command == "bench") return rbpf::cli::runBench(args);
+    const char* tool = nullptr;
+    for (const char* c : {"map", "eval", "convert", "info", "filters", "sim", "bench"})
+        if (command == c) tool = "rbpf-tools";
+    if (command == "live") tool = "rbpf-live";
+    if (!tool) {
         std::fprintf(stderr, "rbpf: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return 1;
-    } catch (const rbpf::ConfigError& e) {
-        std::fprintf(stderr, "rbpf %s: %s\n", command.c_str(), e.what());
-        return 1;
-    } catch (const rbpf::IoError& e) {
-        std::fprintf(stderr, "rbpf %s: %s\n", command.c_str(), e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "rbpf %s: error: %s\n", command.c_str(), e.what());
-        return 3;
     }
+    const std::string path = toolPath(tool);
+    std::vector<char*> args(argv, argv + argc);
+    args.push_back(nullptr);
+    args[0] = const_cast<char*>(path.c_str());
+    ::execv(path.c_str(), args.data());
+    std::fprintf(stderr, "rbpf %s: error: cannot run %s: %s\n", command.c_str(),
+                 path.empty() ? tool : path.c_str(), std::strerror(errno));
+    return 3;
 }

@@ -17,7 +17,7 @@ add_library(rbpf_studio_gui STATIC
 rbpf_target_defaults(rbpf_studio_gui)
 set_target_properties(rbpf_studio_gui PROPERTIES AUTOMOC ON)
 target_include_directories(rbpf_studio_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(rbpf_studio_gui PUBLIC rbpf::core Qt5::Widgets Qt5::Charts)
+target_link_libraries(rbpf_studio_gui PUBLIC rbpf::core rbpf_live_session Qt5::Widgets Qt5::Charts)
 
 add_executable(rbpf-studio main.cpp)
 rbpf_target_defaults(rbpf-studio)

@@ -1,9 +1,13 @@
-target_sources(rbpf_core PRIVATE
-  Stats.cpp
-  MapQuality.cpp
-  JsonReader.cpp
-  Plot.cpp
-  BenchSpec.cpp
-  BenchRunner.cpp
-  BenchReport.cpp
-  BenchPlots.cpp)
+# rbpf_bench: bench specs, their runs as `rbpf map` processes, the scoring, tables and plots.
+rbpf_add_library(rbpf_bench
+  SOURCES
+    Stats.cpp
+    MapQuality.cpp
+    JsonReader.cpp
+    Plot.cpp
+    BenchSpec.cpp
+    BenchRunner.cpp
+    BenchReport.cpp
+    BenchPlots.cpp
+  LINK mrpt::io ${OpenCV_LIBS})
+target_include_directories(rbpf_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
