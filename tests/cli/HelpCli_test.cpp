@@ -1,5 +1,6 @@
 // Every subcommand answers --help with its usage on stdout and exit 0, and the top level lists
-// every subcommand.
+// every subcommand. The front door loads nothing of the project or MRPT, and only `rbpf live`'s
+// tool loads MRPT's hwdrivers (docs/ARCHITECTURE.md).
 #include <RunCommand.h>
 
 #include <gtest/gtest.h>
@@ -29,6 +30,28 @@ TEST(HelpCli, TopLevelListsEverySubcommand) {
     for (const std::string c : kCommands)
         EXPECT_NE(r.output.find("\n  " + c + " "), std::string::npos) << c << ": " << r.output;
     EXPECT_EQ(runCommand(rbpfExe()).exit_code, 1) << "no command is a usage error";
+}
+
+/// The shared libraries `ldd` lists for an executable.
+std::string libraries(const std::string& exe) { return runCommand("ldd " + exe).output; }
+
+TEST(HelpCli, EachCommandLoadsOnlyWhatItNeeds) {
+    const std::string front = libraries(rbpfExe());
+    EXPECT_EQ(front.find("libmrpt"), std::string::npos) << front;
+    EXPECT_EQ(front.find("librbpf"), std::string::npos) << front;
+    const std::string libexec = std::string(RBPF_BIN_DIR) + "/../libexec/";
+    const std::string tools = libraries(libexec + "rbpf-tools");
+    EXPECT_NE(tools.find("librbpf-core"), std::string::npos) << tools;
+    EXPECT_EQ(tools.find("libmrpt-hwdrivers"), std::string::npos) << tools;
+    EXPECT_EQ(tools.find("librbpf-live"), std::string::npos) << tools;
+    const std::string live = libraries(libexec + "rbpf-live");
+    EXPECT_NE(live.find("libmrpt-hwdrivers"), std::string::npos) << live;
+}
+
+TEST(HelpCli, UnknownCommandIsAUsageError) {
+    const auto r = runCommand(rbpfExe() + " mpa in.log");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("unknown command 'mpa'"), std::string::npos) << r.output;
 }
 
 }  // namespace
