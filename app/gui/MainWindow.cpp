@@ -344,6 +344,7 @@ void MainWindow::onFrame(const FramePtr& frame) {
         (force || now - last_score_ms_ > kScoreIntervalMs)) {
         scores_->score(frame->snapshot->best_path);
         map_view_->setReference(scores_->alignedReference());
+        plots_->setReferenceErrors(scores_->ate());
         last_score_ms_ = now;
     }
     const double t_s = static_cast<double>(now) / 1000.0;

@@ -120,6 +120,7 @@ void MainWindow::buildDocks() {
     compare_label_->setMinimumWidth(kTextDockMinWidth);
     dock(tr("Compare"), "compareDock", compare_label_, Qt::RightDockWidgetArea);
     plots_ = new PlotPanel(this);
+    connect(plots_, &PlotPanel::seekRequested, this, [this](std::size_t steps) { seekTo(steps); });
     dock(tr("Plots"), "plotDock", scrollable(plots_), Qt::BottomDockWidgetArea);
     clearInspector();  // their texts before any run
     stopCompare();

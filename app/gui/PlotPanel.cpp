@@ -1,9 +1,13 @@
 #include "PlotPanel.h"
 
+#include <QEvent>
 #include <QGridLayout>
+#include <QMouseEvent>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
+#include <QtCharts/QLegend>
 #include <QtCharts/QLineSeries>
+#include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
 
 #include <algorithm>
@@ -20,6 +24,7 @@ constexpr qint64 kRedrawMs = 250;
 
 PlotPanel::Plot PlotPanel::makePlot(const QString& title, const QString& y_title) {
     Plot p;
+    p.title = title;
     auto* chart = new QChart();
     chart->setTitle(title);
     chart->legend()->hide();
@@ -60,6 +65,33 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     hist_.y->setLabelFormat("%d");
     hist_.series->setPen(QPen(QColor(40, 110, 200), 2.0));
 
+    diversity_ = makePlot(tr("diversity: distinct ancestors (dots: resampling)"), tr("ancestors"));
+    resampling_marks_ = new QScatterSeries(diversity_.view->chart());
+    resampling_marks_->setMarkerSize(5.0);
+    resampling_marks_->setColor(QColor(200, 60, 40));
+    resampling_marks_->setBorderColor(QColor(200, 60, 40));
+    diversity_.view->chart()->addSeries(resampling_marks_);
+    resampling_marks_->attachAxis(diversity_.x);
+    resampling_marks_->attachAxis(diversity_.y);
+
+    error_ = makePlot(tr("best path against the reference (click: seek there)"), tr("m"));
+    error_.view->setMinimumSize(440, 240);
+    error_.series->setName(tr("position (m)"));
+    heading_series_ = new QLineSeries(error_.view->chart());
+    heading_series_->setName(tr("heading (deg)"));
+    error_.view->chart()->addSeries(heading_series_);
+    heading_axis_ = new QValueAxis(error_.view->chart());
+    heading_axis_->setTitleText(tr("deg"));
+    error_.view->chart()->addAxis(heading_axis_, Qt::AlignRight);
+    heading_series_->attachAxis(error_.x);
+    heading_series_->attachAxis(heading_axis_);
+    error_.view->chart()->legend()->show();
+    error_.view->chart()->legend()->setAlignment(Qt::AlignRight);
+    for (Plot* p : {&error_, &diversity_}) {
+        p->view->viewport()->installEventFilter(this);
+        p->view->setCursor(Qt::PointingHandCursor);
+    }
+
     auto* grid = new QGridLayout(this);
     grid->setContentsMargins(0, 0, 0, 0);
     grid->addWidget(n_eff_.view, 0, 0);
@@ -67,15 +99,76 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     grid->addWidget(alpha_.view, 0, 2);
     grid->addWidget(ms_.view, 1, 0);
     grid->addWidget(quality_.view, 1, 1);
+    grid->addWidget(diversity_.view, 1, 2);
+    grid->addWidget(error_.view, 2, 0, 1, 3);
+    setReferenceErrors(std::nullopt);
     since_redraw_.start();
+}
+
+void PlotPanel::setReferenceErrors(const std::optional<eval::AteResult>& ate) {
+    errors_ = ate;
+    QVector<QPointF> pos = positionErrorPoints(), head = headingErrorPoints();
+    error_.series->replace(pos);
+    heading_series_->replace(head);
+    error_.view->chart()->setTitle(
+        errors_ ? error_.title
+                : error_.title + tr(" - no reference (File > Load reference trajectory...)"));
+    double p_max = 0.0, h_max = 0.0;
+    for (const QPointF& p : pos) p_max = std::max(p_max, p.y());
+    for (const QPointF& p : head) h_max = std::max(h_max, std::fabs(p.y()));
+    error_.x->setRange(0.0, std::max<double>(10.0, static_cast<double>(stats_.size())));
+    error_.y->setRange(0.0, p_max > 0.0 ? p_max * 1.08 : 1.0);
+    heading_axis_->setRange(-(h_max > 0.0 ? h_max * 1.08 : 1.0), h_max > 0.0 ? h_max * 1.08 : 1.0);
+}
+
+QVector<QPointF> PlotPanel::positionErrorPoints() const {
+    QVector<QPointF> pts;
+    if (!errors_) return pts;
+    for (std::size_t i = 0; i < errors_->errors.size(); ++i)
+        pts.append(QPointF(static_cast<double>(errors_->indices[i] + 1), errors_->errors[i]));
+    return pts;
+}
+
+QVector<QPointF> PlotPanel::headingErrorPoints() const {
+    QVector<QPointF> pts;
+    if (!errors_) return pts;
+    for (std::size_t i = 0; i < errors_->heading_errors.size(); ++i)
+        pts.append(QPointF(static_cast<double>(errors_->indices[i] + 1),
+                           errors_->heading_errors[i] * 180.0 / M_PI));
+    return pts;
+}
+
+QString PlotPanel::qualityTitle() const { return quality_.view->chart()->title(); }
+
+bool PlotPanel::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::MouseButtonPress) {
+        const auto* mouse = static_cast<QMouseEvent*>(event);
+        for (Plot* p : {&error_, &diversity_}) {
+            if (watched != p->view->viewport() || mouse->button() != Qt::LeftButton) continue;
+            QChart* chart = p->view->chart();
+            const QPointF value = chart->mapToValue(
+                chart->mapFromScene(p->view->mapToScene(mouse->pos())), p->series);
+            if (stats_.empty() || !std::isfinite(value.x())) return true;
+            const double last = static_cast<double>(stats_.back().index + 1);
+            emit seekRequested(
+                static_cast<std::size_t>(std::lround(std::clamp(value.x(), 1.0, last))));
+            return true;
+        }
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 void PlotPanel::reset() {
     stats_.clear();
-    for (Plot* p : {&n_eff_, &alpha_, &ms_, &quality_}) p->series->clear();
+    for (Plot* p : {&n_eff_, &alpha_, &ms_, &quality_, &diversity_}) {
+        p->series->clear();
+        p->x->setRange(0.0, 10.0);
+        p->view->chart()->setTitle(p->title);
+    }
     threshold_series_->clear();
+    resampling_marks_->clear();
     hist_.series->clear();
-    for (Plot* p : {&n_eff_, &alpha_, &ms_, &quality_}) p->x->setRange(0.0, 10.0);
+    setReferenceErrors(std::nullopt);
 }
 
 void PlotPanel::setThreshold(double threshold) { threshold_ = threshold; }
@@ -111,11 +204,33 @@ void PlotPanel::redraw(const Frame& frame) {
         }
         f.plot->series->replace(pts);
         f.plot->x->setRange(0.0, x_max);
+        const bool unreported = pts.isEmpty() && !stats_.empty();
+        f.plot->view->chart()->setTitle(
+            unreported ? f.plot->title + tr(" - not reported by this filter") : f.plot->title);
         if (pts.isEmpty())
-            f.plot->y->setRange(0.0, 1.0);  // this filter does not report it
+            f.plot->y->setRange(0.0, 1.0);
         else
             f.plot->y->setRange(lo, hi * 1.08);
     }
+    // Diversity: distinct ancestors per step, the steps that resampled marked on the line.
+    QVector<QPointF> ancestors, marks;
+    double top_ancestors = 1.0;
+    for (const auto& s : stats_) {
+        if (s.distinct_ancestors == 0) continue;  // not reported
+        const QPointF p(static_cast<double>(s.index + 1),
+                        static_cast<double>(s.distinct_ancestors));
+        ancestors.append(p);
+        if (s.resampled || s.ga_round) marks.append(p);
+        top_ancestors = std::max(top_ancestors, p.y());
+    }
+    diversity_.series->replace(ancestors);
+    resampling_marks_->replace(marks);
+    diversity_.x->setRange(0.0, x_max);
+    diversity_.y->setRange(0.0, top_ancestors * 1.08);
+    diversity_.view->chart()->setTitle(ancestors.isEmpty() && !stats_.empty()
+                                           ? diversity_.title + tr(" - not reported by this filter")
+                                           : diversity_.title);
+    error_.x->setRange(0.0, x_max);
     if (threshold_ > 0.0) {
         threshold_series_->replace(QVector<QPointF>{{0.0, threshold_}, {x_max, threshold_}});
         const double particles =

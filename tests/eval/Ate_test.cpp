@@ -86,13 +86,16 @@ TEST(Ate, HandComputedBentTrackWithUnmatchedPoses) {
     EXPECT_NEAR(r.median, std::sqrt(0.8), 1e-12);
     EXPECT_NEAR(r.max, 1.0, 1e-12);
     EXPECT_NEAR(r.alignment.theta, std::atan2(-0.6, 0.8), 1e-12);
-    // Per matched pose, in the estimate's order: its time and error.
+    // Per matched pose, in the estimate's order: its index, position and heading error (all
+    // headings 0, so the heading error is the alignment's rotation).
     ASSERT_EQ(r.errors.size(), 3u);
-    ASSERT_EQ(r.times.size(), 3u);
+    ASSERT_EQ(r.indices.size(), 3u);
+    ASSERT_EQ(r.heading_errors.size(), 3u);
     EXPECT_NEAR(r.errors[0], std::sqrt(0.2), 1e-12);
     EXPECT_NEAR(r.errors[1], 1.0, 1e-12);
     EXPECT_NEAR(r.errors[2], std::sqrt(0.8), 1e-12);
-    EXPECT_DOUBLE_EQ(r.times[2], 101.0);
+    EXPECT_EQ(r.indices[2], 2u);
+    EXPECT_NEAR(r.heading_errors[2], std::atan2(-0.6, 0.8), 1e-12);
 }
 
 TEST(Ate, AlignmentMinimisesSquaredError) {

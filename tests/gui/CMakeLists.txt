@@ -27,6 +27,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowTest.BadFileShowsDialog MainWindowTest.FrameRateAtFullSpeed
               MainWindowTest.CompareInLockstep MainWindowTest.ScanDrawnOnTheMapWalls
               MainWindowTest.IntelMidRunScoresAgainstGroundTruth
+              MainWindowTest.ErrorPlotFollowsTheReferenceAndAClickSeeksThere
               MainWindowTest.LargestLogKeepsTheWindowResponsive
               MainWindowTest.RealTimePacingFollowsTheSpeed
               MainWindowTest.RealTimePacingPlaysOnWhereTheLogsClockJumps

@@ -18,9 +18,13 @@
 #include <QMessageBox>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 
 using namespace rbpf;
@@ -161,6 +165,7 @@ TEST_F(MainWindowTest, SwitchFilter) {
     const std::string other = "basic";
     open(test::dataset("aces.clf.gz"));
     stepTo(3);
+    EXPECT_FALSE(window_->plotPanel()->qualityTitle().contains("not reported"));
     ASSERT_TRUE(window_->filterPanel()->selectFilter(QString::fromStdString(other)));
     for (const auto& spec : window_->registry().filterParams(other))
         EXPECT_NE(window_->filterPanel()->form()->editor(QString::fromStdString(spec.name)),
@@ -172,6 +177,9 @@ TEST_F(MainWindowTest, SwitchFilter) {
     stepTo(6);
     EXPECT_EQ(window_->lastFrame()->snapshot->step, 6u);
     EXPECT_EQ(window_->filterPanel()->filterName().toStdString(), other);
+    // basic reports no scan-match quality: its plot says so rather than staying empty.
+    EXPECT_TRUE(window_->plotPanel()->qualityTitle().contains("not reported by this filter"))
+        << window_->plotPanel()->qualityTitle().toStdString();
     test::screenshot(window_.get(), "main_window_" + QString::fromStdString(other));
 }
 
@@ -367,6 +375,49 @@ TEST_F(MainWindowTest, IntelMidRunScoresAgainstGroundTruth) {
     window_->mapView()->centreOn(best.x, best.y, 60.0);
     QTest::qWait(50);
     test::screenshot(window_.get(), "main_window_intel_step450_zoom");
+}
+
+TEST_F(MainWindowTest, ErrorPlotFollowsTheReferenceAndAClickSeeksThere) {
+    window_->resize(1440, 900);
+    open(test::dataset("intel.clf.gz"));
+    ASSERT_TRUE(window_->scorePanel()->hasReference());
+    PlotPanel* plots = window_->plotPanel();
+    EXPECT_TRUE(plots->positionErrorPoints().isEmpty());
+    window_->runTo(200);
+    ASSERT_TRUE(test::waitFor(
+        [&] {
+            return window_->processedSteps() == 200 && !window_->lastFrame()->playing &&
+                   plots->positionErrorPoints().size() == 200;
+        },
+        240000));
+    // One point per step (intel.ref.txt has a pose at every scan), the same errors the Scores
+    // panel summarises, and the heading error beside it.
+    const QVector<QPointF> pos = plots->positionErrorPoints();
+    const QVector<QPointF> head = plots->headingErrorPoints();
+    ASSERT_EQ(head.size(), pos.size());
+    EXPECT_DOUBLE_EQ(pos.front().x(), 1.0);
+    EXPECT_DOUBLE_EQ(pos.back().x(), 200.0);
+    double worst = 0.0;
+    for (const QPointF& p : pos) worst = std::max(worst, p.y());
+    ASSERT_TRUE(window_->scorePanel()->ate().has_value());
+    EXPECT_DOUBLE_EQ(worst, window_->scorePanel()->ate()->max);
+    for (const QPointF& p : head) EXPECT_LE(std::fabs(p.y()), 180.0);
+    test::screenshot(plots, "plots_error_against_reference_intel_step200");
+    // A click at step 120 of the error plot seeks there.
+    auto* view = plots->errorView();
+    auto* chart = view->chart();
+    const QPointF at = chart->mapToPosition(QPointF(120.0, worst / 2.0), chart->series().first());
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {},
+                      view->mapFromScene(chart->mapToScene(at)));
+    ASSERT_TRUE(test::waitFor(
+        [&] { return window_->processedSteps() == 120 && !window_->lastFrame()->playing; }));
+    // And the diversity plot too.
+    auto* div = plots->diversityView();
+    const QPointF at2 =
+        div->chart()->mapToPosition(QPointF(60.0, 10.0), div->chart()->series().first());
+    QTest::mouseClick(div->viewport(), Qt::LeftButton, {},
+                      div->mapFromScene(div->chart()->mapToScene(at2)));
+    ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == 60; }));
 }
 
 TEST_F(MainWindowTest, LargestLogKeepsTheWindowResponsive) {

@@ -89,11 +89,10 @@ Series errorOverTime(const RunResult& run, const std::string& reference) {
     s.label = run.label + " (N" + std::to_string(run.particles) + ", seed " +
               std::to_string(run.seed) + ")";
     try {
-        const auto ate =
-            eval::computeAte(eval::readTrajectory((fs::path(run.dir) / "trajectory.txt").string()),
-                             eval::readTrajectory(reference));
+        const auto estimate = eval::readTrajectory((fs::path(run.dir) / "trajectory.txt").string());
+        const auto ate = eval::computeAte(estimate, eval::readTrajectory(reference));
         for (std::size_t i = 0; i < ate.errors.size(); ++i) {
-            s.x.push_back(ate.times[i] - ate.times.front());
+            s.x.push_back(estimate[ate.indices[i]].t - estimate[ate.indices.front()].t);
             s.y.push_back(ate.errors[i]);
         }
     } catch (const IoError&) {

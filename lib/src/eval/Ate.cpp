@@ -53,15 +53,17 @@ AteResult computeAte(const std::vector<TimedPose>& estimate,
     }
     r.alignment = alignSE2(est, ref);
 
-    r.times.reserve(matches.size());
+    r.indices.reserve(matches.size());
     r.errors.reserve(matches.size());
+    r.heading_errors.reserve(matches.size());
     double sum = 0.0, sum_sq = 0.0;
     for (std::size_t i = 0; i < est.size(); ++i) {
         // Only the position of alignment (+) estimate matters here; its heading is not scored.
         const Pose2 moved = r.alignment.oplus(Pose2{est[i].x, est[i].y, 0.0});
         const double e = std::hypot(moved.x - ref[i].x, moved.y - ref[i].y);
-        r.times.push_back(estimate[matches[i].estimate].t);
+        r.indices.push_back(matches[i].estimate);
         r.errors.push_back(e);
+        r.heading_errors.push_back(wrapAngle(r.alignment.theta + est[i].theta - ref[i].theta));
         sum += e;
         sum_sq += e * e;
     }

@@ -19,9 +19,11 @@ struct AteResult {
     std::size_t unmatched = 0;  ///< estimate poses with no reference pose within the tolerance
     Pose2 alignment;            ///< applied to the estimate: reference ~ alignment (+) estimate
     std::size_t reference_repeats = 0;  ///< reference poses sharing their timestamp with another
-    /// Per matched estimate pose, in the estimate's order: its timestamp and position error
-    /// after the alignment (the values the statistics above summarise).
-    std::vector<double> times, errors;
+    /// Per matched estimate pose, in the estimate's order: its index in the estimate, its
+    /// position error after the alignment (what the statistics above summarise) and its heading
+    /// error after the alignment (rad, wrapped).
+    std::vector<std::size_t> indices;
+    std::vector<double> errors, heading_errors;
 
     /// By time unless reference poses share timestamps.
     Pairing pairing() const { return reference_repeats > 0 ? Pairing::Order : Pairing::Time; }
