@@ -44,6 +44,12 @@ FilterPanel::FilterPanel(std::shared_ptr<const plugin::FilterRegistry> registry,
     scroll_->setWidget(form_);
     scroll_->setWidgetResizable(true);
     top->addWidget(scroll_, 1);
+    pending_ = new QLabel(tr("Changed: press Restart with these settings to apply."), this);
+    pending_->setObjectName("pendingLabel");
+    pending_->setWordWrap(true);
+    pending_->setStyleSheet("color: #b35c00; font-weight: bold");
+    pending_->hide();
+    top->addWidget(pending_);
     auto* restart = new QPushButton(tr("Restart with these settings"), this);
     restart->setObjectName("restartButton");
     top->addWidget(restart);
@@ -58,9 +64,27 @@ FilterPanel::FilterPanel(std::shared_ptr<const plugin::FilterRegistry> registry,
             [this](int) { onFilterChanged(); });
     connect(restart, &QPushButton::clicked, this, &FilterPanel::restartRequested);
     connect(compare, &QPushButton::clicked, this, &FilterPanel::compareRequested);
+    connect(form_, &ParamForm::edited, this, &FilterPanel::updatePending);
+    for (QSpinBox* box : {seed_, particles_})
+        connect(box, qOverload<int>(&QSpinBox::valueChanged), this, &FilterPanel::updatePending);
     selectFilter(run::kDefaultFilter);  // when its plugin was found; else the first filter
     onFilterChanged();
+    markApplied();
 }
+
+QString FilterPanel::shownState() const {
+    return filter_->currentText() + "\n" + QString::number(particles_->value()) + "\n" +
+           QString::number(seed_->value()) + "\n" + form_->shownText();
+}
+
+void FilterPanel::markApplied() {
+    applied_ = shownState();
+    updatePending();
+}
+
+bool FilterPanel::pending() const { return shownState() != applied_; }
+
+void FilterPanel::updatePending() { pending_->setVisible(pending()); }
 
 void FilterPanel::onFilterChanged() {
     const std::string name = filter_->currentText().toStdString();
@@ -74,6 +98,7 @@ void FilterPanel::onFilterChanged() {
                           QFileInfo(QString::fromStdString(info.origin)).fileName() + "]");
     form_->setSpecs(info.params);
     scroll_->verticalScrollBar()->setValue(0);
+    if (pending_) updatePending();
 }
 
 SessionConfig FilterPanel::config() const {

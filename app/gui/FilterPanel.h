@@ -39,6 +39,10 @@ class FilterPanel : public QWidget {
     void setSeed(int seed);
     QString filterName() const;
     ParamForm* form() const { return form_; }
+    /// The settings shown are the ones the running session uses (called when one starts).
+    void markApplied();
+    /// Whether the settings shown differ from those of the running session; a note says so.
+    bool pending() const;
 
    signals:
     void restartRequested();
@@ -46,6 +50,9 @@ class FilterPanel : public QWidget {
 
    private:
     void onFilterChanged();
+    /// Filter, particles, seed and every field as shown.
+    QString shownState() const;
+    void updatePending();
 
     std::shared_ptr<const plugin::FilterRegistry> registry_;
     QComboBox* filter_ = nullptr;
@@ -55,6 +62,8 @@ class FilterPanel : public QWidget {
     QSpinBox* seed_ = nullptr;
     QSpinBox* particles_ = nullptr;
     QComboBox* compare_filter_ = nullptr;
+    QLabel* pending_ = nullptr;
+    QString applied_;
 };
 
 }  // namespace rbpf::gui

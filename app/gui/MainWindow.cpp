@@ -255,6 +255,7 @@ void MainWindow::stopCompare() {
 
 void MainWindow::clearViewsForNewLog() {
     last_frame_.reset();
+    seeking_to_.reset();
     plots_->reset();
     scores_->clear();
     map_view_->setReference({});
@@ -279,6 +280,7 @@ void MainWindow::openLog(const QString& path) {
         showError(QString::fromStdString(e.what()));
         return;
     }
+    filter_panel_->markApplied();
     // The old log stays shown, and running in the worker, until the new one has been read
     // (onLogOpened): a file that cannot be opened leaves everything as it was.
     config.session = ++next_session_;
@@ -336,6 +338,7 @@ void MainWindow::onFrame(const FramePtr& frame) {
     }
     const bool force = !frame->playing;
     last_frame_ = frame;
+    if (seeking_to_ && (frame->processed == *seeking_to_ || frame->at_end)) seeking_to_.reset();
     ++frames_shown_;
     map_view_->setFrame(frame);
     plots_->addFrame(*frame, force);
@@ -446,7 +449,9 @@ void MainWindow::updateStepLabel() {
 
 void MainWindow::updateStatus() {
     QString s = playing_ ? tr("playing") : tr("paused");
-    if (last_frame_) {
+    if (seeking_to_) {
+        s += tr("   seeking to step %1 ...").arg(*seeking_to_);
+    } else if (last_frame_) {
         s += tr("   step %1").arg(last_frame_->processed);
         if (last_frame_->snapshot)
             s += tr("   particles %1").arg(last_frame_->snapshot->particles.size());
@@ -512,6 +517,8 @@ void MainWindow::stepBack() {
     if (processedSteps() > 0) seekTo(processedSteps() - 1);
 }
 void MainWindow::seekTo(std::size_t steps) {
+    seeking_to_ = steps;
+    updateStatus();
     QMetaObject::invokeMethod(
         worker_, [w = worker_, steps] { w->seek(steps); }, Qt::QueuedConnection);
 }
@@ -532,6 +539,7 @@ void MainWindow::restartSession() {
         showError(QString::fromStdString(e.what()));
         return;
     }
+    filter_panel_->markApplied();
     if (options_.use_settings) {
         QSettings s;
         s.setValue("filter/name", QString::fromStdString(config.filter));
@@ -541,6 +549,7 @@ void MainWindow::restartSession() {
     session_ = ++next_session_;
     config.session = session_;
     last_frame_.reset();
+    seeking_to_.reset();
     plots_->reset();
     updateThreshold();
     clearInspector();
@@ -557,6 +566,7 @@ void MainWindow::startCompare() {
     if (!compare_view_) {
         compare_view_ = new MapView(this);
         compare_view_->setObjectName("compareView");
+        compare_view_->setGrid(map_view_->grid());
         views_->addWidget(compare_view_);
     }
     compare_worker_ = new SessionWorker(registry_, options_.checkpoint_every);

@@ -210,6 +210,7 @@ class MainWindow : public QMainWindow {
     /// has been read (a failed open leaves the old log running and shown).
     quint64 next_session_ = 0;
     quint64 compare_session_ = 0;  ///< id of the comparison run; frames of older ones dropped
+    std::optional<std::size_t> seeking_to_;  ///< a seek asked for and not done yet
     qint64 last_score_ms_ = 0;
     QStringList recent_;
     double rate_window_start_s_ = 0.0;

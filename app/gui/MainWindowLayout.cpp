@@ -252,6 +252,13 @@ void MainWindow::buildActions() {
             }
         });
     }
+    QAction* grid = view->addAction(tr("Metric grid"));
+    grid->setObjectName("metricGrid");
+    grid->setCheckable(true);
+    connect(grid, &QAction::toggled, this, [this](bool on) {
+        for (MapView* v : {map_view_, compare_view_})
+            if (v) v->setGrid(on);
+    });
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 }

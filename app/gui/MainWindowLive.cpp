@@ -112,6 +112,7 @@ void MainWindow::startLive(const live::LiveConfig& config) {
         showError(QString::fromStdString(e.what()));
         return;
     }
+    filter_panel_->markApplied();
     stopCompare();
     session_ = ++next_session_;
     session.session = session_;

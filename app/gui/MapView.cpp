@@ -3,6 +3,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QToolButton>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -17,6 +18,10 @@ QColor weightColour(double relative) {
     const double t = std::clamp(relative, 0.0, 1.0);
     return QColor::fromHsvF((1.0 - t) * 240.0 / 360.0, 0.9, 0.95);
 }
+const QColor kBestPathColour(30, 90, 230);
+const QColor kOdometryColour(230, 140, 20);
+const QColor kReferenceColour(20, 160, 20);
+const QColor kScanColour(230, 30, 200);
 }  // namespace
 
 MapView::MapView(QWidget* parent) : QWidget(parent) {
@@ -24,6 +29,124 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
     setMinimumSize(240, 180);  // two side by side (a comparison) still fit a laptop-sized window
     setAutoFillBackground(false);
     setFocusPolicy(Qt::ClickFocus);
+    const auto button = [this](const char* name, const QString& text, const QString& tip) {
+        auto* b = new QToolButton(this);
+        b->setObjectName(name);
+        b->setText(text);
+        b->setToolTip(tip);
+        b->setFixedSize(26, 26);
+        b->setAutoRaise(false);
+        return b;
+    };
+    zoom_in_ = button("zoomIn", "+", tr("Zoom in"));
+    zoom_out_ = button("zoomOut", QString::fromUtf8("\u2212"), tr("Zoom out"));
+    zoom_fit_ = button("zoomFit", tr("Fit"), tr("Fit the map, and follow it as it grows"));
+    zoom_fit_->setFixedSize(34, 26);
+    connect(zoom_in_, &QToolButton::clicked, this, [this] {
+        auto_fit_ = false;
+        zoomBy(1.25);
+    });
+    connect(zoom_out_, &QToolButton::clicked, this, [this] {
+        auto_fit_ = false;
+        zoomBy(0.8);
+    });
+    connect(zoom_fit_, &QToolButton::clicked, this, [this] { setAutoFit(); });
+    placeButtons();
+}
+
+void MapView::placeButtons() {
+    const int y = 6;
+    int x = width() - 6 - zoom_fit_->width();
+    zoom_fit_->move(x, y);
+    x -= 4 + zoom_out_->width();
+    zoom_out_->move(x, y);
+    x -= 4 + zoom_in_->width();
+    zoom_in_->move(x, y);
+}
+
+void MapView::setGrid(bool on) {
+    grid_ = on;
+    update();
+}
+
+double MapView::scaleBarMetres() const {
+    // About 100 px of the map, rounded down to 1, 2 or 5 times a power of ten (60-150 px).
+    const double m = 100.0 / scale_;
+    const double p = std::pow(10.0, std::floor(std::log10(m)));
+    const double f = m / p;
+    return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
+}
+
+void MapView::drawGrid(QPainter& painter) const {
+    const double step = scaleBarMetres();
+    const QPointF w0 = screenToWorld(QPointF(0, height())), w1 = screenToWorld(QPointF(width(), 0));
+    painter.setPen(QPen(QColor(70, 130, 200, 120), 1.0));
+    for (double x = std::floor(w0.x() / step) * step; x <= w1.x(); x += step) {
+        const double sx = worldToScreen(x, 0.0).x();
+        painter.drawLine(QPointF(sx, 0.0), QPointF(sx, height()));
+    }
+    for (double y = std::floor(w0.y() / step) * step; y <= w1.y(); y += step) {
+        const double sy = worldToScreen(0.0, y).y();
+        painter.drawLine(QPointF(0.0, sy), QPointF(width(), sy));
+    }
+}
+
+void MapView::drawScaleBar(QPainter& painter) const {
+    const double metres = scaleBarMetres();
+    const double px = metres * scale_;
+    const QPointF a(12.0, height() - 14.0), b(12.0 + px, height() - 14.0);
+    const QString label =
+        metres >= 1.0 ? QString("%1 m").arg(metres) : QString("%1 cm").arg(metres * 100.0);
+    painter.setPen(QPen(Qt::black, 5.0, Qt::SolidLine, Qt::FlatCap));
+    painter.drawLine(a, b);
+    painter.setPen(QPen(Qt::white, 3.0, Qt::SolidLine, Qt::FlatCap));
+    painter.drawLine(a, b);
+    painter.setPen(Qt::white);
+    painter.drawText(QPointF(a.x(), a.y() - 6.0), label);
+}
+
+void MapView::drawLegend(QPainter& painter) const {
+    struct Entry {
+        QString name;
+        QColor colour;
+        bool shown;
+    };
+    const Entry entries[] = {
+        {tr("best path"), kBestPathColour, show_best_},
+        {tr("odometry"), kOdometryColour, show_odometry_},
+        {tr("ground truth"), kReferenceColour, show_reference_ && !reference_.empty()},
+        {tr("scan"), kScanColour, show_scan_}};
+    const QFontMetrics fm(painter.font());
+    const int line = fm.height() + 2;
+    int rows = show_particles_ ? 1 : 0;
+    for (const Entry& e : entries) rows += e.shown;
+    if (rows == 0) return;
+    int text_w = show_particles_ ? fm.horizontalAdvance(tr("particles, light to heavy")) : 0;
+    for (const Entry& e : entries)
+        if (e.shown) text_w = std::max(text_w, fm.horizontalAdvance(e.name));
+    const int w = text_w + 46, h = rows * line + 8;
+    const QRect box(width() - w - 8, height() - h - 8, w, h);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(0, 0, 0, 150));
+    painter.drawRoundedRect(box, 4, 4);
+    int y = box.top() + 4;
+    for (const Entry& e : entries) {
+        if (!e.shown) continue;
+        painter.setPen(QPen(e.colour, 3.0));
+        painter.drawLine(box.left() + 8, y + line / 2, box.left() + 30, y + line / 2);
+        painter.setPen(Qt::white);
+        painter.drawText(box.left() + 38, y + fm.ascent() + 1, e.name);
+        y += line;
+    }
+    if (show_particles_) {
+        for (int i = 0; i < 5; ++i) {
+            painter.setPen(QPen(Qt::black, 0.8));
+            painter.setBrush(weightColour(i / 4.0));
+            painter.drawEllipse(QPointF(box.left() + 10 + i * 5.0, y + line / 2.0), 2.5, 2.5);
+        }
+        painter.setPen(Qt::white);
+        painter.drawText(box.left() + 38, y + fm.ascent() + 1, tr("particles, light to heavy"));
+    }
 }
 
 void MapView::setFrame(FramePtr frame) {
@@ -180,18 +303,25 @@ void MapView::paintEvent(QPaintEvent*) {
             painter.drawImage(target, img, source);
         }
     }
+    if (grid_) drawGrid(painter);
     painter.setRenderHint(QPainter::Antialiasing, true);
     const auto& snap = frame_->snapshot;
-    if (!snap) return;
+    if (snap) drawLayers(painter);
+    drawScaleBar(painter);
+    drawLegend(painter);
+}
+
+void MapView::drawLayers(QPainter& painter) const {
+    const auto& snap = frame_->snapshot;
     if (show_reference_ && !reference_.empty()) {
         // Ground truth up to the current scan time, so it reads against the best path.
         std::vector<TimedPose> upto;
         for (const auto& p : reference_)
             if (p.t <= snap->timestamp + 1e-6) upto.push_back(p);
-        drawPath(painter, upto, QColor(20, 160, 20));
+        drawPath(painter, upto, kReferenceColour);
     }
-    if (show_odometry_) drawPath(painter, odometryInMapFrame(), QColor(230, 140, 20));
-    if (show_best_) drawPath(painter, snap->best_path, QColor(30, 90, 230));
+    if (show_odometry_) drawPath(painter, odometryInMapFrame(), kOdometryColour);
+    if (show_best_) drawPath(painter, snap->best_path, kBestPathColour);
 
     Pose2 best_pose;
     const bool have_best = snap->best_index < snap->particles.size();
@@ -202,7 +332,7 @@ void MapView::paintEvent(QPaintEvent*) {
 
     if (show_scan_) {
         painter.setPen(Qt::NoPen);
-        painter.setBrush(QColor(230, 30, 200));
+        painter.setBrush(kScanColour);
         for (const QPointF& w : scanPoints())
             painter.drawEllipse(worldToScreen(w.x(), w.y()), 1.5, 1.5);
     }
@@ -231,7 +361,7 @@ void MapView::paintEvent(QPaintEvent*) {
     }
     if (have_best) {
         painter.setBrush(Qt::NoBrush);
-        painter.setPen(QPen(QColor(30, 90, 230), 2.0));
+        painter.setPen(QPen(kBestPathColour, 2.0));
         painter.drawEllipse(worldToScreen(best_pose.x, best_pose.y), 6.0, 6.0);
     }
 }
@@ -248,6 +378,7 @@ void MapView::clearSelection() {
 }
 
 void MapView::resizeEvent(QResizeEvent*) {
+    placeButtons();
     if (auto_fit_ && frame_ && !frame_->map_image.isNull()) fit();
 }
 

@@ -2,8 +2,10 @@
 
 // The map view: the best particle's grid, every particle coloured by weight, the best path,
 // the odometry path, a ground-truth path, the current scan, and for the selected particle the
-// scan-match region (E6, dashed cyan) and the proposal Gaussian (E7, orange). Wheel zooms about the
-// cursor, left-drag pans, a click on a particle selects it. World units are metres (x right, y up).
+// scan-match region (E6, dashed cyan) and the proposal Gaussian (E7, orange). Over it: a scale bar,
+// a legend of the colours, an optional metric grid, and zoom in / out / fit buttons. Wheel zooms
+// about the cursor, left-drag pans, a click on a particle selects it. World units are metres (x
+// right, y up).
 
 #include "Frame.h"
 
@@ -17,6 +19,8 @@
 #include <optional>
 #include <vector>
 
+class QToolButton;
+
 namespace rbpf::gui {
 
 class MapView : public QWidget {
@@ -28,6 +32,11 @@ class MapView : public QWidget {
     /// Ground truth already expressed in the map frame (empty: none drawn).
     void setReference(std::vector<TimedPose> reference);
     void setLayers(bool particles, bool best_path, bool odometry, bool reference, bool scan);
+    /// A metric grid under the paths, its lines the scale bar's length apart.
+    void setGrid(bool on);
+    bool grid() const { return grid_; }
+    /// The scale bar's length (m): 1, 2 or 5 times a power of ten, drawn 60-150 px long.
+    double scaleBarMetres() const;
 
     /// Fits the map into the widget.
     void fit();
@@ -76,6 +85,12 @@ class MapView : public QWidget {
                   const class QColor& colour) const;
     std::vector<TimedPose> odometryInMapFrame() const;
     void drawProposal(class QPainter& painter, const filter::ProposalView& proposal) const;
+    /// The paths, the scan and the particles of the current snapshot.
+    void drawLayers(class QPainter& painter) const;
+    void drawGrid(class QPainter& painter) const;
+    void drawScaleBar(class QPainter& painter) const;
+    void drawLegend(class QPainter& painter) const;
+    void placeButtons();
 
     FramePtr frame_;
     std::vector<TimedPose> reference_;
@@ -84,6 +99,8 @@ class MapView : public QWidget {
     bool auto_fit_ = true;  ///< refit whenever the map grows, until the user zooms or pans
     bool show_particles_ = true, show_best_ = true, show_odometry_ = true;
     bool show_reference_ = true, show_scan_ = true;
+    bool grid_ = false;
+    QToolButton *zoom_in_ = nullptr, *zoom_out_ = nullptr, *zoom_fit_ = nullptr;
     std::optional<std::size_t> selected_;
     QPointF press_pos_, last_pos_;
     bool dragging_ = false, pressed_ = false;

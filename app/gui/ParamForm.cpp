@@ -89,6 +89,16 @@ void ParamForm::setSpecs(const std::vector<ParamSpec>& specs) {
             }
         }
         editor->setObjectName(QString::fromStdString(s.name));
+        if (auto* b = qobject_cast<QCheckBox*>(editor))
+            connect(b, &QCheckBox::toggled, this, &ParamForm::edited);
+        else if (auto* n = qobject_cast<QSpinBox*>(editor))
+            connect(n, qOverload<int>(&QSpinBox::valueChanged), this, &ParamForm::edited);
+        else if (auto* d = qobject_cast<QDoubleSpinBox*>(editor))
+            connect(d, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ParamForm::edited);
+        else if (auto* c = qobject_cast<QComboBox*>(editor))
+            connect(c, &QComboBox::currentTextChanged, this, &ParamForm::edited);
+        else if (auto* l = qobject_cast<QLineEdit*>(editor))
+            connect(l, &QLineEdit::textChanged, this, &ParamForm::edited);
         const QString tip =
             QString::fromStdString(s.description + " (default " + toText(s.default_value) + ")");
         editor->setToolTip(tip);
@@ -101,23 +111,28 @@ void ParamForm::setSpecs(const std::vector<ParamSpec>& specs) {
     updateGeometry();
 }
 
+QString ParamForm::fieldText(std::size_t i) const {
+    if (auto* b = qobject_cast<QCheckBox*>(editors_[i])) return b->isChecked() ? "true" : "false";
+    if (auto* n = qobject_cast<QSpinBox*>(editors_[i])) return QString::number(n->value());
+    if (auto* d = qobject_cast<QDoubleSpinBox*>(editors_[i]))
+        return QString::number(d->value(), 'g', 12);
+    if (auto* c = qobject_cast<QComboBox*>(editors_[i])) return c->currentText();
+    if (auto* l = qobject_cast<QLineEdit*>(editors_[i])) return l->text();
+    return {};
+}
+
+QString ParamForm::shownText() const {
+    QString text;
+    for (std::size_t i = 0; i < specs_.size(); ++i)
+        text += QString::fromStdString(specs_[i].name) + "=" + fieldText(i) + "\n";
+    return text;
+}
+
 ParamSet ParamForm::values() const {
     ParamSet set(specs_);
-    for (std::size_t i = 0; i < specs_.size(); ++i) {
-        const ParamSpec& s = specs_[i];
-        QString text;
-        if (auto* b = qobject_cast<QCheckBox*>(editors_[i]))
-            text = b->isChecked() ? "true" : "false";
-        else if (auto* n = qobject_cast<QSpinBox*>(editors_[i]))
-            text = QString::number(n->value());
-        else if (auto* d = qobject_cast<QDoubleSpinBox*>(editors_[i]))
-            text = QString::number(d->value(), 'g', 12);
-        else if (auto* c = qobject_cast<QComboBox*>(editors_[i]))
-            text = c->currentText();
-        else if (auto* l = qobject_cast<QLineEdit*>(editors_[i]))
-            text = l->text();
-        set.setFromText(s.name, text.toStdString(), "filter.params." + s.name);
-    }
+    for (std::size_t i = 0; i < specs_.size(); ++i)
+        set.setFromText(specs_[i].name, fieldText(i).toStdString(),
+                        "filter.params." + specs_[i].name);
     return set;
 }
 

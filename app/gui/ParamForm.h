@@ -26,8 +26,17 @@ class ParamForm : public QWidget {
     void setValues(const ParamSet& values);
     /// The editor of parameter `name`, or nullptr (tests use it).
     QWidget* editor(const QString& name) const;
+    /// Every field's text as shown, "name=value" lines (no validation): to tell an edit.
+    QString shownText() const;
+
+   signals:
+    /// A field was changed by the user or by setValues.
+    void edited();
 
    private:
+    /// Field i's text as shown.
+    QString fieldText(std::size_t i) const;
+
     std::vector<ParamSpec> specs_;
     std::vector<QWidget*> editors_;
     QFormLayout* layout_ = nullptr;

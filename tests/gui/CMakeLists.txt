@@ -28,6 +28,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowTest.CompareInLockstep MainWindowTest.ScanDrawnOnTheMapWalls
               MainWindowTest.IntelMidRunScoresAgainstGroundTruth
               MainWindowTest.ErrorPlotFollowsTheReferenceAndAClickSeeksThere
+              MainWindowTest.MapHasAScaleBarALegendAGridAndZoomButtons
               MainWindowTest.LargestLogKeepsTheWindowResponsive
               MainWindowTest.RealTimePacingFollowsTheSpeed
               MainWindowTest.RealTimePacingPlaysOnWhereTheLogsClockJumps

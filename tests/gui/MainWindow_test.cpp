@@ -18,6 +18,7 @@
 #include <QMessageBox>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolButton>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 
@@ -110,7 +111,13 @@ TEST_F(MainWindowTest, OpenStepAndSeekBack) {
     test::screenshot(window_.get(), "main_window_aces_step10");
 
     window_->seekTo(5);
+    // Until the seek is done the status bar says it is under way, not the old step.
+    auto* status = window_->findChild<QLabel*>("runStatus");
+    ASSERT_NE(status, nullptr);
+    EXPECT_TRUE(status->text().contains("seeking to step 5")) << status->text().toStdString();
     ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == 5; }));
+    ASSERT_TRUE(test::waitFor([&] { return status->text().contains("step 5   particles"); }))
+        << status->text().toStdString();
     const FramePtr back = window_->lastFrame();
     ASSERT_TRUE(back && back->snapshot);
     EXPECT_NE(back.get(), at5.get());  // a new frame, rebuilt from the checkpoint at 4
@@ -166,12 +173,17 @@ TEST_F(MainWindowTest, SwitchFilter) {
     open(test::dataset("aces.clf.gz"));
     stepTo(3);
     EXPECT_FALSE(window_->plotPanel()->qualityTitle().contains("not reported"));
+    auto* pending = window_->filterPanel()->findChild<QLabel*>("pendingLabel");
+    ASSERT_NE(pending, nullptr);
+    EXPECT_TRUE(pending->isHidden()) << "nothing changed since the log was opened";
     ASSERT_TRUE(window_->filterPanel()->selectFilter(QString::fromStdString(other)));
+    EXPECT_FALSE(pending->isHidden()) << "another filter chosen but not applied";
     for (const auto& spec : window_->registry().filterParams(other))
         EXPECT_NE(window_->filterPanel()->form()->editor(QString::fromStdString(spec.name)),
                   nullptr)
             << spec.name;
     window_->restartSession();
+    EXPECT_TRUE(pending->isHidden()) << "applied by the restart";
     ASSERT_TRUE(
         test::waitFor([&] { return window_->lastFrame() && window_->processedSteps() == 0; }));
     stepTo(6);
@@ -418,6 +430,45 @@ TEST_F(MainWindowTest, ErrorPlotFollowsTheReferenceAndAClickSeeksThere) {
     QTest::mouseClick(div->viewport(), Qt::LeftButton, {},
                       div->mapFromScene(div->chart()->mapToScene(at2)));
     ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == 60; }));
+}
+
+TEST_F(MainWindowTest, MapHasAScaleBarALegendAGridAndZoomButtons) {
+    window_->resize(1440, 900);
+    open(test::dataset("aces.clf.gz"));
+    stepTo(60);
+    MapView* view = window_->mapView();
+    // The scale bar is 1, 2 or 5 times a power of ten, drawn 60-150 px long.
+    const auto checkBar = [&] {
+        const double m = view->scaleBarMetres();
+        const double mantissa = m / std::pow(10.0, std::floor(std::log10(m) + 1e-9));
+        EXPECT_TRUE(std::fabs(mantissa - 1.0) < 1e-9 || std::fabs(mantissa - 2.0) < 1e-9 ||
+                    std::fabs(mantissa - 5.0) < 1e-9)
+            << m;
+        EXPECT_GE(m * view->scale(), 60.0) << m;
+        EXPECT_LE(m * view->scale(), 150.0) << m;
+    };
+    checkBar();
+    // The buttons zoom by the same steps as the View menu, and Fit fits again.
+    const double fitted = view->scale();
+    QTest::mouseClick(view->findChild<QToolButton*>("zoomIn"), Qt::LeftButton);
+    EXPECT_NEAR(view->scale(), fitted * 1.25, 1e-9);
+    checkBar();
+    QTest::mouseClick(view->findChild<QToolButton*>("zoomIn"), Qt::LeftButton);
+    QTest::mouseClick(view->findChild<QToolButton*>("zoomOut"), Qt::LeftButton);
+    EXPECT_NEAR(view->scale(), fitted * 1.25, 1e-9);
+    QTest::mouseClick(view->findChild<QToolButton*>("zoomFit"), Qt::LeftButton);
+    EXPECT_NEAR(view->scale(), fitted, 1e-9);
+    // The grid is off until View > Metric grid.
+    EXPECT_FALSE(view->grid());
+    auto* grid = window_->findChild<QAction*>("metricGrid");
+    ASSERT_NE(grid, nullptr);
+    grid->trigger();
+    EXPECT_TRUE(view->grid());
+    view->resize(900, 700);
+    QTest::qWait(50);
+    test::screenshot(view, "map_view_aces_scale_bar_legend_grid");
+    grid->trigger();
+    EXPECT_FALSE(view->grid());
 }
 
 TEST_F(MainWindowTest, LargestLogKeepsTheWindowResponsive) {
