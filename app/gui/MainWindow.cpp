@@ -16,6 +16,7 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDateTime>
+#include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -30,6 +31,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QThread>
 #include <QTimer>
@@ -215,18 +217,27 @@ MainWindow::~MainWindow() {
     stopWorker(worker_, thread_);
 }
 
+QString MainWindow::exportFolder() const {
+    // Where the last export went, else the log's folder, else Documents, else home: the first
+    // that can be written (a shared log folder often cannot).
+    QStringList candidates;
+    if (options_.use_settings) candidates << QSettings().value("exportDir").toString();
+    if (!log_path_.isEmpty()) candidates << QFileInfo(log_path_).absolutePath();
+    candidates << QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)
+               << QDir::homePath() << QDir::tempPath();
+    for (const QString& dir : candidates)
+        if (!dir.isEmpty() && QFileInfo(dir).isDir() && QFileInfo(dir).isWritable()) return dir;
+    return QDir::tempPath();
+}
+
 QString MainWindow::askSavePath(const QString& title, const QString& filter,
                                 const QString& suffix) {
-    // Exports go where the last export went (a log's folder may be read-only), else next to
-    // the last log. Qt's own dialog, not the platform's: the same on every desktop, and tests
-    // can drive it.
-    QSettings s;
-    const QString dir =
-        options_.use_settings ? s.value("exportDir", s.value("lastDir")).toString() : QString();
-    QString p = QFileDialog::getSaveFileName(this, title, dir, filter, nullptr,
+    // Qt's own dialog, not the platform's: the same on every desktop, and tests can drive it.
+    QString p = QFileDialog::getSaveFileName(this, title, exportFolder(), filter, nullptr,
                                              QFileDialog::DontUseNativeDialog);
     if (!p.isEmpty() && QFileInfo(p).suffix().isEmpty()) p += "." + suffix;
-    if (!p.isEmpty() && options_.use_settings) s.setValue("exportDir", QFileInfo(p).path());
+    if (!p.isEmpty() && options_.use_settings)
+        QSettings().setValue("exportDir", QFileInfo(p).path());
     return p;
 }
 

@@ -162,7 +162,11 @@ class MainWindow : public QMainWindow {
     /// Opens a recent entry; one whose file is gone gets a dialog and leaves the list.
     void openRecent(const QString& path);
     void updateThreshold();
+    /// A save dialog in exportFolder(); a name typed without a suffix gets `suffix`.
     QString askSavePath(const QString& title, const QString& filter, const QString& suffix);
+    /// The folder exports are proposed in: the last export's, the log's, Documents or home,
+    /// the first writable one.
+    QString exportFolder() const;
 
     MainWindowOptions options_;
     std::shared_ptr<const plugin::FilterRegistry> registry_;

@@ -200,9 +200,12 @@ void MainWindow::buildActions() {
         tr("Run to step..."), this,
         [this] {
             bool ok = false;
-            const int k = QInputDialog::getInt(
-                this, tr("Run to step"), tr("Steps processed:"), static_cast<int>(processedSteps()),
-                0, std::max<int>(1, static_cast<int>(total_scans_)), 1, &ok);
+            const int k =
+                QInputDialog::getInt(this, tr("Run to step"),
+                                     tr("Steps processed (0 to %1):")
+                                         .arg(std::max<int>(1, static_cast<int>(total_scans_))),
+                                     static_cast<int>(processedSteps()), 0,
+                                     std::max<int>(1, static_cast<int>(total_scans_)), 1, &ok);
             if (ok) runTo(static_cast<std::size_t>(k));
         },
         QKeySequence(tr("Ctrl+G")));
