@@ -261,6 +261,7 @@ void MainWindow::stopCompare() {
         delete compare_view_;
         compare_view_ = nullptr;
     }
+    map_view_->setCaption({});
     compare_label_->setText(tr("No comparison running."));
 }
 
@@ -392,8 +393,12 @@ void MainWindow::onFrame(const FramePtr& frame) {
 void MainWindow::onCompareFrame(const FramePtr& frame) {
     if (frame->session != compare_session_) return;  // of a comparison since stopped
     compare_frame_ = frame;
-    if (compare_view_) compare_view_->setFrame(frame);
     const QString right = QString::fromStdString(filter_panel_->compareConfig().filter);
+    if (compare_view_) {
+        compare_view_->setFrame(frame);
+        compare_view_->setCaption(tr("right: %1").arg(right));
+        map_view_->setCaption(tr("left: %1").arg(filter_panel_->filterName()));
+    }
     QString text = tr("Left: %1 at step %2\nRight: %3 at step %4\n")
                        .arg(filter_panel_->filterName())
                        .arg(processedSteps())
@@ -403,9 +408,12 @@ void MainWindow::onCompareFrame(const FramePtr& frame) {
         const auto left_ate =
             eval::computeAte(last_frame_->snapshot->best_path, scores_->reference());
         const auto right_ate = eval::computeAte(frame->snapshot->best_path, scores_->reference());
-        text += tr("ATE RMSE: left %1 m, right %2 m")
-                    .arg(left_ate.rmse, 0, 'f', 3)
-                    .arg(right_ate.rmse, 0, 'f', 3);
+        // Before the first matched pose there is no ATE to show (not "nan").
+        const auto rmse = [](const eval::AteResult& a) {
+            return a.matched > 0 && std::isfinite(a.rmse) ? QString::number(a.rmse, 'f', 3) + " m"
+                                                          : QString("-");
+        };
+        text += tr("ATE RMSE: left %1, right %2").arg(rmse(left_ate), rmse(right_ate));
         if (compare_view_ && right_ate.matched > 0) {
             const Pose2 inv = right_ate.alignment.inverse();
             std::vector<TimedPose> aligned;

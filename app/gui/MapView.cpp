@@ -64,6 +64,12 @@ void MapView::placeButtons() {
     zoom_in_->move(x, y);
 }
 
+void MapView::setCaption(const QString& caption) {
+    if (caption == caption_) return;
+    caption_ = caption;
+    update();
+}
+
 void MapView::setGrid(bool on) {
     grid_ = on;
     update();
@@ -106,6 +112,7 @@ void MapView::drawScaleBar(QPainter& painter) const {
 }
 
 void MapView::drawLegend(QPainter& painter) const {
+    if (width() < 520) return;  // a narrow view (a comparison's pane) keeps its map clear
     struct Entry {
         QString name;
         QColor colour;
@@ -309,6 +316,18 @@ void MapView::paintEvent(QPaintEvent*) {
     if (snap) drawLayers(painter);
     drawScaleBar(painter);
     drawLegend(painter);
+    if (!caption_.isEmpty()) {
+        QFont bold = painter.font();
+        bold.setBold(true);
+        painter.setFont(bold);
+        const QRect box(8, 8, QFontMetrics(bold).horizontalAdvance(caption_) + 16,
+                        QFontMetrics(bold).height() + 8);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(QColor(0, 0, 0, 150));
+        painter.drawRoundedRect(box, 4, 4);
+        painter.setPen(Qt::white);
+        painter.drawText(box, Qt::AlignCenter, caption_);
+    }
 }
 
 void MapView::drawLayers(QPainter& painter) const {

@@ -13,6 +13,7 @@
 
 #include <QColor>
 #include <QPointF>
+#include <QString>
 #include <QWidget>
 
 #include <cstdint>
@@ -32,6 +33,9 @@ class MapView : public QWidget {
     /// Ground truth already expressed in the map frame (empty: none drawn).
     void setReference(std::vector<TimedPose> reference);
     void setLayers(bool particles, bool best_path, bool odometry, bool reference, bool scan);
+    /// A caption drawn at the top left (a comparison's "left: <filter>"); empty: none.
+    void setCaption(const QString& caption);
+    const QString& caption() const { return caption_; }
     /// A metric grid under the paths, its lines the scale bar's length apart.
     void setGrid(bool on);
     bool grid() const { return grid_; }
@@ -100,6 +104,7 @@ class MapView : public QWidget {
     bool show_particles_ = true, show_best_ = true, show_odometry_ = true;
     bool show_reference_ = true, show_scan_ = true;
     bool grid_ = false;
+    QString caption_;
     QToolButton *zoom_in_ = nullptr, *zoom_out_ = nullptr, *zoom_fit_ = nullptr;
     std::optional<std::size_t> selected_;
     QPointF press_pos_, last_pos_;

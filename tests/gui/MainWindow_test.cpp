@@ -309,10 +309,15 @@ TEST_F(MainWindowTest, CompareInLockstep) {
     window_->filterPanel()->selectCompareFilter("annealed-ga");
     const std::string right = window_->filterPanel()->compareConfig().filter;
     open(test::dataset("aces.clf.gz"));
-    stepTo(2);
-    window_->startCompare();
+    window_->startCompare();  // at step 0, before any pose can be scored
     ASSERT_TRUE(
         test::waitFor([&] { return window_->compareView() && window_->lastCompareFrame(); }));
+    auto* label = window_->findChild<QLabel*>("compareLabel");
+    EXPECT_FALSE(label->text().contains("nan")) << label->text().toStdString();
+    // Each pane says which filter it shows.
+    EXPECT_EQ(window_->compareView()->caption().toStdString(), "right: " + right);
+    EXPECT_TRUE(window_->mapView()->caption().startsWith("left: "))
+        << window_->mapView()->caption().toStdString();
     stepTo(12);
     ASSERT_TRUE(test::waitFor([&] {
         return window_->lastCompareFrame() && window_->lastCompareFrame()->processed == 12;
@@ -320,7 +325,7 @@ TEST_F(MainWindowTest, CompareInLockstep) {
     EXPECT_FALSE(window_->lastCompareFrame()->map_image.isNull());
     EXPECT_EQ(window_->lastCompareFrame()->snapshot->step, 12u);
     // Both runs score against aces.ref.txt at the same step.
-    const QString summary = window_->findChild<QLabel*>("compareLabel")->text();
+    const QString summary = label->text();
     EXPECT_TRUE(summary.contains(QString::fromStdString(right))) << summary.toStdString();
     EXPECT_TRUE(summary.contains("ATE RMSE")) << summary.toStdString();
     // Seeking back moves both.
