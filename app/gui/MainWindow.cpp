@@ -181,6 +181,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     worker_ = new SessionWorker(registry_, options_.checkpoint_every);
     connect(worker_, &SessionWorker::frameReady, this, &MainWindow::onFrame);
     connect(worker_, &SessionWorker::logOpened, this, &MainWindow::onLogOpened);
+    connect(worker_, &SessionWorker::inputWarning, this, &MainWindow::onInputWarning);
     connect(worker_, &SessionWorker::error, this, &MainWindow::showError);
     connect(worker_, &SessionWorker::playingChanged, this, [this](bool p) {
         playing_ = p;
@@ -312,6 +313,8 @@ void MainWindow::onLogOpened(const QString& path, const QString& summary, quint6
     total_scans_ = scans;
     cache_ = std::move(cache);
     summary_->setPlainText(summary);
+    log_summary_ = summary;
+    input_warnings_ = 0;
     slider_->blockSignals(true);
     slider_->setRange(0, static_cast<int>(scans));
     slider_->setValue(0);
@@ -325,6 +328,18 @@ void MainWindow::onLogOpened(const QString& path, const QString& summary, quint6
         if (base.endsWith(ext)) base.chop(static_cast<int>(qstrlen(ext)));
     if (QFileInfo(base + ".ref.txt").isFile()) loadReference(base + ".ref.txt");
     if (QFileInfo(base + ".relations").isFile()) loadRelations(base + ".relations");
+}
+
+void MainWindow::onInputWarning(const QString& message) {
+    // Only the open log's (a warning of the one before can still be queued).
+    if (log_path_.isEmpty() || !message.startsWith(log_path_ + ":")) return;
+    if (input_warnings_++ == 0)
+        log_summary_ += tr("\n\nInput warnings (handled as the log was read):");
+    log_summary_ += "\n" + message;
+    summary_->setPlainText(log_summary_);
+    statusBar()->showMessage(tr("%n input warning(s) in %1: see Log summary", "", input_warnings_)
+                                 .arg(QFileInfo(log_path_).fileName()),
+                             10000);
 }
 
 void MainWindow::loadReference(const QString& path) {

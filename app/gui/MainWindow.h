@@ -153,6 +153,8 @@ class MainWindow : public QMainWindow {
     void onLogOpened(const QString& path, const QString& summary, quint64 scans,
                      std::shared_ptr<StepCache> cache, quint64 session);
     void onParticleClicked(int index);
+    /// An input warning of the open log: counted in the status bar, listed in the Log summary.
+    void onInputWarning(const QString& message);
     void showError(const QString& message);
     void updateStatus();
     /// "step K / N   t = T s" of the last frame (N: the log's scans, "live" while recording).
@@ -214,7 +216,10 @@ class MainWindow : public QMainWindow {
     /// has been read (a failed open leaves the old log running and shown).
     quint64 next_session_ = 0;
     quint64 compare_session_ = 0;  ///< id of the comparison run; frames of older ones dropped
-    std::optional<std::size_t> seeking_to_;  ///< a seek asked for and not done yet
+    std::optional<std::size_t> seeking_to_;
+    int input_warnings_ = 0;  ///< of the open log
+    QString log_summary_;  ///< the Log summary's text before any input warning  ///< a seek asked
+                           ///< for and not done yet
     qint64 last_score_ms_ = 0;
     QStringList recent_;
     double rate_window_start_s_ = 0.0;

@@ -43,8 +43,13 @@ void SessionWorker::openLog(const QString& path, const SessionConfig& config) {
     if (live_) finishLive("another log was opened");
     try {
         const std::string p = path.toStdString();
-        // As `rbpf info` opens it: a file of no known format is refused by io::openSource.
-        auto source = io::openSource(p);
+        // As `rbpf info` opens it: a file of no known format is refused by io::openSource. Its
+        // input warnings go to the window (the worker outlives every cache it reads).
+        io::SourceOptions options;
+        options.warn = [this](const std::string& w) {
+            emit inputWarning(QString::fromStdString(w));
+        };
+        auto source = io::openSource(p, options);
         const io::LogSummary summary = io::summarizeLog(p);
         auto cache = std::make_shared<StepCache>(std::move(source));
         emit logOpened(path, QString::fromStdString(io::formatText(summary)),

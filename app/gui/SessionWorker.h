@@ -96,6 +96,8 @@ class SessionWorker : public QObject {
     void frameReady(const rbpf::gui::FramePtr& frame);
     void playingChanged(bool playing);
     void error(const QString& message);
+    /// An input warning of the log being read ("file:line: ..."), from whichever thread reads it.
+    void inputWarning(const QString& message);
     void liveStarted(std::shared_ptr<rbpf::live::LiveSession> session);
     /// `dir` is the output folder; `message` the session's headline figures (or what failed).
     void liveFinished(const QString& dir, const QString& message);

@@ -29,6 +29,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowTest.IntelMidRunScoresAgainstGroundTruth
               MainWindowTest.ErrorPlotFollowsTheReferenceAndAClickSeeksThere
               MainWindowTest.MapHasAScaleBarALegendAGridAndZoomButtons
+              MainWindowTest.InputWarningsAreShownInTheWindow
               MainWindowTest.LargestLogKeepsTheWindowResponsive
               MainWindowTest.RealTimePacingFollowsTheSpeed
               MainWindowTest.RealTimePacingPlaysOnWhereTheLogsClockJumps

@@ -16,6 +16,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QMessageBox>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolButton>
@@ -26,7 +27,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <sstream>
+#include <string>
 
 using namespace rbpf;
 using namespace rbpf::gui;
@@ -474,6 +478,51 @@ TEST_F(MainWindowTest, MapHasAScaleBarALegendAGridAndZoomButtons) {
     test::screenshot(view, "map_view_aces_scale_bar_legend_grid");
     grid->trigger();
     EXPECT_FALSE(view->grid());
+}
+
+TEST_F(MainWindowTest, InputWarningsAreShownInTheWindow) {
+    // aces' first 400 lines with the 11th ODOM line 1 km off: a jump the reader drops and names.
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString log = dir.filePath("aces-jump.clf");
+    {
+        FILE* in = ::popen(
+            ("zcat '" + test::dataset("aces.clf.gz").toStdString() + "' | head -n 400").c_str(),
+            "r");
+        ASSERT_NE(in, nullptr);
+        std::ofstream out(log.toStdString());
+        char buf[4096];
+        int odom = 0, line_no = 0, jump_line = 0;
+        while (std::fgets(buf, sizeof buf, in)) {
+            std::string line(buf);
+            ++line_no;
+            if (line.rfind("ODOM ", 0) == 0 && ++odom == 11) {
+                std::istringstream f(line);
+                std::string tag, x;
+                f >> tag >> x;
+                line = "ODOM 1000.0" + line.substr(tag.size() + 1 + x.size());
+                jump_line = line_no;
+            }
+            out << line;
+        }
+        ::pclose(in);
+        ASSERT_GT(jump_line, 0);
+    }
+    open(log);
+    window_->runTo(60);
+    ASSERT_TRUE(test::waitFor([&] { return window_->summaryText().contains("Input warnings"); }))
+        << window_->summaryText().toStdString();
+    EXPECT_TRUE(window_->summaryText().contains(log + ":")) << window_->summaryText().toStdString();
+    EXPECT_TRUE(window_->statusBar()->currentMessage().contains("input warning"))
+        << window_->statusBar()->currentMessage().toStdString();
+    // Another log starts without them.
+    window_->openLog(test::dataset("aces.clf.gz"));
+    ASSERT_TRUE(test::waitFor([&] {
+        return window_->currentLog().endsWith("radish/aces.clf.gz") &&
+               window_->processedSteps() == 0;
+    }));
+    EXPECT_FALSE(window_->summaryText().contains("Input warnings"))
+        << window_->summaryText().toStdString();
 }
 
 TEST_F(MainWindowTest, LargestLogKeepsTheWindowResponsive) {
