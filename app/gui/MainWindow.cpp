@@ -409,11 +409,7 @@ void MainWindow::onCompareFrame(const FramePtr& frame) {
     if (frame->session != compare_session_) return;  // of a comparison since stopped
     compare_frame_ = frame;
     const QString right = QString::fromStdString(filter_panel_->compareConfig().filter);
-    if (compare_view_) {
-        compare_view_->setFrame(frame);
-        compare_view_->setCaption(tr("right: %1").arg(right));
-        map_view_->setCaption(tr("left: %1").arg(filter_panel_->filterName()));
-    }
+    if (compare_view_) compare_view_->setFrame(frame);
     QString text = tr("Left: %1 at step %2\nRight: %3 at step %4\n")
                        .arg(filter_panel_->filterName())
                        .arg(processedSteps())
@@ -608,6 +604,8 @@ void MainWindow::startCompare() {
     connect(compare_worker_, &SessionWorker::error, this, &MainWindow::showError);
     compare_thread_ = startWorker(compare_worker_, this);
     SessionConfig config = filter_panel_->compareConfig();
+    compare_view_->setCaption(tr("right: %1").arg(QString::fromStdString(config.filter)));
+    map_view_->setCaption(tr("left: %1").arg(filter_panel_->filterName()));
     config.session = ++compare_session_;
     QMetaObject::invokeMethod(
         compare_worker_,

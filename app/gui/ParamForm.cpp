@@ -53,6 +53,7 @@ void ParamForm::setSpecs(const std::vector<ParamSpec>& specs) {
             case ParamSpec::Type::Bool: {
                 auto* box = new QCheckBox(this);
                 box->setChecked(asDouble(s.default_value) != 0.0);
+                connect(box, &QCheckBox::toggled, this, &ParamForm::edited);
                 editor = box;
                 break;
             }
@@ -61,6 +62,7 @@ void ParamForm::setSpecs(const std::vector<ParamSpec>& specs) {
                 box->setRange(static_cast<int>(std::max<double>(INT_MIN, clampBound(s.min, -1e9))),
                               static_cast<int>(std::min<double>(INT_MAX, clampBound(s.max, 1e9))));
                 box->setValue(static_cast<int>(asDouble(s.default_value)));
+                connect(box, qOverload<int>(&QSpinBox::valueChanged), this, &ParamForm::edited);
                 editor = box;
                 break;
             }
@@ -73,6 +75,8 @@ void ParamForm::setSpecs(const std::vector<ParamSpec>& specs) {
                     def != 0.0 ? std::pow(10.0, std::floor(std::log10(std::abs(def)))) / 10.0
                                : 0.01);
                 box->setValue(def);
+                connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                        &ParamForm::edited);
                 editor = box;
                 break;
             }
@@ -80,25 +84,18 @@ void ParamForm::setSpecs(const std::vector<ParamSpec>& specs) {
                 auto* box = new QComboBox(this);
                 for (const auto& c : s.choices) box->addItem(QString::fromStdString(c));
                 box->setCurrentText(asText(s.default_value));
+                connect(box, &QComboBox::currentTextChanged, this, &ParamForm::edited);
                 editor = box;
                 break;
             }
             case ParamSpec::Type::String: {
-                editor = new QLineEdit(asText(s.default_value), this);
+                auto* line = new QLineEdit(asText(s.default_value), this);
+                connect(line, &QLineEdit::textChanged, this, &ParamForm::edited);
+                editor = line;
                 break;
             }
         }
         editor->setObjectName(QString::fromStdString(s.name));
-        if (auto* b = qobject_cast<QCheckBox*>(editor))
-            connect(b, &QCheckBox::toggled, this, &ParamForm::edited);
-        else if (auto* n = qobject_cast<QSpinBox*>(editor))
-            connect(n, qOverload<int>(&QSpinBox::valueChanged), this, &ParamForm::edited);
-        else if (auto* d = qobject_cast<QDoubleSpinBox*>(editor))
-            connect(d, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ParamForm::edited);
-        else if (auto* c = qobject_cast<QComboBox*>(editor))
-            connect(c, &QComboBox::currentTextChanged, this, &ParamForm::edited);
-        else if (auto* l = qobject_cast<QLineEdit*>(editor))
-            connect(l, &QLineEdit::textChanged, this, &ParamForm::edited);
         const QString tip =
             QString::fromStdString(s.description + " (default " + toText(s.default_value) + ")");
         editor->setToolTip(tip);
