@@ -1,27 +1,21 @@
-// `rbpf live`: a headless live mapping session. live::LiveSession (Kobuki + lidar, or the
-// simulated robot, recording live.rawlog as Steps arrive) -> the same Runner/Engine path as
-// `rbpf map`; live::writeLiveOutputs writes its output folder plus live.json and, when
-// simulated, ground-truth.txt.
+// `rbpf live`: a headless live mapping session, live::startLiveRun (Kobuki + lidar, or the
+// simulated robot, recording live.rawlog as Steps arrive) driven to its end; Session::finish
+// writes the `rbpf map` output folder plus live.json and, when simulated, ground-truth.txt.
 #include "Args.h"
 #include "Commands.h"
 #include "ProgressLine.h"
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/live/LiveConfig.h>
-#include <rbpf/live/LiveOutputs.h>
+#include <rbpf/live/LiveRun.h>
 #include <rbpf/live/LiveSession.h>
-#include <rbpf/live/SimulatedRobot.h>
 #include <rbpf/plugin/FilterRegistry.h>
-#include <rbpf/run/Runner.h>
 
-#include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace rbpf::cli {
@@ -92,108 +86,40 @@ int runLive(const std::vector<std::string>& argv) {
     sigaction(SIGINT, &sa, &old_int);
     sigaction(SIGTERM, &sa, &old_term);
 
-    const auto registry = plugin::FilterRegistry::discover(args.values("plugin-path"));
+    const auto registry = std::make_shared<const plugin::FilterRegistry>(
+        plugin::FilterRegistry::discover(args.values("plugin-path")));
     if (!quiet)
-        for (const auto& d : registry.diagnostics())
+        for (const auto& d : registry->diagnostics())
             std::fprintf(stderr, "rbpf live: warning: %s\n", d.message.c_str());
-    const ParamSet params = config.map.resolveParams(registry.filterParams(config.map.filter));
-    filter::EngineConfig engine_config;
-    engine_config.particles = config.map.particles;
-    engine_config.seed = config.map.seed;
-    engine_config.params = params;
-    auto engine = registry.create(config.map.filter, engine_config);
-
-    std::filesystem::create_directories(*out);
-    const std::string rawlog = (std::filesystem::path(*out) / "live.rawlog").string();
-    // Ctrl-C while connecting aborts the wait with an error naming the device.
-    const auto session =
-        live::LiveSession::start(config, rawlog, [] { return g_interrupted != 0; });
-    run::Runner runner(session->stepSource(), std::move(engine));
-    if (session->simulator()) session->startTour();
-
-    // The watcher ends the session (Ctrl-C, duration, end of tour) and pulls the cables for
-    // --drop-at.
-    std::atomic<bool> done{false};
-    std::string stop_reason = "source ended";
-    const auto t0 = std::chrono::steady_clock::now();
-    std::thread watcher([&] {
-        live::SimulatedRobot* sim = session->simulator();
-        bool dropped = false, replugged = false;
-        while (!done) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(10));
-            const double el =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            if (sim && drop_at > 0 && !dropped && el >= drop_at) {
-                sim->lidar().dropConnection();
-                sim->kobuki().closeDevice();
-                dropped = true;
-            }
-            if (dropped && !replugged && el >= drop_at + 1.0) {
-                sim->kobuki().openDevice();
-                replugged = true;
-            }
-            if (session->stopRequested()) continue;
-            if (g_interrupted)
-                stop_reason = "interrupted";
-            else if (config.duration_s > 0 && el >= config.duration_s)
-                stop_reason = "duration";
-            else if (session->tourFinished())
-                stop_reason = "tour complete";
-            else
-                continue;
-            session->requestStop();
-        }
-    });
+    live::LiveRunOptions options;
+    options.interrupted = [] { return g_interrupted != 0; };
+    options.drop_at = drop_at;
+    const auto session = live::startLiveRun(config, *out, registry, {}, options);
+    auto& run = static_cast<live::LiveRun&>(*session->extension());
 
     ProgressLine progress(!quiet);
-    live::LiveTimings timings;
-    std::size_t steps = 0;
-    try {
-        while (const auto stats = runner.step()) {
-            ++steps;
-            timings.onStep(runner.record(), *stats);
-            progress.update(steps, -1.0, stats->n_eff, stats->particles);
-        }
-    } catch (...) {
-        done = true;
-        watcher.join();
-        throw;
-    }
+    while (const auto stats = session->step())
+        progress.update(session->processed(), -1.0, stats->n_eff, stats->particles);
     progress.finish();
-    done = true;
-    watcher.join();
+    session->finish(*out);
     sigaction(SIGINT, &old_int, nullptr);
     sigaction(SIGTERM, &old_term, nullptr);
-    live::LiveRunResult result;
-    result.session_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    session->shutdown();
-
-    const auto final_state = runner.engine().snapshot();
-    result.record = &runner.record();
-    result.final_state = final_state.get();
-    result.memory = runner.engine().memory();
-    result.config = &config.map;
-    result.params = &params;
-    result.timings = &timings;
-    result.stop_reason = stop_reason;
-    result.drop_at = drop_at;
-    const live::LiveFigures f = live::writeLiveOutputs(*out, *session, result);
 
     if (!quiet) {
-        const auto ss = session->sourceStats();
-        const auto ls = session->lidar().status();
-        const auto ks = session->base().status();
+        const live::LiveFigures& f = run.figures();
+        const auto ss = run.live().sourceStats();
+        const auto ls = run.live().lidar().status();
+        const auto ks = run.live().base().status();
         std::fprintf(stderr,
                      "rbpf live: %s; %zu scans received, %zu recorded, %zu mapped in %.1f s with "
                      "%s, %zu particles; real-time factor %.2f; latency mean %.1f ms, p95 %.1f "
                      "ms (map updates: %zu, p95 %.1f ms); lidar lost %llu reconnected %llu, kobuki "
                      "lost %llu reconnected %llu\n",
-                     stop_reason.c_str(), static_cast<std::size_t>(ss.scans_received),
-                     static_cast<std::size_t>(ss.steps_recorded), f.steps, result.session_seconds,
-                     config.map.filter.c_str(), config.map.particles, f.real_time_factor,
-                     f.latency_mean_ms, f.latency_p95_ms, f.map_updates, f.update_p95_ms,
-                     static_cast<unsigned long long>(ls.lost_count),
+                     session->stopReason().c_str(), static_cast<std::size_t>(ss.scans_received),
+                     static_cast<std::size_t>(ss.steps_recorded), f.steps,
+                     session->elapsedSeconds(), config.map.filter.c_str(), config.map.particles,
+                     f.real_time_factor, f.latency_mean_ms, f.latency_p95_ms, f.map_updates,
+                     f.update_p95_ms, static_cast<unsigned long long>(ls.lost_count),
                      static_cast<unsigned long long>(ls.reconnects),
                      static_cast<unsigned long long>(ks.lost_count),
                      static_cast<unsigned long long>(ks.reconnects));

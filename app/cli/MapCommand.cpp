@@ -3,17 +3,13 @@
 #include "ProgressLine.h"
 
 #include <rbpf/core/Errors.h>
-#include <rbpf/io/Source.h>
 #include <rbpf/plugin/FilterRegistry.h>
 #include <rbpf/run/MapConfig.h>
-#include <rbpf/run/MapOutputs.h>
-#include <rbpf/run/Report.h>
-#include <rbpf/run/ResourceUsage.h>
-#include <rbpf/run/Runner.h>
+#include <rbpf/run/Session.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace rbpf::cli {
@@ -55,11 +51,12 @@ int runMap(const std::vector<std::string>& argv) {
         return 0;
     }
     const run::MapConfig config = buildConfig(args);
-    const auto registry = plugin::FilterRegistry::discover(args.values("plugin-path"));
+    const auto registry = std::make_shared<const plugin::FilterRegistry>(
+        plugin::FilterRegistry::discover(args.values("plugin-path")));
     if (!args.flag("quiet"))
-        for (const auto& d : registry.diagnostics())
+        for (const auto& d : registry->diagnostics())
             std::fprintf(stderr, "rbpf map: warning: %s\n", d.message.c_str());
-    const ParamSet params = config.resolveParams(registry.filterParams(config.filter));
+    const ParamSet params = config.resolveParams(registry->filterParams(config.filter));
     if (args.flag("print-config")) {
         std::fputs(config.toYaml(params).c_str(), stdout);
         return 0;
@@ -71,44 +68,21 @@ int runMap(const std::vector<std::string>& argv) {
     const std::string input = args.positional().front();
     const bool quiet = args.flag("quiet");
 
-    filter::EngineConfig engine_config;
-    engine_config.particles = config.particles;
-    engine_config.seed = config.seed;
-    engine_config.params = params;
-    run::Runner runner(io::openSource(input, config.source),
-                       registry.create(config.filter, engine_config));
-
-    const auto start = std::chrono::steady_clock::now();
+    const auto session = run::Session::openLog(input, config, registry);
     ProgressLine progress(!quiet);
-    std::size_t steps = 0;
-    while (const auto stats = runner.step()) {
-        ++steps;
-        progress.update(steps, runner.source().progress(), stats->n_eff, stats->particles);
-    }
+    while (const auto stats = session->step())
+        progress.update(session->processed(), session->progress(), stats->n_eff, stats->particles);
     progress.finish();
-    if (steps == 0) throw IoError(input + ": no laser scans to map");
+    const double wall = session->elapsedSeconds();
+    session->finish(*out);
 
-    const auto final_state = runner.engine().snapshot();
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    run::writeMapOutputs(*out, *final_state, runner.record(), config);
-
-    run::ReportInputs report;
-    report.input = input;
-    report.config = &config;
-    report.params = &params;
-    report.record = &runner.record();
-    report.memory = runner.engine().memory();
-    report.usage = run::currentResourceUsage();
-    report.wall_seconds = wall;
-    run::writeTextFile((std::filesystem::path(*out) / "report.json").string(),
-                       run::buildReportJson(report));
-
-    if (!quiet)
+    if (!quiet) {
+        const std::size_t steps = session->processed();
         std::fprintf(stderr,
                      "rbpf map: %zu scans in %.1f s (%.1f ms/scan) with %s, %zu particles\n", steps,
                      wall, 1000.0 * wall / static_cast<double>(steps), config.filter.c_str(),
                      config.particles);
+    }
     std::printf("%s\n", (std::filesystem::path(*out) / "map.png").string().c_str());
     return 0;
 }

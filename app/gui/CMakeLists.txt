@@ -1,7 +1,6 @@
 # rbpf-studio: the Qt5 Widgets application. The window classes are a static library so the
 # GUI tests (tests/gui) drive the very same code.
 add_library(rbpf_studio_gui STATIC
-  StepCache.cpp
   FrameRenderer.cpp
   SessionWorker.cpp
   MapView.cpp

@@ -101,22 +101,33 @@ void FilterPanel::onFilterChanged() {
     if (pending_) updatePending();
 }
 
-SessionConfig FilterPanel::config() const {
-    SessionConfig c;
-    c.filter = filter_->currentText().toStdString();
-    c.engine.particles = static_cast<std::size_t>(particles_->value());
-    c.engine.seed = static_cast<std::uint64_t>(seed_->value());
-    c.engine.params = form_->values();
-    return c;
+run::MapConfig FilterPanel::config(run::MapConfig base) const {
+    base.filter = filter_->currentText().toStdString();
+    base.particles = static_cast<std::size_t>(particles_->value());
+    base.seed = static_cast<std::uint64_t>(seed_->value());
+    base.params.clear();
+    const ParamSet shown = params();
+    for (const auto& [name, value] : shown.values())
+        base.params.push_back({name, toText(value), "filter.params." + name});
+    return base;
 }
 
-SessionConfig FilterPanel::compareConfig() const {
-    SessionConfig c;
-    c.filter = compare_filter_->currentText().toStdString();
-    c.engine.particles = static_cast<std::size_t>(particles_->value());
-    c.engine.seed = static_cast<std::uint64_t>(seed_->value());
-    if (registry_->contains(c.filter)) c.engine.params = registry_->defaultParams(c.filter);
-    return c;
+ParamSet FilterPanel::params() const { return form_->values(); }
+
+run::MapConfig FilterPanel::compareConfig(run::MapConfig base) const {
+    base.filter = compare_filter_->currentText().toStdString();
+    base.particles = static_cast<std::size_t>(particles_->value());
+    base.seed = static_cast<std::uint64_t>(seed_->value());
+    base.params.clear();
+    return base;
+}
+
+void FilterPanel::showConfig(const run::MapConfig& config) {
+    const ParamSet values = config.resolveParams(registry_->filterParams(config.filter));
+    selectFilter(QString::fromStdString(config.filter));
+    particles_->setValue(static_cast<int>(config.particles));
+    seed_->setValue(static_cast<int>(config.seed));
+    form_->setValues(values);
 }
 
 bool FilterPanel::selectFilter(const QString& name) {

@@ -4,8 +4,8 @@
 // from its ParamSpecs, the seed, the particle count. "Restart" asks for a new run with them;
 // "Compare" asks for a second session running another filter on the same log.
 
+#include <rbpf/run/MapConfig.h>
 #include "ParamForm.h"
-#include "SessionWorker.h"
 
 #include <rbpf/plugin/FilterRegistry.h>
 
@@ -26,11 +26,17 @@ class FilterPanel : public QWidget {
    public:
     FilterPanel(std::shared_ptr<const plugin::FilterRegistry> registry, QWidget* parent = nullptr);
 
-    /// The configuration shown. Throws ConfigError naming the key of a bad value.
-    SessionConfig config() const;
-    /// A configuration for the compare session: the compare filter at its defaults, same
-    /// seed and particle count.
-    SessionConfig compareConfig() const;
+    /// `base` with the filter, particles, seed and parameters shown. Throws ConfigError
+    /// naming the key of a bad value.
+    run::MapConfig config(run::MapConfig base = {}) const;
+    /// `base` for the compare session: the compare filter at its defaults, same seed and
+    /// particle count.
+    run::MapConfig compareConfig(run::MapConfig base = {}) const;
+    /// Shows the filter, particles, seed and parameters of `config` (a config file's). Throws
+    /// ConfigError as MapConfig::resolveParams does, changing nothing.
+    void showConfig(const run::MapConfig& config);
+    /// The parameters shown, resolved (throws as config()).
+    ParamSet params() const;
     /// Selects `name` (false when the registry has no such filter).
     bool selectFilter(const QString& name);
     /// Selects the filter the compare session runs (false when unknown).

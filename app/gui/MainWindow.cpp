@@ -148,7 +148,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     : QMainWindow(parent), options_(options) {
     qRegisterMetaType<rbpf::gui::FramePtr>();
     qRegisterMetaType<rbpf::gui::SessionConfig>();
-    qRegisterMetaType<std::shared_ptr<rbpf::gui::StepCache>>();
+    qRegisterMetaType<std::shared_ptr<rbpf::run::StepCache>>();
     setWindowTitle(tr("RBPF Studio"));
     setAcceptDrops(true);
     QStringList warnings;
@@ -288,7 +288,7 @@ void MainWindow::openLog(const QString& path) {
     }
     SessionConfig config;
     try {
-        config = filter_panel_->config();
+        config.map = filter_panel_->config(options_.map);
     } catch (const std::exception& e) {
         showError(QString::fromStdString(e.what()));
         return;
@@ -303,7 +303,7 @@ void MainWindow::openLog(const QString& path) {
 }
 
 void MainWindow::onLogOpened(const QString& path, const QString& summary, quint64 scans,
-                             std::shared_ptr<StepCache> cache, quint64 session) {
+                             std::shared_ptr<run::StepCache> cache, quint64 session) {
     stopCompare();
     clearViewsForNewLog();
     // A restart asked for while the log was read has the larger id, and is the run to show.
@@ -494,10 +494,10 @@ void MainWindow::updateStatus() {
 
 void MainWindow::updateThreshold() {
     try {
-        const SessionConfig c = filter_panel_->config();
+        const ParamSet params = filter_panel_->params();
         double beta = 0.0;
-        if (c.engine.params.values().count("beta")) beta = c.engine.params.getDouble("beta");
-        plots_->setThreshold(beta * static_cast<double>(c.engine.particles));
+        if (params.values().count("beta")) beta = params.getDouble("beta");
+        plots_->setThreshold(beta * static_cast<double>(filter_panel_->compareConfig().particles));
     } catch (const std::exception&) {
         plots_->setThreshold(0.0);
     }
@@ -564,7 +564,7 @@ void MainWindow::setSpeed(double factor) {
 void MainWindow::restartSession() {
     SessionConfig config;
     try {
-        config = filter_panel_->config();
+        config.map = filter_panel_->config(options_.map);
     } catch (const std::exception& e) {
         showError(QString::fromStdString(e.what()));
         return;
@@ -572,9 +572,9 @@ void MainWindow::restartSession() {
     filter_panel_->markApplied();
     if (options_.use_settings) {
         QSettings s;
-        s.setValue("filter/name", QString::fromStdString(config.filter));
-        s.setValue("filter/particles", static_cast<int>(config.engine.particles));
-        s.setValue("filter/seed", static_cast<qulonglong>(config.engine.seed));
+        s.setValue("filter/name", QString::fromStdString(config.map.filter));
+        s.setValue("filter/particles", static_cast<int>(config.map.particles));
+        s.setValue("filter/seed", static_cast<qulonglong>(config.map.seed));
     }
     session_ = ++next_session_;
     config.session = session_;
@@ -603,8 +603,9 @@ void MainWindow::startCompare() {
     connect(compare_worker_, &SessionWorker::frameReady, this, &MainWindow::onCompareFrame);
     connect(compare_worker_, &SessionWorker::error, this, &MainWindow::showError);
     compare_thread_ = startWorker(compare_worker_, this);
-    SessionConfig config = filter_panel_->compareConfig();
-    compare_view_->setCaption(tr("right: %1").arg(QString::fromStdString(config.filter)));
+    SessionConfig config;
+    config.map = filter_panel_->compareConfig(options_.map);
+    compare_view_->setCaption(tr("right: %1").arg(QString::fromStdString(config.map.filter)));
     map_view_->setCaption(tr("left: %1").arg(filter_panel_->filterName()));
     config.session = ++compare_session_;
     QMetaObject::invokeMethod(
@@ -704,9 +705,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         s.setValue("filter/name", filter_panel_->filterName());
         // compareConfig() carries the panel's particles and seed without parsing the form,
         // so a half-typed parameter cannot stop the rest from being saved.
-        const SessionConfig shown = filter_panel_->compareConfig();
-        s.setValue("filter/particles", static_cast<int>(shown.engine.particles));
-        s.setValue("filter/seed", static_cast<qulonglong>(shown.engine.seed));
+        const run::MapConfig shown = filter_panel_->compareConfig();
+        s.setValue("filter/particles", static_cast<int>(shown.particles));
+        s.setValue("filter/seed", static_cast<qulonglong>(shown.seed));
         s.setValue("run/speed", speed_->currentData().toDouble());
         s.setValue("recent", recent_);
     }

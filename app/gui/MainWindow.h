@@ -52,6 +52,9 @@ struct MainWindowOptions {
     /// Where live sessions are saved (a new timestamped folder each); empty: the setting
     /// live/outputRoot, else ~/rbpf-live.
     QString live_output_root;
+    /// What every log is read and mapped with, but for the filter panel's settings (source and
+    /// output options): rbpf-studio --config, the file `rbpf map --config` reads.
+    run::MapConfig map;
 };
 
 class MainWindow : public QMainWindow {
@@ -151,7 +154,7 @@ class MainWindow : public QMainWindow {
     void onFrame(const FramePtr& frame);
     void onCompareFrame(const FramePtr& frame);
     void onLogOpened(const QString& path, const QString& summary, quint64 scans,
-                     std::shared_ptr<StepCache> cache, quint64 session);
+                     std::shared_ptr<run::StepCache> cache, quint64 session);
     void onParticleClicked(int index);
     /// An input warning of the open log: counted in the status bar, listed in the Log summary.
     void onInputWarning(const QString& message);
@@ -176,7 +179,7 @@ class MainWindow : public QMainWindow {
     SessionWorker* worker_ = nullptr;  ///< lives in thread_; deleted on thread finish
     QThread* compare_thread_ = nullptr;
     SessionWorker* compare_worker_ = nullptr;
-    std::shared_ptr<StepCache> cache_;
+    std::shared_ptr<run::StepCache> cache_;
 
     MapView* map_view_ = nullptr;
     MapView* compare_view_ = nullptr;

@@ -7,7 +7,6 @@
 #include "PlotPanel.h"
 #include "ScorePanel.h"
 #include "SessionWorker.h"
-#include "StepCache.h"
 #include "TeleopPad.h"
 
 #include <rbpf/core/Errors.h>
@@ -105,9 +104,10 @@ void MainWindow::startLive(const live::LiveConfig& config) {
         showError(tr("A live session is running: stop it first (Live > Stop live session)."));
         return;
     }
-    SessionConfig session;
+    // The run maps with what the filter panel shows (a config file's settings were put there).
+    auto shared = std::make_shared<live::LiveConfig>(config);
     try {
-        session = filter_panel_->config();
+        shared->map = filter_panel_->config(config.map);
     } catch (const std::exception& e) {
         showError(QString::fromStdString(e.what()));
         return;
@@ -115,7 +115,7 @@ void MainWindow::startLive(const live::LiveConfig& config) {
     filter_panel_->markApplied();
     stopCompare();
     session_ = ++next_session_;
-    session.session = session_;
+    const quint64 session = session_;
     clearViewsForNewLog();
     const QString dir = newLiveFolder();
     live_starting_ = true;
@@ -124,22 +124,28 @@ void MainWindow::startLive(const live::LiveConfig& config) {
                                .arg(config.simulated ? tr("simulated robot") : tr("hardware"))
                                .arg(dir));
     step_label_->setText(tr("connecting..."));
-    auto shared = std::make_shared<const live::LiveConfig>(config);
     QMetaObject::invokeMethod(
-        worker_, [w = worker_, shared, dir, session] { w->openLive(shared, dir, session); },
+        worker_,
+        [w = worker_, shared = std::shared_ptr<const live::LiveConfig>(shared), dir, session] {
+            w->openLive(shared, dir, session);
+        },
         Qt::QueuedConnection);
 }
 
 void MainWindow::startSimulatedRobot() {
     live::LiveConfig c;
     c.simulated = true;
+    c.map = options_.map;
     startLive(c);
 }
 
 void MainWindow::connectRobot(const QString& config_path) {
     live::LiveConfig c;
     try {
+        // As `rbpf live CONFIG` reads it: its filter settings are shown in the filter panel
+        // and run.
         c.applyYamlFile(config_path.toStdString());
+        filter_panel_->showConfig(c.map);
     } catch (const std::exception& e) {
         showError(QString::fromStdString(e.what()));
         return;

@@ -6,6 +6,8 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
+#include <QRegularExpression>
 #include <QSpinBox>
 
 #include <algorithm>
@@ -28,14 +30,32 @@ double asDouble(const ParamValue& v) {
 
 QString asText(const ParamValue& v) { return QString::fromStdString(toText(v)); }
 
-/// Enough decimals to show the default exactly (up to 6).
-int decimalsFor(double v) {
-    for (int d = 2; d < 6; ++d) {
-        const double scaled = v * std::pow(10.0, d);
-        if (std::abs(scaled - std::round(scaled)) < 1e-9) return d;
+/// A spin box that keeps and shows a double exactly: its text is the shortest that reads back as
+/// the same double (scientific notation accepted), so a default such as 1e-09 or 0.0572958 is
+/// run as it is, not rounded to a few decimals.
+class ExactDoubleSpinBox : public QDoubleSpinBox {
+   public:
+    explicit ExactDoubleSpinBox(QWidget* parent) : QDoubleSpinBox(parent) {
+        setDecimals(kMaxDecimals);  // no rounding of the value itself
     }
-    return 6;
-}
+    QString textFromValue(double v) const override { return shortest(v); }
+    double valueFromText(const QString& text) const override { return text.toDouble(); }
+    QValidator::State validate(QString& text, int& /*pos*/) const override {
+        bool ok = false;
+        const double v = text.toDouble(&ok);
+        if (ok)
+            return v >= minimum() && v <= maximum() ? QValidator::Acceptable
+                                                    : QValidator::Intermediate;
+        static const QRegularExpression partial("^[+-]?[0-9]*\\.?[0-9]*([eE][+-]?[0-9]*)?$");
+        return partial.match(text).hasMatch() ? QValidator::Intermediate : QValidator::Invalid;
+    }
+    static QString shortest(double v) {
+        return QString::number(v, 'g', QLocale::FloatingPointShortest);
+    }
+
+   private:
+    static constexpr int kMaxDecimals = 323;  // Qt's limit: DBL_MAX_10_EXP + DBL_DIG
+};
 }  // namespace
 
 ParamForm::ParamForm(QWidget* parent) : QWidget(parent) {
@@ -67,9 +87,8 @@ void ParamForm::setSpecs(const std::vector<ParamSpec>& specs) {
                 break;
             }
             case ParamSpec::Type::Double: {
-                auto* box = new QDoubleSpinBox(this);
+                auto* box = new ExactDoubleSpinBox(this);
                 const double def = asDouble(s.default_value);
-                box->setDecimals(std::max(decimalsFor(def), decimalsFor(clampBound(s.min, 0.0))));
                 box->setRange(clampBound(s.min, -1e9), clampBound(s.max, 1e9));
                 box->setSingleStep(
                     def != 0.0 ? std::pow(10.0, std::floor(std::log10(std::abs(def)))) / 10.0
@@ -112,7 +131,7 @@ QString ParamForm::fieldText(std::size_t i) const {
     if (auto* b = qobject_cast<QCheckBox*>(editors_[i])) return b->isChecked() ? "true" : "false";
     if (auto* n = qobject_cast<QSpinBox*>(editors_[i])) return QString::number(n->value());
     if (auto* d = qobject_cast<QDoubleSpinBox*>(editors_[i]))
-        return QString::number(d->value(), 'g', 12);
+        return ExactDoubleSpinBox::shortest(d->value());
     if (auto* c = qobject_cast<QComboBox*>(editors_[i])) return c->currentText();
     if (auto* l = qobject_cast<QLineEdit*>(editors_[i])) return l->text();
     return {};

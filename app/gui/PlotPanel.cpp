@@ -1,8 +1,10 @@
 #include "PlotPanel.h"
 
+#include <QComboBox>
 #include <QEvent>
 #include <QGridLayout>
 #include <QMouseEvent>
+#include <QVBoxLayout>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLegend>
@@ -54,9 +56,24 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     n_eff_.view->chart()->addSeries(threshold_series_);
     threshold_series_->attachAxis(n_eff_.x);
     threshold_series_->attachAxis(n_eff_.y);
-    alpha_ = makePlot(tr("alpha (motion share)"), tr("alpha"));
     ms_ = makePlot(tr("time per step"), tr("ms"));
-    quality_ = makePlot(tr("scan-match quality"), tr("quality"));
+    for (int k = 0; k < 2; ++k) {
+        DiagnosticPlot& d = diagnostic_[k];
+        d.plot = makePlot(tr("reported by the filter"), tr("value"));
+        d.box = new QWidget(this);
+        auto* column = new QVBoxLayout(d.box);
+        column->setContentsMargins(0, 0, 0, 0);
+        column->setSpacing(0);
+        d.choice = new QComboBox(d.box);
+        d.choice->setObjectName(QString("diagnosticChoice%1").arg(k));
+        d.choice->setToolTip(tr("Which of the figures this filter reports to plot"));
+        column->addWidget(d.choice);
+        column->addWidget(d.plot.view, 1);
+        connect(d.choice, &QComboBox::currentTextChanged, this, [this, k] {
+            drawDiagnostic(diagnostic_[k],
+                           std::max<double>(10.0, static_cast<double>(stats_.size())));
+        });
+    }
 
     hist_ = makePlot(tr("weight histogram"), tr("particles"));
     hist_.x->setTitleText(tr("weight / largest weight"));
@@ -96,9 +113,9 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     grid->setContentsMargins(0, 0, 0, 0);
     grid->addWidget(n_eff_.view, 0, 0);
     grid->addWidget(hist_.view, 0, 1);
-    grid->addWidget(alpha_.view, 0, 2);
+    grid->addWidget(diagnostic_[0].box, 0, 2);
     grid->addWidget(ms_.view, 1, 0);
-    grid->addWidget(quality_.view, 1, 1);
+    grid->addWidget(diagnostic_[1].box, 1, 1);
     grid->addWidget(diversity_.view, 1, 2);
     grid->addWidget(error_.view, 2, 0, 1, 3);
     setReferenceErrors(std::nullopt);
@@ -138,7 +155,70 @@ QVector<QPointF> PlotPanel::headingErrorPoints() const {
     return pts;
 }
 
-QString PlotPanel::qualityTitle() const { return quality_.view->chart()->title(); }
+QStringList PlotPanel::diagnosticNames() const { return diagnostic_names_; }
+
+QString PlotPanel::diagnosticTitle(int k) const {
+    return diagnostic_[k].plot.view->chart()->title();
+}
+
+QVector<QPointF> PlotPanel::diagnosticPoints(int k) const {
+    return diagnostic_[k].plot.series->pointsVector();
+}
+
+void PlotPanel::updateDiagnosticChoices() {
+    const int known = diagnostic_names_.size();
+    for (const auto& s : stats_)
+        for (const auto& d : s.diagnostics) {
+            const QString name = QString::fromStdString(d.name);
+            if (diagnostic_names_.contains(name)) continue;
+            diagnostic_names_.append(name);
+            diagnostic_is_mean_.push_back(d.kind == filter::Diagnostic::Kind::Mean);
+        }
+    if (diagnostic_names_.size() == known) return;
+    // Each plot starts on one of the filter's per-step values (Means first), a different one
+    // for each plot; a choice the user made stays.
+    std::vector<int> order;
+    for (int i = 0; i < diagnostic_names_.size(); ++i)
+        if (diagnostic_is_mean_[static_cast<std::size_t>(i)]) order.push_back(i);
+    for (int i = 0; i < diagnostic_names_.size(); ++i)
+        if (!diagnostic_is_mean_[static_cast<std::size_t>(i)]) order.push_back(i);
+    for (int k = 0; k < 2; ++k) {
+        QComboBox* c = diagnostic_[k].choice;
+        const QString current = c->currentText();
+        c->blockSignals(true);
+        c->clear();
+        c->addItems(diagnostic_names_);
+        const int pick =
+            !current.isEmpty()
+                ? c->findText(current)
+                : order[std::min<std::size_t>(static_cast<std::size_t>(k), order.size() - 1)];
+        c->setCurrentIndex(pick);
+        c->blockSignals(false);
+    }
+}
+
+void PlotPanel::drawDiagnostic(DiagnosticPlot& d, double x_max) {
+    const std::string name = d.choice->currentText().toStdString();
+    QVector<QPointF> pts;
+    double lo = 0.0, hi = 1e-9;
+    if (!name.empty()) {
+        pts.reserve(static_cast<int>(stats_.size()));
+        for (const auto& s : stats_) {
+            const double v = s.diagnostic(name);
+            if (!std::isfinite(v)) continue;
+            pts.append(QPointF(static_cast<double>(s.index + 1), v));
+            hi = std::max(hi, v);
+            lo = std::min(lo, v);
+        }
+    }
+    d.plot.series->replace(pts);
+    d.plot.x->setRange(0.0, x_max);
+    d.plot.y->setRange(lo, pts.isEmpty() ? 1.0 : hi * 1.08);
+    d.plot.view->chart()->setTitle(
+        name.empty() ? (stats_.empty() ? d.plot.title
+                                       : d.plot.title + tr(" - nothing reported by this filter"))
+                     : QString::fromStdString(name));
+}
 
 bool PlotPanel::eventFilter(QObject* watched, QEvent* event) {
     if (event->type() == QEvent::MouseButtonPress) {
@@ -160,7 +240,14 @@ bool PlotPanel::eventFilter(QObject* watched, QEvent* event) {
 
 void PlotPanel::reset() {
     stats_.clear();
-    for (Plot* p : {&n_eff_, &alpha_, &ms_, &quality_, &diversity_}) {
+    diagnostic_names_.clear();
+    diagnostic_is_mean_.clear();
+    for (DiagnosticPlot& d : diagnostic_) {
+        d.choice->blockSignals(true);
+        d.choice->clear();
+        d.choice->blockSignals(false);
+    }
+    for (Plot* p : {&n_eff_, &ms_, &diagnostic_[0].plot, &diagnostic_[1].plot, &diversity_}) {
         p->series->clear();
         p->x->setRange(0.0, 10.0);
         p->view->chart()->setTitle(p->title);
@@ -186,11 +273,10 @@ void PlotPanel::redraw(const Frame& frame) {
         Plot* plot;
         double filter::StepStats::*member;
     };
-    const Field fields[] = {{&n_eff_, &filter::StepStats::n_eff},
-                            {&alpha_, &filter::StepStats::alpha_mean},
-                            {&ms_, &filter::StepStats::ms},
-                            {&quality_, &filter::StepStats::match_quality_mean}};
+    const Field fields[] = {{&n_eff_, &filter::StepStats::n_eff}, {&ms_, &filter::StepStats::ms}};
     const double x_max = std::max<double>(10.0, static_cast<double>(stats_.size()));
+    updateDiagnosticChoices();
+    for (DiagnosticPlot& d : diagnostic_) drawDiagnostic(d, x_max);
     for (const Field& f : fields) {
         QVector<QPointF> pts;
         pts.reserve(static_cast<int>(stats_.size()));
@@ -220,7 +306,10 @@ void PlotPanel::redraw(const Frame& frame) {
         const QPointF p(static_cast<double>(s.index + 1),
                         static_cast<double>(s.distinct_ancestors));
         ancestors.append(p);
-        if (s.resampled || s.ga_round) marks.append(p);
+        bool event = false;
+        for (const auto& d : s.diagnostics)
+            event = event || (d.kind == filter::Diagnostic::Kind::Event && d.value > 0.0);
+        if (s.resampled || event) marks.append(p);
         top_ancestors = std::max(top_ancestors, p.y());
     }
     diversity_.series->replace(ancestors);

@@ -1,20 +1,24 @@
 #pragma once
 
 // Qt Charts of the run: N_eff with the beta*N resampling threshold, the weight histogram of the
-// current particles, alpha, milliseconds per step, scan-match quality, the particles' diversity
-// (distinct ancestors, resamplings marked) and, with a reference, the best path's position and
-// heading error against it, against the step. A click on the error or diversity plot asks to
-// seek to that step.
+// current particles, milliseconds per step, two of the figures the filter reports by name (its
+// StepStats diagnostics, each plot with a chooser), the particles' diversity (distinct
+// ancestors; resamplings and the steps of the filter's Event diagnostics marked) and, with a
+// reference, the best path's position and heading error against it, against the step. A click
+// on the error or diversity plot asks to seek to that step.
 
 #include "Frame.h"
 
 #include <rbpf/eval/Ate.h>
 
 #include <QElapsedTimer>
+#include <QStringList>
 #include <QWidget>
 
 #include <optional>
 #include <vector>
+
+class QComboBox;
 
 namespace QtCharts {
 class QChart;
@@ -46,8 +50,14 @@ class PlotPanel : public QWidget {
     /// The chart views, for tests that click them.
     QtCharts::QChartView* errorView() const { return error_.view; }
     QtCharts::QChartView* diversityView() const { return diversity_.view; }
-    /// The title a plot shows now (it says so when the filter does not report the figure).
-    QString qualityTitle() const;
+    /// The names of the figures the filter reported so far, in the order it first did.
+    QStringList diagnosticNames() const;
+    /// Diagnostic plot `k` (0 or 1): its chooser, and the title it shows now (it says so when
+    /// the filter reports nothing by name).
+    QComboBox* diagnosticChoice(int k) const { return diagnostic_[k].choice; }
+    QString diagnosticTitle(int k) const;
+    /// The points diagnostic plot `k` shows now: (step, value).
+    QVector<QPointF> diagnosticPoints(int k) const;
 
    signals:
     /// A click on the error or diversity plot: seek so that `steps` steps are processed.
@@ -64,11 +74,21 @@ class PlotPanel : public QWidget {
         QtCharts::QValueAxis* x = nullptr;
         QtCharts::QValueAxis* y = nullptr;
     };
+    struct DiagnosticPlot {
+        Plot plot;
+        QWidget* box = nullptr;  ///< the chooser above the chart
+        QComboBox* choice = nullptr;
+    };
     Plot makePlot(const QString& title, const QString& y_title);
     void redraw(const Frame& frame);
+    void updateDiagnosticChoices();
+    void drawDiagnostic(DiagnosticPlot& d, double x_max);
 
     std::vector<filter::StepStats> stats_;
-    Plot n_eff_, alpha_, ms_, quality_, diversity_, error_;
+    Plot n_eff_, ms_, diversity_, error_;
+    DiagnosticPlot diagnostic_[2];
+    QStringList diagnostic_names_;
+    std::vector<bool> diagnostic_is_mean_;
     QtCharts::QScatterSeries* resampling_marks_ = nullptr;
     QtCharts::QLineSeries* heading_series_ = nullptr;
     QtCharts::QValueAxis* heading_axis_ = nullptr;

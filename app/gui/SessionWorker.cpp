@@ -1,14 +1,13 @@
 #include "SessionWorker.h"
 
 #include <rbpf/core/Errors.h>
-#include <rbpf/io/LogFormat.h>
 #include <rbpf/io/LogSummary.h>
 #include <rbpf/live/LiveConfig.h>
-#include <rbpf/live/LiveOutputs.h>
+#include <rbpf/live/LiveRun.h>
 #include <rbpf/live/LiveSession.h>
-#include <rbpf/live/SimulatedRobot.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <utility>
 
@@ -26,6 +25,7 @@ SessionWorker::SessionWorker(std::shared_ptr<const plugin::FilterRegistry> regis
     timer_ = new QTimer(this);
     timer_->setSingleShot(true);
     connect(timer_, &QTimer::timeout, this, &SessionWorker::tick);
+    clock_.start();
     since_emit_.start();
     renderer_ = std::make_unique<FrameRenderer>([this](FramePtr f) { emit frameReady(f); });
 }
@@ -42,129 +42,114 @@ void SessionWorker::fail(const std::exception& e) {
 void SessionWorker::openLog(const QString& path, const SessionConfig& config) {
     if (live_) finishLive("another log was opened");
     try {
-        const std::string p = path.toStdString();
-        // As `rbpf info` opens it: a file of no known format is refused by io::openSource. Its
-        // input warnings go to the window (the worker outlives every cache it reads).
-        io::SourceOptions options;
-        options.warn = [this](const std::string& w) {
-            emit inputWarning(QString::fromStdString(w));
+        run::MapConfig map = config.map;
+        // Its input warnings go to the window (the worker outlives every cache it reads): those
+        // found while the log is read ahead once it is shown (logOpened), any later at once.
+        struct Warnings {
+            bool shown = false;
+            std::vector<std::string> held;
         };
-        auto source = io::openSource(p, options);
-        const io::LogSummary summary = io::summarizeLog(p);
-        auto cache = std::make_shared<StepCache>(std::move(source));
+        auto warnings = std::make_shared<Warnings>();
+        map.source.warn = [this, warnings](const std::string& w) {
+            if (warnings->shown)
+                emit inputWarning(QString::fromStdString(w));
+            else
+                warnings->held.push_back(w);
+        };
+        run::SessionOptions options;
+        options.checkpoint_every = checkpoint_every_;
+        options.read_ahead = true;
+        auto session = run::Session::openLog(path.toStdString(), map, registry_, options);
+        stopRunning();
+        session_ = std::move(session);
+        session_->setSpeed(speed_);
+        session_id_ = config.session;
+        emitted_upto_ = 0;
+        checkpoint_count_ = session_->checkpoints();
+        const io::LogSummary& summary = *session_->summary();
         emit logOpened(path, QString::fromStdString(io::formatText(summary)),
-                       static_cast<quint64>(summary.scans), cache, config.session);
-        openCache(cache, config);
+                       static_cast<quint64>(summary.scans), session_->steps(), config.session);
+        warnings->shown = true;
+        for (const auto& w : warnings->held) emit inputWarning(QString::fromStdString(w));
+        warnings->held.clear();
+        emitFrame(true);
     } catch (const std::exception& e) {
         fail(e);
     }
 }
 
-void SessionWorker::openCache(std::shared_ptr<StepCache> cache, const SessionConfig& config) {
+void SessionWorker::openCache(std::shared_ptr<run::StepCache> cache, const SessionConfig& config) {
     stopRunning();
-    cache_ = std::move(cache);
-    restart(config);
+    try {
+        run::SessionOptions options;
+        options.checkpoint_every = checkpoint_every_;
+        session_ = run::Session::overSteps(std::move(cache), config.map, registry_, options);
+        session_->setSpeed(speed_);
+        session_id_ = config.session;
+        emitted_upto_ = 0;
+        checkpoint_count_ = session_->checkpoints();
+        emitFrame(true);
+    } catch (const std::exception& e) {
+        session_.reset();
+        fail(e);
+    }
 }
 
 void SessionWorker::restart(const SessionConfig& config) {
     stopRunning();
-    if (!cache_) return;
+    if (!session_) return;
     try {
-        config_ = config;
-        checkpoints_.clear();
-        createRunner();
+        session_->restart(config.map);
+        session_id_ = config.session;
+        emitted_upto_ = 0;
+        checkpoint_count_ = session_->checkpoints();
         emitFrame(true);
     } catch (const std::exception& e) {
-        runner_.reset();
-        source_ = nullptr;
         fail(e);
     }
 }
 
-void SessionWorker::createRunner() {
-    filter::EnginePtr engine = registry_->create(config_.filter, config_.engine);
-    auto source = std::make_unique<CachedSource>(cache_);
-    source_ = source.get();
-    runner_ = std::make_unique<run::Runner>(std::move(source), std::move(engine));
-    stats_.clear();
-    emitted_upto_ = 0;
-    last_step_.reset();
-    at_end_ = false;
-    if (auto state = runner_->engine().saveState()) checkpoints_[0] = std::move(state);
-    checkpoint_count_ = checkpoints_.size();
-}
-
-bool SessionWorker::processOne() {
-    if (!runner_ || at_end_) return false;
-    const std::size_t index = source_->cursor();
-    std::optional<filter::StepStats> stats = runner_->step();
-    if (!stats) {
-        at_end_ = true;
-        if (live_ && !live_finishing_) finishLive(live_->tourFinished() ? "tour complete" : "");
-        return false;
-    }
-    stats_.push_back(*stats);
-    if (live_ && stats_.size() > live_timed_) {  // a new Step, not a replay after a seek
-        live_timings_->onStep(runner_->record(), *stats);
-        live_timed_ = stats_.size();
-        if (live_->tourFinished()) live_->requestStop();
-    }
-    if (std::optional<io::Step> s = cache_->at(index)) {
-        last_step_ = std::make_shared<const io::Step>(std::move(*s));
-    }
-    const std::size_t n = stats_.size();
-    if (n % checkpoint_every_ == 0 && checkpoints_.count(n) == 0) {
-        if (auto state = runner_->engine().saveState()) checkpoints_[n] = std::move(state);
-        checkpoint_count_ = checkpoints_.size();
-    }
-    return true;
-}
-
 void SessionWorker::emitFrame(bool force) {
-    if (!runner_) return;
+    if (!session_) return;
     if (!force &&
         (frame_in_flight_ || renderer_->busy() || since_emit_.elapsed() < kFrameIntervalMs))
         return;
     since_emit_.restart();  // frames 33 ms apart from start to start, whatever a snapshot costs
+    const auto& steps = session_->record().steps;
     auto frame = std::make_shared<Frame>();
-    frame->snapshot = runner_->engine().snapshot();
-    emitted_upto_ = std::min(emitted_upto_, stats_.size());
+    frame->snapshot = session_->engine().snapshot();
+    emitted_upto_ = std::min(emitted_upto_, steps.size());
     frame->first_index = emitted_upto_;
-    frame->new_stats.assign(stats_.begin() + static_cast<std::ptrdiff_t>(emitted_upto_),
-                            stats_.end());
-    emitted_upto_ = stats_.size();
-    frame->step = last_step_;
-    frame->processed = stats_.size();
-    frame->at_end = at_end_;
-    frame->playing = running_;
-    frame->memory = runner_->engine().memory();
-    frame->session = config_.session;
+    frame->new_stats.assign(steps.begin() + static_cast<std::ptrdiff_t>(emitted_upto_),
+                            steps.end());
+    emitted_upto_ = steps.size();
+    frame->step = session_->lastStep();
+    frame->processed = steps.size();
+    frame->at_end = session_->atEnd();
+    frame->playing = session_->playing();
+    frame->memory = session_->engine().memory();
+    frame->session = session_id_;
     frame_in_flight_ = true;
     renderer_->submit(std::move(frame));  // the map image is made on the renderer's thread
 }
 
 void SessionWorker::stopRunning() {
     timer_->stop();
-    if (running_) {
-        running_ = false;
-        emit playingChanged(false);
-    }
+    const bool was = session_ && session_->playing();
+    if (session_) session_->pause();
+    if (was) emit playingChanged(false);
+}
+
+void SessionWorker::startTimer(double delay_s) {
+    timer_->start(static_cast<int>(std::lround(std::max(0.0, delay_s) * 1000.0)));
 }
 
 void SessionWorker::play() {
-    if (!runner_ || at_end_) return;
-    target_ = 0;
-    if (!running_) {
-        running_ = true;
-        emit playingChanged(true);
-    }
-    startPacing();
-    timer_->start(0);
-}
-
-void SessionWorker::startPacing() {
-    play_clock_.start();
-    if (speed_ > 0.0) pacing_.start(last_step_ ? last_step_->timestamp : 0.0, 0.0, speed_);
+    if (!session_ || session_->atEnd()) return;
+    const bool was = session_->playing();
+    session_->play();
+    if (!was) emit playingChanged(true);
+    startTimer(0.0);
 }
 
 void SessionWorker::pause() {
@@ -174,52 +159,34 @@ void SessionWorker::pause() {
 
 void SessionWorker::stepOnce() {
     stopRunning();
+    if (!session_) return;
     try {
-        processOne();
+        if (!session_->step() && live_ && !live_finishing_) finishLive("");
     } catch (const std::exception& e) {
         fail(e);
     }
     emitFrame(true);
 }
 
-void SessionWorker::runTo(quint64 steps) {
-    if (!runner_) return;
-    if (steps <= stats_.size()) {
-        seek(steps);
-        return;
-    }
-    play();
-    target_ = static_cast<std::size_t>(steps);
-}
+void SessionWorker::runTo(quint64 steps) { seek(steps); }
 
 void SessionWorker::seek(quint64 steps) {
-    if (!runner_) return;
+    if (!session_) return;
     const auto k = static_cast<std::size_t>(steps);
-    if (k > stats_.size()) {
-        runTo(steps);
+    if (k > session_->processed()) {
+        // Forward: played (frames flow) until there.
+        const bool was = session_->playing();
+        session_->play(k);
+        if (!session_->playing()) return;
+        if (!was) emit playingChanged(true);
+        startTimer(0.0);
         return;
     }
     stopRunning();
     try {
-        auto it = checkpoints_.upper_bound(k);
-        if (it != checkpoints_.begin()) {
-            --it;
-            runner_->engine().restoreState(*it->second);
-            runner_->rewindRecord(it->first);
-            source_->rewind(it->first);
-            stats_.resize(it->first);
-            at_end_ = false;
-        } else {
-            // This engine cannot save states: the only way back is a new engine from step 0.
-            createRunner();
-        }
-        last_step_.reset();
-        if (!stats_.empty()) {
-            if (auto s = cache_->at(stats_.size() - 1))
-                last_step_ = std::make_shared<const io::Step>(std::move(*s));
-        }
-        while (stats_.size() < k && processOne()) {
-        }
+        session_->seek(k);
+        emitted_upto_ = std::min(emitted_upto_, session_->processed());
+        checkpoint_count_ = session_->checkpoints();
     } catch (const std::exception& e) {
         fail(e);
     }
@@ -228,77 +195,77 @@ void SessionWorker::seek(quint64 steps) {
 
 void SessionWorker::setSpeed(double factor) {
     speed_ = factor;
-    if (running_) startPacing();
+    if (session_ && !live_) session_->setSpeed(factor);
 }
 
 void SessionWorker::shutdown() {
     stopRunning();
     if (live_) finishLive("window closed");
-    runner_.reset();
-    source_ = nullptr;
-    cache_.reset();
-    checkpoints_.clear();
+    session_.reset();
 }
 
 void SessionWorker::tick() {
-    if (!running_) return;
-    bool more = false;
+    if (!session_ || !session_->playing()) return;
+    std::optional<double> wait;
     try {
-        more = processOne();
+        wait = session_->advance(now());
+        checkpoint_count_ = session_->checkpoints();
     } catch (const std::exception& e) {
         fail(e);
         emitFrame(true);
         return;
     }
-    const bool reached = target_ > 0 && stats_.size() >= target_;
-    if (!more || reached) {
-        stopRunning();
+    if (!wait) {
+        emit playingChanged(false);
+        if (session_->atEnd() && live_ && !live_finishing_) finishLive("");
         emitFrame(true);
         return;
     }
     emitFrame(false);
-    int delay_ms = 0;
-    if (speed_ > 0.0 && last_step_)
-        delay_ms =
-            static_cast<int>(pacing_.wait(last_step_->timestamp,
-                                          static_cast<double>(play_clock_.elapsed()) / 1000.0) *
-                             1000.0);
-    timer_->start(delay_ms);
+    startTimer(*wait);
 }
 
 void SessionWorker::openLive(std::shared_ptr<const live::LiveConfig> live, const QString& out_dir,
-                             const SessionConfig& config) {
+                             quint64 session) {
     if (live_) finishLive("a new live session was started");
     stopRunning();
     live_cancel_ = false;
     setLiveStopReason("");
     try {
-        std::filesystem::create_directories(out_dir.toStdString());
-        const std::string rawlog =
-            (std::filesystem::path(out_dir.toStdString()) / "live.rawlog").string();
-        auto session =
-            live::LiveSession::start(*live, rawlog, [this] { return live_cancel_.load(); });
-        live_config_ = std::move(live);
+        live::LiveRunOptions options;
+        options.interrupted = [this] { return live_cancel_.load(); };
+        run::SessionOptions session_options;
+        session_options.checkpoint_every = checkpoint_every_;
+        auto run =
+            live::startLiveRun(*live, out_dir.toStdString(), registry_, session_options, options);
+        std::shared_ptr<live::LiveSession> devices =
+            static_cast<live::LiveRun*>(run->extension())->liveSession();
+        session_ = std::move(run);
+        session_id_ = session;
+        emitted_upto_ = 0;
+        checkpoint_count_ = session_->checkpoints();
         live_dir_ = out_dir;
-        live_timings_ = std::make_unique<live::LiveTimings>();
-        live_timed_ = 0;
-        live_clock_.start();
-        live_ = session;
-        emit liveStarted(session);
-        auto cache = std::make_shared<StepCache>(session->stepSource());
-        const live::LiveConfig& c = session->config();
+        live_ = devices;
+        emit liveStarted(devices);
+        const live::LiveConfig& c = *live;
         const QString summary =
-            tr("Live session: %1\nkobuki: %2\nlidar: %3 %4\nrecording: %5")
+            tr("Live session: %1\nkobuki: %2\nlidar: %3 %4\nfilter: %5, %6 particles, seed %7\n"
+               "recording: %8")
                 .arg(c.simulated ? tr("simulated robot (world %1)")
                                        .arg(QString::fromStdString(c.simulation.world))
                                  : tr("hardware"))
                 .arg(QString::fromStdString(c.kobuki.port))
                 .arg(QString::fromStdString(c.lidar.driver))
                 .arg(QString::fromStdString(c.lidar.port))
-                .arg(QString::fromStdString(rawlog));
-        emit logOpened(QString::fromStdString(rawlog), summary, 0, cache, config.session);
-        speed_ = 0.0;  // Steps come at the sensor's pace: process each as soon as it arrives
-        openCache(cache, config);
+                .arg(QString::fromStdString(c.map.filter))
+                .arg(c.map.particles)
+                .arg(c.map.seed)
+                .arg(QString::fromStdString(session_->input()));
+        emit logOpened(QString::fromStdString(session_->input()), summary, 0, session_->steps(),
+                       session);
+        // Steps come at the sensor's pace: process each as soon as it arrives.
+        session_->setSpeed(0.0);
+        emitFrame(true);
         play();
     } catch (const std::exception& e) {
         live_.reset();
@@ -316,44 +283,27 @@ void SessionWorker::setLiveStopReason(const std::string& reason) {
 }
 
 void SessionWorker::finishLive(std::string reason) {
-    if (live_finishing_) return;
+    if (live_finishing_ || !session_) return;
     live_finishing_ = true;
+    stopRunning();
     {
         // The GUI said why (stop action, window closed); else the caller's reason.
         std::lock_guard<std::mutex> lock(live_reason_mutex_);
         if (!live_reason_.empty()) reason = live_reason_;
         live_reason_.clear();
     }
-    if (reason.empty()) reason = "source ended";
-    const std::shared_ptr<live::LiveSession> session = live_;
     const QString dir = live_dir_;
+    auto* run = static_cast<live::LiveRun*>(session_->extension());
     try {
-        session->requestStop();
         // Everything received is still mapped: the source ends after the last queued Step.
-        while (runner_ && !at_end_ && processOne()) {
-        }
+        session_->requestStop(reason);
+        session_->finish(dir.toStdString());
         live_.reset();
-        session->shutdown();
-        if (!runner_) throw IoError("live: the session ended before the filter started");
-        const auto final_state = runner_->engine().snapshot();
-        live::LiveRunResult result;
-        result.record = &runner_->record();
-        result.final_state = final_state.get();
-        result.memory = runner_->engine().memory();
-        live::LiveConfig c = *live_config_;
-        c.map.filter = config_.filter;
-        c.map.particles = config_.engine.particles;
-        c.map.seed = config_.engine.seed;
-        result.config = &c.map;
-        result.params = &config_.engine.params;
-        result.timings = live_timings_.get();
-        result.stop_reason = reason;
-        result.session_seconds = static_cast<double>(live_clock_.elapsed()) / 1000.0;
-        const live::LiveFigures f = live::writeLiveOutputs(dir.toStdString(), *session, result);
-        const auto ss = session->sourceStats();
+        const live::LiveFigures& f = run->figures();
+        const auto ss = run->live().sourceStats();
         emit liveFinished(dir, tr("Live session %1: %2 scans received, %3 recorded, %4 mapped; "
                                   "real-time factor %5; latency p95 %6 ms. Saved in %7")
-                                   .arg(QString::fromStdString(reason))
+                                   .arg(QString::fromStdString(session_->stopReason()))
                                    .arg(ss.scans_received)
                                    .arg(ss.steps_recorded)
                                    .arg(f.steps)
@@ -362,9 +312,9 @@ void SessionWorker::finishLive(std::string reason) {
                                    .arg(dir));
     } catch (const std::exception& e) {
         live_.reset();
-        session->shutdown();
+        run->live().shutdown();
         emit liveFinished(dir, tr("Live session %1: %2 (the recording %3/live.rawlog is kept)")
-                                   .arg(QString::fromStdString(reason))
+                                   .arg(QString::fromStdString(session_->stopReason()))
                                    .arg(QString::fromStdString(e.what()))
                                    .arg(dir));
         emit error(QString::fromStdString(e.what()));

@@ -1,19 +1,17 @@
 #pragma once
 
-// The worker that owns a Runner (Source -> Engine) and lives in its own QThread. It plays,
-// pauses, steps, runs to a step and seeks back by restoring the nearest checkpoint and
-// replaying cached Steps. Every slot is meant to be invoked queued from the GUI thread;
+// The worker that owns a run::Session and lives in its own QThread: the Session plays,
+// pauses, steps, runs to a step, seeks back and ends live runs; the worker times its calls
+// with a QTimer and sends frames. Every slot is meant to be invoked queued from the GUI thread;
 // results come back as signals (frames throttled to ~30 per second).
 
 #include "Frame.h"
 #include "FrameRenderer.h"
-#include "StepCache.h"
 
-#include <rbpf/filter/Engine.h>
 #include <rbpf/plugin/FilterRegistry.h>
 #include <rbpf/run/MapConfig.h>
-#include <rbpf/run/PlaybackClock.h>
-#include <rbpf/run/Runner.h>
+#include <rbpf/run/Session.h>
+#include <rbpf/run/StepCache.h>
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -31,15 +29,14 @@
 namespace rbpf::live {
 struct LiveConfig;
 class LiveSession;
-class LiveTimings;
 }  // namespace rbpf::live
 
 namespace rbpf::gui {
 
-/// Which filter a session runs, and how.
+/// What a session runs: the configuration `rbpf map` would run (filter, particles, seed and
+/// parameters from the filter panel; source and output options as rbpf-studio --config gave).
 struct SessionConfig {
-    std::string filter = run::kDefaultFilter;
-    filter::EngineConfig engine;
+    run::MapConfig map;
     /// Copied into every Frame of the run, so the GUI can drop frames of a run it replaced.
     quint64 session = 0;
 };
@@ -62,18 +59,20 @@ class SessionWorker : public QObject {
     void setLiveStopReason(const std::string& reason);
 
    public slots:
-    /// Summarises and opens `path`, then creates the engine. Errors: error() signal.
+    /// Reads `path` (once, for its Steps and its summary) as `rbpf map` does, then creates the
+    /// engine. Errors: error() signal.
     void openLog(const QString& path, const rbpf::gui::SessionConfig& config);
     /// Opens an already-read log again: shares `cache` (used by the compare session).
-    void openCache(std::shared_ptr<rbpf::gui::StepCache> cache,
+    void openCache(std::shared_ptr<rbpf::run::StepCache> cache,
                    const rbpf::gui::SessionConfig& config);
-    /// Starts a live session (LiveSession: this thread waits while the devices connect; see
-    /// cancelLive()), records into `out_dir`/live.rawlog and plays Steps as they arrive. When
-    /// the session ends (LiveSession::requestStop(), the simulated tour done, a recording
-    /// error, shutdown or another log opened) the rest is processed and the output folder is
-    /// written (live::writeLiveOutputs), then liveFinished().
+    /// Starts a live run (live::startLiveRun: this thread waits while the devices connect; see
+    /// cancelLive()), recording into `out_dir`/live.rawlog, and plays Steps as they arrive. When
+    /// the session ends (LiveSession::requestStop(), the simulated tour done, its duration, a
+    /// recording error, shutdown or another log opened) the rest is processed and the output
+    /// folder is written (run::Session::finish), then liveFinished(). The filter is the live
+    /// config's (`config.map`, as `rbpf live` runs it).
     void openLive(std::shared_ptr<const rbpf::live::LiveConfig> live, const QString& out_dir,
-                  const rbpf::gui::SessionConfig& config);
+                  quint64 session);
     /// Ends the live session now, playing or paused (what was received is mapped first).
     void endLive();
     /// A new engine with `config`, from step 0 of the same log.
@@ -92,7 +91,7 @@ class SessionWorker : public QObject {
    signals:
     /// `session`: the id of the run that starts on it (SessionConfig::session).
     void logOpened(const QString& path, const QString& summary, quint64 scans,
-                   std::shared_ptr<rbpf::gui::StepCache> cache, quint64 session);
+                   std::shared_ptr<rbpf::run::StepCache> cache, quint64 session);
     void frameReady(const rbpf::gui::FramePtr& frame);
     void playingChanged(bool playing);
     void error(const QString& message);
@@ -104,42 +103,28 @@ class SessionWorker : public QObject {
 
    private:
     void tick();
-    bool processOne();
-    void createRunner();
     void emitFrame(bool force);
     void stopRunning();
-    void startPacing();
+    void startTimer(double delay_s);
     void fail(const std::exception& e);
     void finishLive(std::string reason);
+    double now() const { return static_cast<double>(clock_.nsecsElapsed()) * 1e-9; }
 
     std::shared_ptr<const plugin::FilterRegistry> registry_;
     std::size_t checkpoint_every_;
-    SessionConfig config_;
-    std::shared_ptr<StepCache> cache_;
-    std::unique_ptr<run::Runner> runner_;
-    CachedSource* source_ = nullptr;  ///< owned by runner_
-    std::map<std::size_t, std::shared_ptr<const filter::EngineState>> checkpoints_;
+    quint64 session_id_ = 0;
+    std::unique_ptr<run::Session> session_;
     std::atomic<std::size_t> checkpoint_count_{0};
-    std::vector<filter::StepStats> stats_;
-    std::size_t emitted_upto_ = 0;
-    std::shared_ptr<const io::Step> last_step_;
-    bool running_ = false;
-    bool at_end_ = false;
-    std::size_t target_ = 0;  ///< 0: play to the end
-    double speed_ = 0.0;
+    double speed_ = 0.0;            ///< the speed every log plays at (live: as fast as Steps come)
+    std::size_t emitted_upto_ = 0;  ///< Steps whose stats a frame has carried
     QTimer* timer_ = nullptr;
+    QElapsedTimer clock_;
     QElapsedTimer since_emit_;
-    QElapsedTimer play_clock_;
-    run::PlaybackClock pacing_;  ///< real-time pacing, on play_clock_'s seconds
     std::atomic<bool> frame_in_flight_{false};
 
     // Live session (empty otherwise).
     std::shared_ptr<live::LiveSession> live_;
-    std::shared_ptr<const live::LiveConfig> live_config_;
     QString live_dir_;
-    std::unique_ptr<live::LiveTimings> live_timings_;
-    std::size_t live_timed_ = 0;  ///< Steps timed so far (replays after a seek are not)
-    QElapsedTimer live_clock_;
     std::atomic<bool> live_cancel_{false};
     bool live_finishing_ = false;
     std::mutex live_reason_mutex_;
@@ -150,5 +135,5 @@ class SessionWorker : public QObject {
 }  // namespace rbpf::gui
 
 Q_DECLARE_METATYPE(rbpf::gui::SessionConfig)
-Q_DECLARE_METATYPE(std::shared_ptr<rbpf::gui::StepCache>)
+Q_DECLARE_METATYPE(std::shared_ptr<rbpf::run::StepCache>)
 Q_DECLARE_METATYPE(std::shared_ptr<rbpf::live::LiveSession>)

@@ -1,6 +1,7 @@
 // rbpf-studio: the desktop application. Usage: rbpf-studio [LOG] [--run-steps N]
 // [--screenshot FILE]; with --screenshot it maps N steps (default 0), saves the window as FILE
 // and exits (0; 2 when the log cannot be opened, with the message on stderr).
+#include "FilterPanel.h"
 #include "MainWindow.h"
 
 #include <QApplication>
@@ -22,6 +23,12 @@ int main(int argc, char** argv) {
     QCommandLineOption run_steps("run-steps", "Play until N steps are mapped, then pause", "N");
     QCommandLineOption screenshot(
         "screenshot", "After --run-steps, save the window as FILE (PNG) and quit", "file");
+    QCommandLineOption config(
+        "config",
+        "A map config (as rbpf map --config): its source and output options apply "
+        "to every log, its filter settings fill the filter panel",
+        "file.yaml");
+    parser.addOption(config);
     parser.addOption(plugin_path);
     parser.addOption(run_steps);
     parser.addOption(screenshot);
@@ -44,7 +51,24 @@ int main(int argc, char** argv) {
     rbpf::gui::MainWindowOptions options;
     for (const QString& p : parser.values(plugin_path))
         options.plugin_paths.push_back(p.toStdString());
+    if (parser.isSet(config)) {
+        try {
+            options.map.applyYamlFile(parser.value(config).toStdString());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rbpf-studio: %s\n", e.what());
+            return 2;
+        }
+    }
     rbpf::gui::MainWindow window(options);
+    if (parser.isSet(config)) {
+        try {
+            window.filterPanel()->showConfig(options.map);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rbpf-studio: %s: %s\n", qPrintable(parser.value(config)),
+                         e.what());
+            return 2;
+        }
+    }
     window.show();
     if (!shot.isEmpty()) {
         QObject::connect(&window, &rbpf::gui::MainWindow::errorShown, &app,

@@ -74,7 +74,7 @@ void GaussianResampler::resample(const filter::StepContext& /*ctx*/,
         ++moved;
     }
     stats.resampled = true;
-    stats.mutations += moved;
+    stats.count("mutations", static_cast<double>(moved));  // particles dispersed
 }
 
 }  // namespace rbpf::gaussian_resampling

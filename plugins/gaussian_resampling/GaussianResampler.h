@@ -42,7 +42,7 @@ struct GaussianResamplerParams {
 /// When N_eff < beta N: systematic selection of parents, then each copy is moved by the E31
 /// kernel with the weighted covariance of the pre-resampling particles. A child keeps its
 /// parent's map, path and ancestor; every log-weight becomes 0 (weights 1/N). Moved particles
-/// get origin Mutation (counted in StepStats::mutations), unmoved copies Copy.
+/// get origin Mutation (counted in the step's diagnostic "mutations"), unmoved copies Copy.
 class GaussianResampler : public filter::Resampler {
    public:
     explicit GaussianResampler(const GaussianResamplerParams& params) : p_(params) {}

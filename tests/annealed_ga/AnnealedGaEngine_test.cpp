@@ -1,4 +1,5 @@
 #include <rbpf/annealed_ga/AnnealedGaFilter.h>
+#include <rbpf/annealed_ga/Diagnostics.h>
 #include <rbpf/core/Errors.h>
 #include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/io/Source.h>
@@ -46,14 +47,17 @@ RunResult run(const std::string& mode, std::uint64_t seed, std::size_t steps) {
             ++r.updates;
             EXPECT_GE(s.n_eff, 1.0);
             EXPECT_LE(s.n_eff, 8.0);
-            EXPECT_TRUE(std::isfinite(s.alpha_mean));
-            EXPECT_GE(s.alpha_mean, 0.02);
-            EXPECT_LE(s.alpha_mean, 1.0);
+            const double alpha = s.diagnostic(diag::kAlphaMean);
+            EXPECT_TRUE(std::isfinite(alpha));
+            EXPECT_GE(alpha, 0.02);
+            EXPECT_LE(alpha, 1.0);
         }
-        if (s.ga_round) {
+        if (s.diagnostic(diag::kGaRound) == 1.0) {
             ++r.ga_rounds;
-            EXPECT_GT(s.class_high, 0u);
-            EXPECT_EQ(s.class_high + s.class_medium + s.class_low, 8u);
+            EXPECT_GT(s.diagnostic(diag::kClassHigh), 0.0);
+            EXPECT_EQ(s.diagnostic(diag::kClassHigh) + s.diagnostic(diag::kClassMedium) +
+                          s.diagnostic(diag::kClassLow),
+                      8.0);
         }
         r.resamplings += s.resampled ? 1 : 0;
         r.failures += s.match_failures;
@@ -115,7 +119,7 @@ WeightingRun runWeighting(const std::string& temper_cess, std::size_t steps) {
         }
         ++r.updates;
         r.n_eff_sum += s.n_eff;
-        r.ga_rounds += s.ga_round ? 1 : 0;
+        r.ga_rounds += s.diagnostic(diag::kGaRound) == 1.0 ? 1 : 0;
         if (temper_cess == "0") {
             EXPECT_TRUE(std::isnan(s.tempering)) << "step " << i;
         } else {

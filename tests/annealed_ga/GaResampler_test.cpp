@@ -1,6 +1,7 @@
 #include "RoomWorld.h"
 
 #include <rbpf/annealed_ga/AnnealedProposal.h>
+#include <rbpf/annealed_ga/Diagnostics.h>
 #include <rbpf/annealed_ga/GaResampler.h>
 #include <rbpf/filter/Weights.h>
 
@@ -71,11 +72,13 @@ TEST(GaResampler, ModePKeepsTheBestAndReplacesOnlyLow) {
             filter::Random rng(seed);
             r.resample(room.ctx, pop.particles, pop.weights, pop.n_eff, rng, stats);
             ASSERT_EQ(pop.particles.size(), 16u);
-            EXPECT_TRUE(stats.ga_round);
+            EXPECT_EQ(stats.diagnostic(diag::kGaRound), 1.0);
             EXPECT_EQ(stats.resampled, after);
-            EXPECT_GT(stats.class_high, 0u);
-            EXPECT_GT(stats.class_low, 0u);
-            EXPECT_EQ(stats.class_high + stats.class_medium + stats.class_low, 16u);
+            EXPECT_GT(stats.diagnostic(diag::kClassHigh), 0.0);
+            EXPECT_GT(stats.diagnostic(diag::kClassLow), 0.0);
+            EXPECT_EQ(stats.diagnostic(diag::kClassHigh) + stats.diagnostic(diag::kClassMedium) +
+                          stats.diagnostic(diag::kClassLow),
+                      16.0);
             // Elitism: the best particle is still there, pose and ancestry unchanged.
             bool found = false;
             for (const auto& p : pop.particles)
@@ -97,8 +100,8 @@ TEST(GaResampler, ModePKeepsTheBestAndReplacesOnlyLow) {
                     EXPECT_TRUE(samePose(pop.particles[i].prev_pose, before[h].prev_pose));
                     EXPECT_NE(pop.particles[i].origin, filter::ParticleOrigin::Proposal);
                 }
-                EXPECT_EQ(replaced, stats.class_low);
-                EXPECT_LE(stats.crossovers, stats.class_low);
+                EXPECT_EQ(static_cast<double>(replaced), stats.diagnostic(diag::kClassLow));
+                EXPECT_LE(stats.diagnostic(diag::kCrossovers), stats.diagnostic(diag::kClassLow));
             }
         }
     }
@@ -119,8 +122,8 @@ TEST(GaResampler, EmptyLowClassFallsBackToSystematic) {
     filter::Random rng(5);
     r.resample(room.ctx, pop.particles, w, 1.0 / sq, rng, stats);
     EXPECT_TRUE(stats.resampled);
-    EXPECT_FALSE(stats.ga_round);
-    EXPECT_EQ(stats.class_low, 0u);
+    EXPECT_TRUE(std::isnan(stats.diagnostic(diag::kGaRound)));
+    EXPECT_EQ(stats.diagnostic(diag::kClassLow), 0.0);
     for (const auto& p : pop.particles) EXPECT_EQ(p.log_weight, 0.0);
 }
 
@@ -132,12 +135,12 @@ TEST(GaResampler, NoActionAboveTheThreshold) {
     filter::Random rng(5);
     r.resample(room.ctx, pop.particles, pop.weights, 5.0, rng, stats);
     EXPECT_FALSE(stats.resampled);
-    EXPECT_FALSE(stats.ga_round);
+    EXPECT_TRUE(std::isnan(stats.diagnostic(diag::kGaRound)));
 }
 
 TEST(GaResampler, ModeSResamplesAndMovesWithUniformWeights) {
     RoomContext room(kTruePrev.oplus(kU), kU);
-    std::size_t proposals = 0, accepts = 0;
+    double proposals = 0, accepts = 0;
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {
         Population pop = makePopulation(room, 20, seed);
         GaParams gp;
@@ -147,18 +150,18 @@ TEST(GaResampler, ModeSResamplesAndMovesWithUniformWeights) {
         filter::Random rng(seed);
         r.resample(room.ctx, pop.particles, pop.weights, pop.n_eff, rng, stats);
         EXPECT_TRUE(stats.resampled);
-        EXPECT_TRUE(stats.ga_round);
-        EXPECT_LE(stats.mh_accepts, stats.mh_proposals);
-        proposals += stats.mh_proposals;
-        accepts += stats.mh_accepts;
+        EXPECT_EQ(stats.diagnostic(diag::kGaRound), 1.0);
+        EXPECT_LE(stats.diagnostic(diag::kMhAccepts), stats.diagnostic(diag::kMhProposals));
+        proposals += stats.diagnostic(diag::kMhProposals);
+        accepts += stats.diagnostic(diag::kMhAccepts);
         for (const auto& p : pop.particles) {
             EXPECT_EQ(p.log_weight, 0.0);
             // MH keeps tau of the particle's own ancestry consistent with its pose.
             EXPECT_NEAR(p.info.log_target, room.ctx.logTarget(p, p.pose), 1e-9);
         }
     }
-    EXPECT_GT(proposals, 0u);
-    EXPECT_GT(accepts, 0u);
+    EXPECT_GT(proposals, 0.0);
+    EXPECT_GT(accepts, 0.0);
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ void runMode(const std::string& mode) {
     std::stringstream text;
     text << report.rdbuf();
     EXPECT_NE(text.str().find("\"annealed-ga\""), std::string::npos);
-    EXPECT_NE(text.str().find("\"ga_rounds\""), std::string::npos);
+    EXPECT_NE(text.str().find("\"ga_round\""), std::string::npos);  // its own diagnostic
     const Scores f = score(out / "trajectory.txt");
     const Scores o = score(out / "odometry.txt");
     std::printf(

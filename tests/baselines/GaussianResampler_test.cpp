@@ -150,7 +150,7 @@ TEST(GaussianResampler, KeepsNAndInheritsTheParentsMap) {
 
     ASSERT_EQ(ps.size(), n);
     EXPECT_TRUE(stats.resampled);
-    EXPECT_EQ(stats.mutations, n);
+    EXPECT_EQ(stats.diagnostic("mutations"), static_cast<double>(n));
     std::set<std::size_t> parents;
     for (std::size_t j = 0; j < n; ++j) {
         const std::size_t a = ps[j].ancestor;
@@ -191,7 +191,7 @@ TEST(GaussianResampler, DuplicatesModeKeepsOneCopyOfEachParent) {
     for (const auto& p : ps)
         if (p.pose.x == static_cast<double>(p.ancestor)) ++kept;
     EXPECT_EQ(kept, 2u);  // one unmoved copy of each of the two parents
-    EXPECT_EQ(stats.mutations, 8u);
+    EXPECT_EQ(stats.diagnostic("mutations"), 8.0);
 }
 
 TEST(GaussianResampler, ZeroScaleIsPlainSystematicResampling) {
@@ -204,7 +204,7 @@ TEST(GaussianResampler, ZeroScaleIsPlainSystematicResampling) {
     StepStats stats;
     r.resample(StepContext{}, ps, w, n_eff, rng, stats);
     EXPECT_TRUE(stats.resampled);
-    EXPECT_EQ(stats.mutations, 0u);
+    EXPECT_EQ(stats.diagnostic("mutations"), 0.0);
     for (const auto& p : ps) EXPECT_EQ(p.pose.x, 0.0);
 }
 

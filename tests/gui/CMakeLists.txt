@@ -42,6 +42,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               LiveWindowTest.DevicesThatDoNotAnswerGiveADialog
               LiveWindowTest.StoppedSessionCountsTheStepsItRecorded
               LiveWindowTest.ALiveSessionEndsTheComparisonOfTheLogBefore
+              LiveWindowTest.ALiveConfigsFilterAndDurationAreThoseRun
               MainWindowFilesTest.DragEnterAcceptsOnlyLocalFiles MainWindowFilesTest.DropOpensLogs
               MainWindowFilesTest.DropOfNonLogShowsDialog
               MainWindowFilesTest.OpenDialogOpensTheTypedPath

@@ -9,7 +9,11 @@
 #include <QTest>
 #include <QWidget>
 
+#include <cstdio>
+#include <fstream>
 #include <functional>
+#include <sstream>
+#include <string>
 
 namespace rbpf::gui::test {
 
@@ -43,6 +47,32 @@ inline QString screenshot(QWidget* widget, const QString& name) {
 
 inline QString dataset(const QString& name) {
     return QString(RBPF_DATASETS_DIR) + "/radish/" + name;
+}
+
+/// Writes aces' first 400 lines to `path` with the 11th ODOM line 1 km off: an odometry jump
+/// the reader drops and names (or, with source.strict, refuses). Returns the jump's line (0 when
+/// the log could not be read).
+inline int writeAcesWithOdometryJump(const QString& path) {
+    FILE* in =
+        ::popen(("zcat '" + dataset("aces.clf.gz").toStdString() + "' | head -n 400").c_str(), "r");
+    if (!in) return 0;
+    std::ofstream out(path.toStdString());
+    char buf[4096];
+    int odom = 0, line_no = 0, jump_line = 0;
+    while (std::fgets(buf, sizeof buf, in)) {
+        std::string line(buf);
+        ++line_no;
+        if (line.rfind("ODOM ", 0) == 0 && ++odom == 11) {
+            std::istringstream f(line);
+            std::string tag, x;
+            f >> tag >> x;
+            line = "ODOM 1000.0" + line.substr(tag.size() + 1 + x.size());
+            jump_line = line_no;
+        }
+        out << line;
+    }
+    ::pclose(in);
+    return jump_line;
 }
 
 }  // namespace rbpf::gui::test

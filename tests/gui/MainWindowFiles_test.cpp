@@ -375,10 +375,10 @@ TEST(MainWindowFilesTest, SettingsComeBackInTheNextWindow) {
     ASSERT_EQ(w->recentFiles().size(), 1);
     EXPECT_EQ(w->recentFiles().front(), QFileInfo(aces).absoluteFilePath());
     EXPECT_EQ(w->filterPanel()->filterName().toStdString(), filter);
-    const SessionConfig c = w->filterPanel()->config();
+    const run::MapConfig c = w->filterPanel()->config();
     EXPECT_EQ(c.filter, filter);
-    EXPECT_EQ(c.engine.particles, 17u);
-    EXPECT_EQ(c.engine.seed, 4242u);
+    EXPECT_EQ(c.particles, 17u);
+    EXPECT_EQ(c.seed, 4242u);
     EXPECT_EQ(w->findChild<QComboBox*>("speedCombo")->currentText(), "x2");
     // The last folder: File > Open starts in the log's folder, an export where the last went.
     auto open_seen = answerFileDialog(QString());

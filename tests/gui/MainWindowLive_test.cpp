@@ -2,6 +2,7 @@
 // loopback SCIP lidar, the hardware code path): teleoperation by keys and pad with the
 // dead-man release, a wall that stops the robot, the scripted tour, the saved session folder,
 // and devices that do not answer.
+#include "FilterPanel.h"
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "TeleopPad.h"
@@ -259,6 +260,33 @@ TEST_F(LiveWindowTest, DevicesThatDoNotAnswerGiveADialog) {
     visibleErrorBox(window_.get())->close();
     // Still alive: the simulated robot starts.
     startSimulated(2);
+}
+
+// A live config is run as `rbpf live CONFIG` runs it: its filter settings are shown in the
+// Filter panel and mapped with, and its duration ends the session.
+TEST_F(LiveWindowTest, ALiveConfigsFilterAndDurationAreThoseRun) {
+    QTemporaryDir dir;
+    const QString config = dir.filePath("sim.yaml");
+    {
+        std::ofstream out(config.toStdString());
+        out << "simulated: true\nduration_s: 3\n"
+               "filter: {name: basic, particles: 7, seed: 11, params: {srr: 0.15}}\n";
+    }
+    window_->connectRobot(config);
+    EXPECT_EQ(window_->filterPanel()->filterName(), "basic");
+    EXPECT_EQ(window_->filterPanel()->config().particles, 7u);
+    EXPECT_EQ(window_->filterPanel()->config().seed, 11u);
+    EXPECT_DOUBLE_EQ(window_->filterPanel()->params().getDouble("srr"), 0.15);
+    ASSERT_TRUE(test::waitFor([&] { return !window_->lastLiveFolder().isEmpty(); }, 30000));
+    QFile json(QDir(window_->lastLiveFolder()).filePath("live.json"));
+    ASSERT_TRUE(json.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(json.readAll());
+    EXPECT_TRUE(text.contains("\"stop_reason\": \"duration\"")) << text.toStdString();
+    EXPECT_TRUE(text.contains("\"filter\": \"basic\"")) << text.toStdString();
+    EXPECT_TRUE(text.contains("\"particles\": 7")) << text.toStdString();
+    QFile report(QDir(window_->lastLiveFolder()).filePath("report.json"));
+    ASSERT_TRUE(report.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(QString::fromUtf8(report.readAll()).contains("\"srr\": 0.15"));
 }
 
 // Issue 24, bug 6: once stopped, the session is a log of the Steps it recorded: the counter

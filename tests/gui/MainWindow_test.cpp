@@ -10,6 +10,7 @@
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
 #include <QAction>
+#include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -176,7 +177,16 @@ TEST_F(MainWindowTest, SwitchFilter) {
     const std::string other = "basic";
     open(test::dataset("aces.clf.gz"));
     stepTo(3);
-    EXPECT_FALSE(window_->plotPanel()->qualityTitle().contains("not reported"));
+    // The filter's own figures, by name: annealed-ga's two per-step means are plotted first.
+    PlotPanel* plots = window_->plotPanel();
+    EXPECT_TRUE(plots->diagnosticNames().contains("alpha_mean"))
+        << plots->diagnosticNames().join(" ").toStdString();
+    EXPECT_EQ(plots->diagnosticTitle(0), "alpha_mean");
+    EXPECT_EQ(plots->diagnosticTitle(1), "match_quality_mean");
+    EXPECT_FALSE(plots->diagnosticPoints(0).isEmpty());
+    plots->diagnosticChoice(1)->setCurrentText("alpha_mean");  // the chooser redraws the plot
+    EXPECT_EQ(plots->diagnosticTitle(1), "alpha_mean");
+    EXPECT_EQ(plots->diagnosticPoints(1), plots->diagnosticPoints(0));
     auto* pending = window_->filterPanel()->findChild<QLabel*>("pendingLabel");
     ASSERT_NE(pending, nullptr);
     EXPECT_TRUE(pending->isHidden()) << "nothing changed since the log was opened";
@@ -193,9 +203,10 @@ TEST_F(MainWindowTest, SwitchFilter) {
     stepTo(6);
     EXPECT_EQ(window_->lastFrame()->snapshot->step, 6u);
     EXPECT_EQ(window_->filterPanel()->filterName().toStdString(), other);
-    // basic reports no scan-match quality: its plot says so rather than staying empty.
-    EXPECT_TRUE(window_->plotPanel()->qualityTitle().contains("not reported by this filter"))
-        << window_->plotPanel()->qualityTitle().toStdString();
+    // basic reports nothing by name: the plots say so rather than staying empty.
+    EXPECT_TRUE(plots->diagnosticNames().isEmpty());
+    EXPECT_TRUE(plots->diagnosticTitle(0).contains("nothing reported by this filter"))
+        << plots->diagnosticTitle(0).toStdString();
     test::screenshot(window_.get(), "main_window_" + QString::fromStdString(other));
 }
 
@@ -481,33 +492,11 @@ TEST_F(MainWindowTest, MapHasAScaleBarALegendAGridAndZoomButtons) {
 }
 
 TEST_F(MainWindowTest, InputWarningsAreShownInTheWindow) {
-    // aces' first 400 lines with the 11th ODOM line 1 km off: a jump the reader drops and names.
+    // An odometry jump the reader drops and names.
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     const QString log = dir.filePath("aces-jump.clf");
-    {
-        FILE* in = ::popen(
-            ("zcat '" + test::dataset("aces.clf.gz").toStdString() + "' | head -n 400").c_str(),
-            "r");
-        ASSERT_NE(in, nullptr);
-        std::ofstream out(log.toStdString());
-        char buf[4096];
-        int odom = 0, line_no = 0, jump_line = 0;
-        while (std::fgets(buf, sizeof buf, in)) {
-            std::string line(buf);
-            ++line_no;
-            if (line.rfind("ODOM ", 0) == 0 && ++odom == 11) {
-                std::istringstream f(line);
-                std::string tag, x;
-                f >> tag >> x;
-                line = "ODOM 1000.0" + line.substr(tag.size() + 1 + x.size());
-                jump_line = line_no;
-            }
-            out << line;
-        }
-        ::pclose(in);
-        ASSERT_GT(jump_line, 0);
-    }
+    ASSERT_GT(test::writeAcesWithOdometryJump(log), 0);
     open(log);
     window_->runTo(60);
     ASSERT_TRUE(test::waitFor([&] { return window_->summaryText().contains("Input warnings"); }))

@@ -93,9 +93,14 @@ TEST(ParamFormTest, FilterPanelBuildsFormsForEveryRegisteredFilter) {
                 << info.name << "." << spec.name;
         }
         // Defaults straight from the form validate against the filter's own specs.
-        const SessionConfig c = panel.config();
+        const run::MapConfig c = panel.config();
         EXPECT_EQ(c.filter, info.name);
-        EXPECT_EQ(c.engine.params.values().size(), info.params.size());
+        EXPECT_EQ(c.params.size(), info.params.size());
+        // ... and are the filter's defaults exactly: what the panel runs is what `rbpf map` runs.
+        const ParamSet shown = c.resolveParams(info.params);
+        const ParamSet defaults = registry->defaultParams(info.name);
+        for (const auto& [name, value] : defaults.values())
+            EXPECT_EQ(shown.values().at(name), value) << info.name << "." << name;
     }
     ASSERT_TRUE(panel.selectFilter("basic"));
     panel.show();

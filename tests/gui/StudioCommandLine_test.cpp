@@ -2,6 +2,7 @@
 // --run-steps/--screenshot), a bad log exits non-zero naming the file, bad options are refused.
 #include "GuiTestSupport.h"
 
+#include <QFile>
 #include <QImage>
 #include <QProcess>
 #include <QProcessEnvironment>
@@ -65,4 +66,36 @@ TEST(StudioCommandLine, BadLogAndBadOptionsExitNonZero) {
         studio({missing, "--run-steps", "many", "--screenshot", "x.png"}, dir.path());
     EXPECT_EQ(bad.exit_code, 1);
     EXPECT_TRUE(bad.err.contains("--run-steps")) << bad.err.toStdString();
+}
+
+// --config is the file `rbpf map --config` reads: its source options apply to the log opened
+// (strict: the odometry jump is refused, naming its line, where it is otherwise dropped with a
+// warning), its filter settings fill the Filter panel; a bad key exits 2 naming it.
+TEST(StudioCommandLine, AMapConfigAppliesItsSourceAndFilterSettings) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString log = dir.filePath("aces-jump.clf");
+    const int jump = rbpf::gui::test::writeAcesWithOdometryJump(log);
+    ASSERT_GT(jump, 0);
+    const auto write = [&](const QString& name, const char* text) {
+        QFile f(dir.filePath(name));
+        EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(text);
+        return f.fileName();
+    };
+    const QString shot = dir.filePath("x.png");
+    const StudioRun plain = studio({log, "--run-steps", "3", "--screenshot", shot}, dir.path());
+    EXPECT_EQ(plain.exit_code, 0) << plain.err.toStdString();
+
+    const QString strict = write("strict.yaml", "source: {strict: true}\nfilter: {name: basic}\n");
+    const StudioRun r =
+        studio({log, "--config", strict, "--run-steps", "3", "--screenshot", shot}, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QString("aces-jump.clf:%1").arg(jump))) << r.err.toStdString();
+
+    const QString bad = write("bad.yaml", "filter: {name: basic, partikles: 3}\n");
+    const StudioRun b =
+        studio({log, "--config", bad, "--run-steps", "3", "--screenshot", shot}, dir.path());
+    EXPECT_EQ(b.exit_code, 2) << b.err.toStdString();
+    EXPECT_TRUE(b.err.contains("partikles")) << b.err.toStdString();
 }

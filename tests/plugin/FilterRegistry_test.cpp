@@ -91,7 +91,8 @@ TEST(FilterRegistry, CreatesWithTheGivenParams) {
     auto engine = registry.create("recorder", config);
     const auto s0 = engine->process(stepAt(0, 10.0, 1.0));
     const auto s1 = engine->process(stepAt(1, 10.5, 2.0));
-    EXPECT_DOUBLE_EQ(s0.alpha_mean, 0.25);
+    EXPECT_DOUBLE_EQ(s0.diagnostic("gain"), 0.25);  // a plugin's own figure, by name
+    EXPECT_TRUE(std::isnan(s0.diagnostic("alpha_mean")));
     EXPECT_EQ(s1.particles, 7u);
     EXPECT_EQ(s1.index, 1u);
     EXPECT_DOUBLE_EQ(s1.best_pose.x, 2.0);
@@ -105,7 +106,7 @@ TEST(FilterRegistry, CreatesWithTheGivenParams) {
 TEST(FilterRegistry, EmptyParamsMeanDefaults) {
     const auto registry = FilterRegistry::discover(testFolderOnly());
     auto engine = registry.create("recorder", filter::EngineConfig{});
-    EXPECT_DOUBLE_EQ(engine->process(stepAt(0, 1.0, 0.0)).alpha_mean, 0.5);
+    EXPECT_DOUBLE_EQ(engine->process(stepAt(0, 1.0, 0.0)).diagnostic("gain"), 0.5);
 }
 
 TEST(FilterRegistry, ParamsOfAnotherFilterAreConfigErrorNamingTheKey) {

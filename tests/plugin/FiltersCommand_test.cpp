@@ -49,7 +49,7 @@ TEST(FiltersCommand, ListsTestPluginAndWarnsAboutRejectedFiles) {
     EXPECT_TRUE(has(r.out, "Records the steps it sees (test plugin)")) << r.out;
     EXPECT_TRUE(has(r.out, "gain         double  default 0.5    range [0, 1]")) << r.out;
     EXPECT_TRUE(has(r.out, "fail_create  bool    default false")) << r.out;
-    EXPECT_TRUE(has(r.out, "reported back as StepStats::alpha_mean")) << r.out;
+    EXPECT_TRUE(has(r.out, "reported back as the diagnostic \"gain\"")) << r.out;
     EXPECT_FALSE(has(r.out, "abi-mismatch")) << "rejected plugins are not listed as filters";
     EXPECT_TRUE(has(r.err, "warning: plugin '" + pluginFile("abi-mismatch") + "' rejected"))
         << r.err;

@@ -28,7 +28,7 @@ class RecorderEngine : public rbpf::filter::Engine {
         s.index = step.index;
         s.timestamp = step.timestamp;
         s.particles = particles_;
-        s.alpha_mean = gain_;
+        s.set("gain", gain_, rbpf::filter::Diagnostic::Kind::Mean);  // a figure of its own
         s.best_pose = step.odometry;
         return s;
     }
@@ -50,7 +50,7 @@ std::vector<rbpf::ParamSpec> recorderParams() {
     gain.default_value = 0.5;
     gain.min = 0.0;
     gain.max = 1.0;
-    gain.description = "reported back as StepStats::alpha_mean";
+    gain.description = "reported back as the diagnostic \"gain\" of every step";
     rbpf::ParamSpec fail;
     fail.name = "fail_create";
     fail.type = rbpf::ParamSpec::Type::Bool;

@@ -1,2 +1,4 @@
 rbpf_add_test(run_runner_test Runner_test.cpp)
 rbpf_add_test(run_playback_clock_test PlaybackClock_test.cpp)
+rbpf_add_test(run_session_test Session_test.cpp)
+rbpf_add_test(run_report_test Report_test.cpp)

@@ -1,5 +1,5 @@
-// The Runner on a real log: one record entry per processed Step, and rewindRecord() (used
-// when the GUI restores a checkpoint) keeping exactly the first entries.
+// The Runner on a real log: one record entry per processed Step, the last Step kept, and
+// rewindRecord() (used when a Session restores a checkpoint) keeping exactly the first entries.
 #include <rbpf/io/Source.h>
 #include <rbpf/plugin/FilterRegistry.h>
 #include <rbpf/run/Runner.h>
@@ -20,8 +20,12 @@ TEST(Runner, RecordsEveryStepAndRewindsTheRecord) {
     ASSERT_EQ(before.online.size(), 6u);
     ASSERT_EQ(before.odometry.size(), 6u);
     EXPECT_LT(before.online[0].t, before.online[5].t);
+    ASSERT_TRUE(runner.lastStep());
+    EXPECT_EQ(runner.lastStep()->timestamp, before.online[5].t);
 
-    runner.rewindRecord(3);
+    auto third = std::make_shared<const io::Step>();
+    runner.rewindRecord(3, third);
+    EXPECT_EQ(runner.lastStep(), third);
     const run::RunRecord& after = runner.record();
     ASSERT_EQ(after.steps.size(), 3u);
     ASSERT_EQ(after.online.size(), 3u);
@@ -30,9 +34,10 @@ TEST(Runner, RecordsEveryStepAndRewindsTheRecord) {
         EXPECT_EQ(after.online[i].t, before.online[i].t);
         EXPECT_EQ(after.odometry[i].pose.x, before.odometry[i].pose.x);
     }
-    runner.rewindRecord(10);  // past the end: nothing changes
+    runner.rewindRecord(10, third);  // past the end: nothing changes
     EXPECT_EQ(runner.record().steps.size(), 3u);
     ASSERT_TRUE(runner.step());  // and the run goes on from the source's next Step
     EXPECT_EQ(runner.record().steps.size(), 4u);
     EXPECT_EQ(runner.record().online.back().t, runner.record().odometry.back().t);
+    EXPECT_EQ(runner.lastStep()->timestamp, runner.record().online.back().t);
 }

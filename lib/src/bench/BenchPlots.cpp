@@ -44,7 +44,8 @@ Series perParticles(const std::vector<RunResult>& results, const std::string& da
 
 // Per-step `key` of a run's report.json against seconds since the first step (a boolean reads
 // as 0 or 1).
-Series overTime(const RunResult& run, const std::string& key) {
+// `key` of each step, or of its "diagnostics" (what the filter reports by name).
+Series overTime(const RunResult& run, const std::string& key, bool diagnostic = false) {
     Series s;
     s.label = run.label + " (N" + std::to_string(run.particles) + ")";
     const std::string path = (fs::path(run.dir) / "report.json").string();
@@ -60,7 +61,7 @@ Series overTime(const RunResult& run, const std::string& key) {
     }
     double t0 = std::nan("");
     for (const auto& step : report["steps"].items) {
-        const JsonValue& value = step[key];
+        const JsonValue& value = diagnostic ? step["diagnostics"][key] : step[key];
         const double t = step["t"].number();
         const double v =
             value.type == JsonValue::Type::Bool ? (value.boolean ? 1.0 : 0.0) : value.number();
@@ -155,7 +156,7 @@ std::vector<std::string> writePlots(const BenchSpec& spec, const std::vector<Run
                     rep = &r;
             if (!rep) continue;
             neff.push_back(overTime(*rep, "n_eff"));
-            if (Series a = overTime(*rep, "alpha_mean"); !a.x.empty()) alpha.push_back(a);
+            if (Series a = overTime(*rep, "alpha_mean", true); !a.x.empty()) alpha.push_back(a);
         }
         const std::string base = (fs::path(plots_dir) / d.name).string();
         writeLinePlot(base + "-ate.png", d.name + ": ATE RMSE vs particles (mean over seeds)",

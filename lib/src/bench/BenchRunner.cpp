@@ -182,15 +182,16 @@ void scoreRun(RunResult& run, const DatasetSpec& dataset) {
         run.cpu_s = totals["cpu_seconds"].number();
         run.peak_rss_mb = totals["peak_rss_bytes"].number() / (1024.0 * 1024.0);
         run.resampling_count = totals["resampling_count"].number();
-        run.ga_rounds = totals["ga_rounds"].number();
+        // Figures a filter reports by name (annealed-ga's GA rounds; NaN for other filters).
+        run.ga_rounds = totals["diagnostics"]["ga_round"].number();
         double anc = 0, neff = 0, alpha = 0;
         std::size_t n_anc = 0, n_neff = 0, n_alpha = 0;
         for (const auto& s : report["steps"].items) {
             if (std::isfinite(s["distinct_ancestors"].number()))
                 anc += s["distinct_ancestors"].number(), ++n_anc;
             if (std::isfinite(s["n_eff"].number())) neff += s["n_eff"].number(), ++n_neff;
-            if (std::isfinite(s["alpha_mean"].number()))
-                alpha += s["alpha_mean"].number(), ++n_alpha;
+            const double a = s["diagnostics"]["alpha_mean"].number();
+            if (std::isfinite(a)) alpha += a, ++n_alpha;
         }
         if (n_anc) run.distinct_ancestors_mean = anc / static_cast<double>(n_anc);
         if (n_neff) run.n_eff_mean = neff / static_cast<double>(n_neff);

@@ -62,4 +62,13 @@ std::string formatNumber(double v, int significant) {
     return text;
 }
 
+std::string formatExact(double v) {
+    char text[64];
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, v);
+        if (std::strtod(text, nullptr) == v) break;
+    }
+    return text;
+}
+
 }  // namespace rbpf

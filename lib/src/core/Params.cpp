@@ -78,7 +78,7 @@ std::string toText(const ParamValue& v) {
     struct Visitor {
         std::string operator()(bool b) const { return b ? "true" : "false"; }
         std::string operator()(std::int64_t i) const { return std::to_string(i); }
-        std::string operator()(double d) const { return formatNumber(d, 10); }
+        std::string operator()(double d) const { return formatExact(d); }
         std::string operator()(const std::string& s) const { return s; }
     };
     return std::visit(Visitor{}, v);

@@ -22,17 +22,6 @@ bool hasValidBeam(const io::Scan& scan) {
     return false;
 }
 
-double meanOfFinite(const std::vector<Particle>& ps, double ProposalInfo::*field) {
-    double sum = 0.0;
-    std::size_t n = 0;
-    for (const auto& p : ps)
-        if (std::isfinite(p.info.*field)) {
-            sum += p.info.*field;
-            ++n;
-        }
-    return n ? sum / static_cast<double>(n) : StepStats::kNaN;
-}
-
 }  // namespace
 
 RbpfEngine::RbpfEngine(const RbpfParams& params, std::size_t particles, std::uint64_t seed,
@@ -200,8 +189,6 @@ void RbpfEngine::update(const io::Step& step, const Pose2& u, StepStats& stats) 
     });
     proposal_->endStep(ctx, particles_, stats);
     if (particles_.size() != n_) throw RuntimeError("the proposal changed the particle count");
-    stats.alpha_mean = meanOfFinite(particles_, &ProposalInfo::alpha);
-    stats.match_quality_mean = meanOfFinite(particles_, &ProposalInfo::match_quality);
     for (const auto& p : particles_) stats.match_failures += p.info.match_failed ? 1 : 0;
 
     if (params_.temper_cess > 0.0) temper(prev_log_w, stats);

@@ -11,31 +11,28 @@
 
 namespace rbpf::io {
 
-LogSummary summarizeLog(const std::string& path, const SourceOptions& options) {
-    LogSummary s;
-    s.path = path;
-    auto source = openSource(path, options);
-    const auto* file = dynamic_cast<const detail::FileSource*>(source.get());
-    struct Acc {
+struct SummarizingSource::Acc {
+    struct Sensor {
         SensorSummary summary;
         std::set<std::size_t> counts;
         bool first = true;
     };
-    std::map<std::string, Acc> sensors;
+    LogSummary s;
+    std::map<std::string, Sensor> sensors;
     std::vector<std::string> order;
     bool have_prev = false;
     Pose2 prev;
-    while (auto step = source->next()) {
-        const Scan& scan = step->scan;
-        if (s.scans == 0) s.first_time = step->timestamp;
-        if (s.scans > 0 && step->timestamp == s.last_time) ++s.time_repeats;
-        if (s.scans > 0 && step->timestamp < s.last_time) ++s.time_steps_back;
-        s.last_time = step->timestamp;
+
+    void add(const Step& step, const std::string& label) {
+        const Scan& scan = step.scan;
+        if (s.scans == 0) s.first_time = step.timestamp;
+        if (s.scans > 0 && step.timestamp == s.last_time) ++s.time_repeats;
+        if (s.scans > 0 && step.timestamp < s.last_time) ++s.time_steps_back;
+        s.last_time = step.timestamp;
         ++s.scans;
-        const std::string label = file ? file->lastSensorLabel() : std::string();
         auto [it, inserted] = sensors.try_emplace(label);
         if (inserted) order.push_back(label);
-        Acc& a = it->second;
+        Sensor& a = it->second;
         a.summary.label = label;
         ++a.summary.scans;
         a.counts.insert(scan.size());
@@ -53,27 +50,55 @@ LogSummary summarizeLog(const std::string& path, const SourceOptions& options) {
         a.summary.max_range = std::max(a.summary.max_range, static_cast<double>(scan.max_range));
         s.beams += scan.size();
         for (unsigned char v : scan.valid) s.invalid_beams += v ? 0 : 1;
-        if (step->has_odometry) {
+        if (step.has_odometry) {
             if (have_prev)
                 s.odometry_path_length +=
-                    std::hypot(step->odometry.x - prev.x, step->odometry.y - prev.y);
-            prev = step->odometry;
+                    std::hypot(step.odometry.x - prev.x, step.odometry.y - prev.y);
+            prev = step.odometry;
             have_prev = true;
         }
     }
-    if (file) {
+};
+
+SummarizingSource::SummarizingSource(std::unique_ptr<Source> source, std::string path)
+    : source_(std::move(source)), acc_(std::make_unique<Acc>()) {
+    acc_->s.path = std::move(path);
+}
+
+SummarizingSource::~SummarizingSource() = default;
+
+std::optional<Step> SummarizingSource::next() {
+    std::optional<Step> step = source_->next();
+    if (step) {
+        const auto* file = dynamic_cast<const detail::FileSource*>(source_.get());
+        acc_->add(*step, file ? file->lastSensorLabel() : std::string());
+    }
+    return step;
+}
+
+LogSummary SummarizingSource::summary() const {
+    LogSummary s = acc_->s;
+    if (const auto* file = dynamic_cast<const detail::FileSource*>(source_.get())) {
         s.format = file->format();
         s.odometry_records = file->odometryRecords();
     }
     s.duration = s.last_time - s.first_time;
     s.scan_rate = s.scans > 1 && s.duration > 0 ? static_cast<double>(s.scans - 1) / s.duration : 0;
     s.invalid_fraction = s.beams ? static_cast<double>(s.invalid_beams) / s.beams : 0.0;
-    for (const auto& label : order) {
-        Acc& a = sensors[label];
-        a.summary.beam_counts.assign(a.counts.begin(), a.counts.end());
-        s.sensors.push_back(a.summary);
+    for (const auto& label : acc_->order) {
+        const Acc::Sensor& a = acc_->sensors.at(label);
+        SensorSummary sensor = a.summary;
+        sensor.beam_counts.assign(a.counts.begin(), a.counts.end());
+        s.sensors.push_back(std::move(sensor));
     }
     return s;
+}
+
+LogSummary summarizeLog(const std::string& path, const SourceOptions& options) {
+    SummarizingSource source(openSource(path, options), path);
+    while (source.next()) {
+    }
+    return source.summary();
 }
 
 namespace {

@@ -39,5 +39,5 @@ rbpf_add_library(rbpf_live_session
   SOURCES
     LiveConfig.cpp
     LiveSession.cpp
-    LiveOutputs.cpp
+    LiveRun.cpp
   LINK rbpf_live rbpf_devsim)

@@ -5,4 +5,6 @@ target_sources(rbpf_core PRIVATE
   Report.cpp
   ResourceUsage.cpp
   Runner.cpp
+  Session.cpp
+  StepCache.cpp
 )

@@ -1,8 +1,11 @@
 #include <rbpf/export/JsonWriter.h>
 #include <rbpf/run/Report.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace rbpf::run {
 
@@ -35,23 +38,14 @@ void writeStep(JsonWriter& j, const filter::StepStats& s) {
     j.key("t").value(s.timestamp);
     j.key("n_eff").value(s.n_eff);
     j.key("resampled").value(s.resampled);
-    if (s.ga_round) j.key("ga_round").value(true);
     j.key("ms").value(s.ms);
     writeMean(j, "tempering", s.tempering);
-    writeMean(j, "alpha_mean", s.alpha_mean);
-    writeMean(j, "match_quality_mean", s.match_quality_mean);
     writeCount(j, "match_failures", s.match_failures);
-    if (s.class_high + s.class_medium + s.class_low) {
-        j.key("classes").beginArray();
-        j.value(static_cast<std::uint64_t>(s.class_high));
-        j.value(static_cast<std::uint64_t>(s.class_medium));
-        j.value(static_cast<std::uint64_t>(s.class_low));
-        j.endArray();
+    if (!s.diagnostics.empty()) {
+        j.key("diagnostics").beginObject();
+        for (const auto& d : s.diagnostics) j.key(d.name).value(d.value);
+        j.endObject();
     }
-    writeCount(j, "crossovers", s.crossovers);
-    writeCount(j, "mutations", s.mutations);
-    writeCount(j, "mh_proposals", s.mh_proposals);
-    writeCount(j, "mh_accepts", s.mh_accepts);
     j.key("distinct_ancestors").value(static_cast<std::uint64_t>(s.distinct_ancestors));
     if (s.flags) {
         j.key("flags").beginArray();
@@ -67,11 +61,27 @@ void writeStep(JsonWriter& j, const filter::StepStats& s) {
 
 std::string buildReportJson(const ReportInputs& in) {
     const RunRecord& rec = *in.record;
-    std::size_t resamplings = 0, ga_rounds = 0, updates = 0, empty = 0;
+    std::size_t resamplings = 0, updates = 0, empty = 0;
     double ms_total = 0.0, ms_max = 0.0;
+    // Each diagnostic's total, in the order the filter first reported it: Counts and Events
+    // summed, Means averaged over the steps that report them.
+    struct Total {
+        std::string name;
+        filter::Diagnostic::Kind kind;
+        double sum = 0.0;
+        std::size_t steps = 0;
+    };
+    std::vector<Total> totals;
     for (const auto& s : rec.steps) {
+        for (const auto& d : s.diagnostics) {
+            auto it = std::find_if(totals.begin(), totals.end(),
+                                   [&](const Total& t) { return t.name == d.name; });
+            if (it == totals.end()) it = totals.insert(totals.end(), Total{d.name, d.kind});
+            if (!std::isfinite(d.value)) continue;
+            it->sum += d.value;
+            ++it->steps;
+        }
         resamplings += s.resampled;
-        ga_rounds += s.ga_round;
         updates += !(s.flags & filter::StepStats::kSkipped);
         empty += (s.flags & filter::StepStats::kEmptyScan) != 0;
         ms_total += s.ms;
@@ -103,7 +113,6 @@ std::string buildReportJson(const ReportInputs& in) {
     j.key("filter_updates").value(static_cast<std::uint64_t>(updates));
     j.key("empty_scans").value(static_cast<std::uint64_t>(empty));
     j.key("resampling_count").value(static_cast<std::uint64_t>(resamplings));
-    j.key("ga_rounds").value(static_cast<std::uint64_t>(ga_rounds));
     j.key("wall_seconds").value(in.wall_seconds);
     j.key("cpu_seconds").value(in.usage.cpu_seconds);
     j.key("peak_rss_bytes").value(static_cast<std::uint64_t>(in.usage.peak_rss_bytes));
@@ -111,6 +120,19 @@ std::string buildReportJson(const ReportInputs& in) {
     j.key("ms_per_step_max").value(ms_max);
     j.key("map_bytes_per_particle").value(in.memory.map_bytes_per_particle);
     j.key("map_bytes_total").value(in.memory.map_bytes_total);
+    j.key("diagnostics").beginObject();
+    for (const Total& t : totals) {
+        j.key(t.name);
+        if (t.kind == filter::Diagnostic::Kind::Mean) {
+            if (t.steps)
+                j.value(t.sum / static_cast<double>(t.steps));
+            else
+                j.null();
+        } else {
+            j.value(t.sum);
+        }
+    }
+    j.endObject();
     j.endObject();
 
     j.key("steps").beginArray();

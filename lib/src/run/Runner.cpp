@@ -27,10 +27,12 @@ std::optional<filter::StepStats> Runner::step() {
     record_.steps.push_back(stats);
     record_.online.push_back({s->timestamp, stats.best_pose});
     record_.odometry.push_back({s->timestamp, s->odometry});
+    last_step_ = std::make_shared<const io::Step>(std::move(*s));
     return stats;
 }
 
-void Runner::rewindRecord(std::size_t steps) {
+void Runner::rewindRecord(std::size_t steps, std::shared_ptr<const io::Step> last) {
+    last_step_ = std::move(last);
     if (steps >= record_.steps.size()) return;
     record_.steps.resize(steps);
     record_.online.resize(steps);

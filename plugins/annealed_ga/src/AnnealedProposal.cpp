@@ -1,4 +1,5 @@
 #include <rbpf/annealed_ga/AnnealedProposal.h>
+#include <rbpf/annealed_ga/Diagnostics.h>
 
 #include <Eigen/LU>
 
@@ -238,8 +239,9 @@ void AnnealedProposal::endStep(const filter::StepContext& /*ctx*/,
             ++nq;
         }
     }
-    stats.alpha_mean = na ? a / static_cast<double>(na) : filter::StepStats::kNaN;
-    stats.match_quality_mean = nq ? q / static_cast<double>(nq) : filter::StepStats::kNaN;
+    using Kind = filter::Diagnostic::Kind;
+    if (na) stats.set(diag::kAlphaMean, a / static_cast<double>(na), Kind::Mean);
+    if (nq) stats.set(diag::kMatchQualityMean, q / static_cast<double>(nq), Kind::Mean);
 }
 
 }  // namespace rbpf::annealed_ga

@@ -1,3 +1,4 @@
+#include <rbpf/annealed_ga/Diagnostics.h>
 #include <rbpf/annealed_ga/GaResampler.h>
 #include <rbpf/filter/Weights.h>
 
@@ -40,9 +41,10 @@ void GaResampler::resample(const filter::StepContext& ctx, std::vector<Particle>
     if (n == 0 || !(n_eff < p_.beta * static_cast<double>(n))) return;
     const Classes classes = classify(weights, n_eff, p_.k_high, p_.c_low);
     for (std::size_t i = 0; i < n; ++i) particles[i].weight_class = classes.of[i];
-    stats.class_high = classes.high.size();
-    stats.class_medium = classes.medium.size();
-    stats.class_low = classes.low.size();
+    using Kind = filter::Diagnostic::Kind;
+    stats.set(diag::kClassHigh, static_cast<double>(classes.high.size()), Kind::Count);
+    stats.set(diag::kClassMedium, static_cast<double>(classes.medium.size()), Kind::Count);
+    stats.set(diag::kClassLow, static_cast<double>(classes.low.size()), Kind::Count);
     if (p_.mode == GaMode::S) {
         runModeS(ctx, particles, weights, rng, stats);
         return;
@@ -90,6 +92,7 @@ void GaResampler::runModeP(const filter::StepContext& ctx, std::vector<Particle>
 
     const std::vector<Particle> parents = particles;  // H and M are never written below
     std::vector<double> new_log_w(ell);
+    std::size_t crossovers = 0, mutations = 0;
     for (std::size_t i : classes.low) {
         const std::size_t h = drawHigh();
         const Particle& ph = parents[h];
@@ -103,7 +106,7 @@ void GaResampler::runModeP(const filter::StepContext& ctx, std::vector<Particle>
                                       : rng.uniform();
             child.pose = crossover(parents[i].pose, ph.pose, lambda);
             child.origin = ParticleOrigin::Crossover;
-            ++stats.crossovers;
+            ++crossovers;
         }
         // E26 on the inherited ancestry; E20 on the child's log-weight fitness.
         double log_tau =
@@ -117,7 +120,7 @@ void GaResampler::runModeP(const filter::StepContext& ctx, std::vector<Particle>
                 child.origin = ParticleOrigin::Mutation;
                 log_tau = ctx.logTarget(child, child.pose);
                 delta = log_tau - log_tau_h;
-                ++stats.mutations;
+                ++mutations;
             }
         }
         if (!std::isfinite(delta)) delta = -std::numeric_limits<double>::infinity();
@@ -130,7 +133,9 @@ void GaResampler::runModeP(const filter::StepContext& ctx, std::vector<Particle>
         new_log_w[i] = child_log_w;
     }
     for (std::size_t i = 0; i < n; ++i) particles[i].log_weight = new_log_w[i];
-    stats.ga_round = true;
+    stats.set(diag::kGaRound, 1.0, filter::Diagnostic::Kind::Event);
+    stats.count(diag::kCrossovers, static_cast<double>(crossovers));
+    stats.count(diag::kMutations, static_cast<double>(mutations));
     if (p_.resample_after_ga) {
         std::vector<double> lw(n);
         for (std::size_t i = 0; i < n; ++i) lw[i] = particles[i].log_weight;
@@ -156,7 +161,7 @@ void GaResampler::runModeS(const filter::StepContext& ctx, std::vector<Particle>
                            filter::StepStats& stats) const {
     // E28-E30 step 1: systematic resampling; every particle keeps its ancestor's map and prior.
     systematic(particles, weights, rng, stats);
-    stats.ga_round = true;
+    stats.set(diag::kGaRound, 1.0, filter::Diagnostic::Kind::Event);
     const std::size_t n = particles.size();
     std::vector<Pose2> xs(n);
     std::vector<double> log_tau(n);
@@ -187,10 +192,10 @@ void GaResampler::runModeS(const filter::StepContext& ctx, std::vector<Particle>
         p.info.log_target = log_tau[i];
         p.origin = r.moved[i] == SweepResult::kDe ? ParticleOrigin::Move : ParticleOrigin::Mutation;
     }
-    stats.mh_proposals += r.de_proposals + r.mutation_proposals;
-    stats.mh_accepts += r.de_accepts + r.mutation_accepts;
-    stats.crossovers += r.de_accepts;
-    stats.mutations += r.mutation_accepts;
+    stats.count(diag::kMhProposals, static_cast<double>(r.de_proposals + r.mutation_proposals));
+    stats.count(diag::kMhAccepts, static_cast<double>(r.de_accepts + r.mutation_accepts));
+    stats.count(diag::kCrossovers, static_cast<double>(r.de_accepts));
+    stats.count(diag::kMutations, static_cast<double>(r.mutation_accepts));
 }
 
 }  // namespace rbpf::annealed_ga

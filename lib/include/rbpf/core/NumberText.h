@@ -22,5 +22,8 @@ std::optional<bool> parseBoolean(const std::string& text);
 /// `v` in at most `significant` significant digits, trailing zeros dropped (printf's %g):
 /// 0.05, 1e-09, 910, 1121.51.
 std::string formatNumber(double v, int significant = 6);
+/// `v` in the fewest significant digits (15 to 17) that read back as the same double: for
+/// values a user or a file will read in again (parameters, --print-config).
+std::string formatExact(double v);
 
 }  // namespace rbpf

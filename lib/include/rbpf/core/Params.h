@@ -61,7 +61,8 @@ class ParamSet {
     std::map<std::string, ParamValue> values_;
 };
 
-/// Text form of a value, as written in YAML and listed by `rbpf filters`.
+/// Text form of a value, as written in YAML and listed by `rbpf filters`; a double in the fewest
+/// digits that read back as the same double (formatExact).
 std::string toText(const ParamValue& v);
 
 /// Splits a `--set key=value` assignment at its first '='. Throws ConfigError

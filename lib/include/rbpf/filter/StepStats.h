@@ -6,8 +6,25 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace rbpf::filter {
+
+/// A figure a filter reports about one step, by name: report.json writes it under the step's
+/// "diagnostics" (and totals it by kind), rbpf-studio plots it. The core knows no names: each
+/// filter documents its own (`rbpf filters` lists what a filter reports once it has run).
+struct Diagnostic {
+    enum class Kind : std::uint8_t {
+        Count,  ///< how many times something happened this step; totals: the sum
+        Mean,   ///< a value of this step; totals: the mean over the steps that report it
+        Event,  ///< 1 when something happened this step; totals: the steps it happened on;
+                ///< rbpf-studio marks these steps on its diversity plot
+    };
+    std::string name;  ///< snake_case, stable: a key of report.json
+    double value = 0.0;
+    Kind kind = Kind::Count;
+};
 
 /// What one Engine::process call did. Fields a filter does not use stay at their defaults
 /// (NaN for means, 0 for counts) and are omitted from report.json.
@@ -25,20 +42,42 @@ struct StepStats {
     std::size_t index = 0;
     double timestamp = 0.0;
     std::size_t particles = 0;
-    double n_eff = kNaN;               ///< E15, after the weight update, before resampling
-    double tempering = kNaN;           ///< the exponent of the weight increments (temper_cess)
-    bool resampled = false;            ///< a systematic resampling happened
-    bool ga_round = false;             ///< a genetic resampling round happened (annealed-ga)
-    double alpha_mean = kNaN;          ///< mean motion-model share in the proposal (E9)
-    double match_quality_mean = kNaN;  ///< mean scan-match quality in [0, 1]
-    std::size_t match_failures = 0;    ///< particles whose scan match failed
-    std::size_t class_high = 0, class_medium = 0, class_low = 0;  ///< E18 class sizes
-    std::size_t crossovers = 0, mutations = 0;
-    std::size_t mh_proposals = 0, mh_accepts = 0;
+    double n_eff = kNaN;                 ///< E15, after the weight update, before resampling
+    double tempering = kNaN;             ///< the exponent of the weight increments (temper_cess)
+    bool resampled = false;              ///< a systematic resampling happened
+    std::size_t match_failures = 0;      ///< particles whose scan match failed
     std::size_t distinct_ancestors = 0;  ///< distinct previous-step parents after this step
     double ms = 0.0;                     ///< wall milliseconds spent in process()
     Pose2 best_pose;                     ///< the best particle's pose after this step
     std::uint32_t flags = kNone;
+    /// What the filter reports beyond these, by name (at most one entry per name).
+    std::vector<Diagnostic> diagnostics;
+
+    /// Sets diagnostic `name` to `value` (adds it when absent).
+    void set(const std::string& name, double value, Diagnostic::Kind kind) {
+        for (auto& d : diagnostics)
+            if (d.name == name) {
+                d.value = value;
+                d.kind = kind;
+                return;
+            }
+        diagnostics.push_back({name, value, kind});
+    }
+    /// Adds `n` to the Count `name` (0 when absent).
+    void count(const std::string& name, double n) {
+        for (auto& d : diagnostics)
+            if (d.name == name) {
+                d.value += n;
+                return;
+            }
+        diagnostics.push_back({name, n, Diagnostic::Kind::Count});
+    }
+    /// The value of diagnostic `name`; NaN when this step does not report it.
+    double diagnostic(const std::string& name) const {
+        for (const auto& d : diagnostics)
+            if (d.name == name) return d.value;
+        return kNaN;
+    }
 };
 
 }  // namespace rbpf::filter

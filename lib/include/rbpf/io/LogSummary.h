@@ -4,6 +4,8 @@
 #include <rbpf/io/Source.h>
 
 #include <cstddef>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,26 @@ struct LogSummary {
     std::size_t invalid_beams = 0;
     double invalid_fraction = 0.0;      ///< invalid / beams
     double odometry_path_length = 0.0;  ///< metres, along the odometry at the scans
+};
+
+/// A Source that summarises the Steps it passes on: a log read once gives both its Steps and
+/// its summary (what rbpf-studio shows of a log it opens).
+class SummarizingSource : public Source {
+   public:
+    /// `source` as openSource made it (its format and record counts are asked of it).
+    SummarizingSource(std::unique_ptr<Source> source, std::string path);
+    ~SummarizingSource() override;
+
+    std::optional<Step> next() override;
+    double progress() const override { return source_->progress(); }
+    std::string name() const override { return source_->name(); }
+    /// What was read so far: the whole log once next() returned nullopt.
+    LogSummary summary() const;
+
+   private:
+    struct Acc;
+    std::unique_ptr<Source> source_;
+    std::unique_ptr<Acc> acc_;
 };
 
 /// Reads the whole log once. Throws IoError as openSource/Source::next do.

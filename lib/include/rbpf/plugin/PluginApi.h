@@ -63,7 +63,10 @@
 #endif
 
 /// Bumped whenever RbpfPluginDescriptor or a type passed through it changes layout.
-inline constexpr std::uint32_t kRbpfPluginAbiVersion = 1;
+/// 2: filter::StepStats carries a filter's own figures as named diagnostics; its GA fields
+///    (ga_round, class sizes, crossovers, mutations, MH counts, alpha and match-quality means)
+///    are gone. A version-1 plugin is refused with a message naming both versions.
+inline constexpr std::uint32_t kRbpfPluginAbiVersion = 2;
 
 extern "C" {
 

@@ -27,15 +27,20 @@ class Runner {
     std::optional<filter::StepStats> step();
 
     const RunRecord& record() const { return record_; }
-    /// Forgets the record past `steps` entries (after the engine was restored to that step).
-    void rewindRecord(std::size_t steps);
+    /// Forgets the record past `steps` entries (after the engine was restored to that step);
+    /// `last` is the Step processed last at that point.
+    void rewindRecord(std::size_t steps, std::shared_ptr<const io::Step> last);
     filter::Engine& engine() { return *engine_; }
+    const filter::Engine& engine() const { return *engine_; }
     const io::Source& source() const { return *source_; }
+    /// The Step processed last (nullptr before the first).
+    const std::shared_ptr<const io::Step>& lastStep() const { return last_step_; }
 
    private:
     std::unique_ptr<io::Source> source_;
     filter::EnginePtr engine_;
     RunRecord record_;
+    std::shared_ptr<const io::Step> last_step_;
 };
 
 }  // namespace rbpf::run

@@ -1,13 +1,13 @@
-#include "StepCache.h"
+#include <rbpf/run/StepCache.h>
 
+#include <limits>
 #include <utility>
 
-namespace rbpf::gui {
+namespace rbpf::run {
 
 StepCache::StepCache(std::unique_ptr<io::Source> source) : source_(std::move(source)) {}
 
-std::optional<io::Step> StepCache::at(std::size_t index) {
-    std::lock_guard<std::mutex> lock(mutex_);
+void StepCache::readUpTo(std::size_t index) {
     while (steps_.size() <= index && !ended_) {
         std::optional<io::Step> s = source_->next();
         if (!s) {
@@ -16,8 +16,19 @@ std::optional<io::Step> StepCache::at(std::size_t index) {
         }
         steps_.push_back(std::move(*s));
     }
+}
+
+std::optional<io::Step> StepCache::at(std::size_t index) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    readUpTo(index);
     if (index < steps_.size()) return steps_[index];
     return std::nullopt;
+}
+
+std::size_t StepCache::readAll() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    readUpTo(std::numeric_limits<std::size_t>::max());
+    return steps_.size();
 }
 
 std::size_t StepCache::cached() const {
@@ -41,4 +52,4 @@ std::optional<io::Step> CachedSource::next() {
     return s;
 }
 
-}  // namespace rbpf::gui
+}  // namespace rbpf::run

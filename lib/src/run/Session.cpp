@@ -1,0 +1,260 @@
+#include <rbpf/run/Session.h>
+
+#include <rbpf/core/Errors.h>
+#include <rbpf/io/LogSummary.h>
+#include <rbpf/plugin/FilterRegistry.h>
+#include <rbpf/run/MapOutputs.h>
+#include <rbpf/run/Report.h>
+#include <rbpf/run/ResourceUsage.h>
+#include <rbpf/run/StepCache.h>
+
+#include <filesystem>
+#include <utility>
+
+namespace rbpf::run {
+
+namespace {
+
+ParamSet resolve(const MapConfig& config, const plugin::FilterRegistry& registry) {
+    return config.resolveParams(registry.filterParams(config.filter));
+}
+
+}  // namespace
+
+std::unique_ptr<Session> Session::openLog(const std::string& path, const MapConfig& config,
+                                          std::shared_ptr<const plugin::FilterRegistry> registry,
+                                          const SessionOptions& options) {
+    if (options.checkpoint_every == 0) {
+        if (options.read_ahead) throw ConfigError("Session: read_ahead needs checkpoints");
+        return std::make_unique<Session>(io::openSource(path, config.source), path, config,
+                                         std::move(registry), options);
+    }
+    auto summarizing =
+        std::make_unique<io::SummarizingSource>(io::openSource(path, config.source), path);
+    auto cache = std::make_shared<StepCache>(std::move(summarizing));
+    std::unique_ptr<io::LogSummary> summary;
+    if (options.read_ahead) {
+        cache->readAll();
+        summary = std::make_unique<io::LogSummary>(
+            static_cast<const io::SummarizingSource&>(cache->source()).summary());
+    }
+    std::unique_ptr<Session> s(
+        new Session(std::move(cache), path, config, std::move(registry), options));
+    s->summary_ = std::move(summary);
+    return s;
+}
+
+std::unique_ptr<Session> Session::overSteps(std::shared_ptr<StepCache> steps,
+                                            const MapConfig& config,
+                                            std::shared_ptr<const plugin::FilterRegistry> registry,
+                                            const SessionOptions& options) {
+    if (!steps || options.checkpoint_every == 0)
+        throw ConfigError("Session::overSteps: needs Steps and checkpoints");
+    const std::string input = steps->name();
+    return std::unique_ptr<Session>(
+        new Session(std::move(steps), input, config, std::move(registry), options));
+}
+
+Session::Session(std::unique_ptr<io::Source> source, std::string input, const MapConfig& config,
+                 std::shared_ptr<const plugin::FilterRegistry> registry,
+                 const SessionOptions& options, std::unique_ptr<SessionExtension> extension)
+    : config_(config),
+      input_(std::move(input)),
+      registry_(std::move(registry)),
+      options_(options),
+      extension_(std::move(extension)),
+      created_(std::chrono::steady_clock::now()) {
+    params_ = resolve(config_, *registry_);
+    if (options_.checkpoint_every > 0) {
+        cache_ = std::make_shared<StepCache>(std::move(source));
+        createRunnerOverCache();
+    } else {
+        createRunner(std::move(source));
+    }
+}
+
+Session::Session(std::shared_ptr<StepCache> cache, std::string input, const MapConfig& config,
+                 std::shared_ptr<const plugin::FilterRegistry> registry,
+                 const SessionOptions& options)
+    : config_(config),
+      input_(std::move(input)),
+      registry_(std::move(registry)),
+      options_(options),
+      cache_(std::move(cache)),
+      created_(std::chrono::steady_clock::now()) {
+    params_ = resolve(config_, *registry_);
+    createRunnerOverCache();
+}
+
+Session::~Session() = default;
+
+void Session::createRunner(std::unique_ptr<io::Source> source) {
+    filter::EngineConfig engine;
+    engine.particles = config_.particles;
+    engine.seed = config_.seed;
+    engine.params = params_;
+    runner_ =
+        std::make_unique<Runner>(std::move(source), registry_->create(config_.filter, engine));
+    at_end_ = false;
+}
+
+void Session::createRunnerOverCache() {
+    auto source = std::make_unique<CachedSource>(cache_);
+    cursor_ = source.get();
+    createRunner(std::move(source));
+    checkpoints_.clear();
+    checkpoint();
+}
+
+void Session::checkpoint() {
+    const std::size_t n = processed();
+    if (checkpoints_.count(n)) return;
+    if (auto state = runner_->engine().saveState()) checkpoints_[n] = std::move(state);
+}
+
+std::optional<filter::StepStats> Session::step() {
+    if (at_end_) return std::nullopt;
+    if (!extension_ && stopRequested()) {
+        at_end_ = true;
+        return std::nullopt;
+    }
+    std::optional<filter::StepStats> stats = runner_->step();
+    if (!stats) {
+        at_end_ = true;
+        return std::nullopt;
+    }
+    const std::size_t n = processed();
+    if (n > first_runs_) {
+        first_runs_ = n;
+        if (extension_) extension_->onStep(runner_->record(), *stats);
+    }
+    if (options_.checkpoint_every > 0 && n % options_.checkpoint_every == 0) checkpoint();
+    return stats;
+}
+
+void Session::seek(std::size_t steps) {
+    if (!cursor_) throw RuntimeError("this run keeps no checkpoints: it cannot seek");
+    if (steps > processed()) {
+        play(steps);
+        return;
+    }
+    playing_ = false;
+    auto it = checkpoints_.upper_bound(steps);
+    if (it == checkpoints_.begin()) {
+        // This engine cannot save states: the only way back is a new engine from step 0.
+        createRunnerOverCache();
+    } else {
+        --it;
+        const std::size_t at = it->first;
+        runner_->engine().restoreState(*it->second);
+        std::shared_ptr<const io::Step> last;
+        if (at > 0) {
+            if (auto s = cache_->at(at - 1)) last = std::make_shared<const io::Step>(std::move(*s));
+        }
+        runner_->rewindRecord(at, std::move(last));
+        cursor_->rewind(at);
+        at_end_ = false;
+    }
+    while (processed() < steps && step()) {
+    }
+}
+
+void Session::restart(const MapConfig& config) {
+    if (!cursor_) throw RuntimeError("this run keeps no checkpoints: it cannot restart");
+    MapConfig next = config;
+    next.source = config_.source;  // the same Steps: they were read with the first options
+    ParamSet params = resolve(next, *registry_);
+    config_ = std::move(next);
+    params_ = std::move(params);
+    playing_ = false;
+    createRunnerOverCache();
+}
+
+void Session::setSpeed(double factor) {
+    speed_ = factor;
+    pacing_started_ = false;
+}
+
+void Session::play(std::size_t until) {
+    target_ = until;
+    playing_ = !at_end_;
+    pacing_started_ = false;
+}
+
+std::optional<double> Session::advance(double now_s) {
+    if (!playing_) return std::nullopt;
+    // Pacing is anchored at the Step processed last when play starts (or the speed changes),
+    // or at the first Step when none was processed yet: it is due at once.
+    if (!pacing_started_ && lastStep()) {
+        pacing_.start(lastStep()->timestamp, now_s, speed_ > 0.0 ? speed_ : 1.0);
+        pacing_started_ = true;
+    }
+    const bool more = step().has_value();
+    if (!more || (target_ > 0 && processed() >= target_)) {
+        playing_ = false;
+        return std::nullopt;
+    }
+    if (!pacing_started_) {
+        pacing_.start(lastStep()->timestamp, now_s, speed_ > 0.0 ? speed_ : 1.0);
+        pacing_started_ = true;
+    }
+    if (speed_ <= 0.0) return 0.0;
+    return pacing_.wait(lastStep()->timestamp, now_s);
+}
+
+void Session::requestStop(const std::string& reason) {
+    {
+        std::lock_guard<std::mutex> lock(stop_mutex_);
+        stop_requested_ = true;
+        if (stop_reason_.empty()) stop_reason_ = reason;
+    }
+    if (extension_) extension_->stopSource();
+}
+
+bool Session::stopRequested() const {
+    std::lock_guard<std::mutex> lock(stop_mutex_);
+    return stop_requested_;
+}
+
+std::string Session::stopReason() const {
+    {
+        std::lock_guard<std::mutex> lock(stop_mutex_);
+        if (!stop_reason_.empty()) return stop_reason_;
+    }
+    if (extension_) {
+        std::string r = extension_->stopReason();
+        if (!r.empty()) return r;
+    }
+    return "source ended";
+}
+
+double Session::elapsedSeconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - created_).count();
+}
+
+void Session::finish(const std::string& dir) {
+    playing_ = false;
+    if (extension_) {
+        requestStop();
+        while (step()) {
+        }
+        extension_->sourceEnded();
+    }
+    const double wall = elapsedSeconds();
+    if (processed() == 0) throw IoError(input_ + ": no laser scans to map");
+    const auto final_state = runner_->engine().snapshot();
+    writeMapOutputs(dir, *final_state, runner_->record(), config_);
+
+    ReportInputs report;
+    report.input = input_;
+    report.config = &config_;
+    report.params = &params_;
+    report.record = &runner_->record();
+    report.memory = runner_->engine().memory();
+    report.usage = currentResourceUsage();
+    report.wall_seconds = wall;
+    writeTextFile((std::filesystem::path(dir) / "report.json").string(), buildReportJson(report));
+    if (extension_) extension_->finish(dir, *this);
+}
+
+}  // namespace rbpf::run
