@@ -38,6 +38,7 @@ find_package(octomap REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)  # YAML syntax errors with their line
+find_package(nlohmann_json 3.11 REQUIRED)  # report.json, live.json and the --json outputs
 if(RBPF_BUILD_GUI)
   find_package(Qt5 REQUIRED COMPONENTS Widgets Charts Test)
 endif()

@@ -11,7 +11,8 @@ target_include_directories(rbpf_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rbpf_core
   PUBLIC mrpt::maps mrpt::obs mrpt::poses mrpt::containers mrpt::system Eigen3::Eigen
-  PRIVATE mrpt::io ${OpenCV_LIBS} octomap ZLIB::ZLIB PkgConfig::FYAML ${CMAKE_DL_LIBS})
+  PRIVATE mrpt::io ${OpenCV_LIBS} octomap ZLIB::ZLIB PkgConfig::FYAML nlohmann_json::nlohmann_json
+          ${CMAKE_DL_LIBS})
 target_include_directories(rbpf_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(rbpf_core PRIVATE
   RBPF_VERSION="${PROJECT_VERSION}"

@@ -19,7 +19,7 @@ add_executable(rbpf-tools
   SimCommand.cpp
   BenchCommand.cpp)
 add_executable(rbpf-live LiveMain.cpp LiveCommand.cpp)
-target_link_libraries(rbpf-tools PRIVATE rbpf_cli_common rbpf_sim rbpf_bench)
+target_link_libraries(rbpf-tools PRIVATE rbpf_cli_common rbpf_sim rbpf_bench nlohmann_json::nlohmann_json)
 target_link_libraries(rbpf-live PRIVATE rbpf_cli_common rbpf_live_session)
 foreach(tool rbpf-tools rbpf-live)
   rbpf_target_defaults(${tool})

@@ -3,8 +3,10 @@
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/core/NumberText.h>
-#include <rbpf/export/JsonWriter.h>
+#include <rbpf/export/ParamJson.h>
 #include <rbpf/plugin/FilterRegistry.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <string>
@@ -85,60 +87,35 @@ void printText(const std::vector<plugin::FilterInfo>& filters) {
     }
 }
 
-void writeValue(exporter::JsonWriter& w, const ParamValue& v) {
-    if (const auto* b = std::get_if<bool>(&v))
-        w.value(*b);
-    else if (const auto* i = std::get_if<std::int64_t>(&v))
-        w.value(*i);
-    else if (const auto* d = std::get_if<double>(&v))
-        w.value(*d);
-    else
-        w.value(std::get<std::string>(v));
-}
-
 void printJson(const std::vector<plugin::FilterInfo>& filters,
                const std::vector<plugin::PluginDiagnostic>& diagnostics) {
-    exporter::JsonWriter w(2);
-    w.beginObject().key("filters").beginArray();
+    using Json = nlohmann::ordered_json;
+    Json j;
+    Json& list = j["filters"] = Json::array();
     for (const auto& f : filters) {
-        w.beginObject();
-        w.key("name").value(f.name);
-        w.key("description").value(f.description);
-        w.key("origin").value(f.origin);
-        w.key("params").beginArray();
+        Json params = Json::array();
         for (const auto& p : f.params) {
-            w.beginObject();
-            w.key("name").value(p.name);
-            w.key("type").value(typeName(p.type));
-            w.key("default");
-            writeValue(w, p.default_value);
+            Json q;
+            q["name"] = p.name;
+            q["type"] = typeName(p.type);
+            q["default"] = exporter::paramJson(p.default_value);
             if (isNumeric(p.type)) {
-                w.key("min");
-                p.min <= -kUnbounded ? w.null() : w.value(p.min);
-                w.key("max");
-                p.max >= kUnbounded ? w.null() : w.value(p.max);
+                q["min"] = p.min <= -kUnbounded ? Json(nullptr) : Json(p.min);
+                q["max"] = p.max >= kUnbounded ? Json(nullptr) : Json(p.max);
             }
-            if (p.type == ParamSpec::Type::Enum) {
-                w.key("choices").beginArray();
-                for (const auto& c : p.choices) w.value(c);
-                w.endArray();
-            }
-            w.key("description").value(p.description);
-            w.endObject();
+            if (p.type == ParamSpec::Type::Enum) q["choices"] = p.choices;
+            q["description"] = p.description;
+            params.push_back(std::move(q));
         }
-        w.endArray().endObject();
+        list.push_back({{"name", f.name},
+                        {"description", f.description},
+                        {"origin", f.origin},
+                        {"params", std::move(params)}});
     }
-    w.endArray();
-    w.key("warnings").beginArray();
-    for (const auto& d : diagnostics) {
-        w.beginObject();
-        w.key("file").value(d.file);
-        w.key("filter").value(d.filter);
-        w.key("message").value(d.message);
-        w.endObject();
-    }
-    w.endArray().endObject();
-    std::printf("%s\n", w.str().c_str());
+    Json& warnings = j["warnings"] = Json::array();
+    for (const auto& d : diagnostics)
+        warnings.push_back({{"file", d.file}, {"filter", d.filter}, {"message", d.message}});
+    std::printf("%s\n", j.dump(2).c_str());
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 # tests for export
 rbpf_add_test(export_test
-  JsonWriter_test.cpp
   TrajectoryWriter_test.cpp
   MapImage_test.cpp
   OctomapExport_test.cpp)

@@ -1,4 +1,4 @@
-#include "JsonReader.h"
+#include "ReportJson.h"
 
 #include <rbpf/bench/BenchReport.h>
 #include <rbpf/bench/Plot.h>
@@ -42,29 +42,24 @@ Series perParticles(const std::vector<RunResult>& results, const std::string& da
     return s;
 }
 
-// Per-step `key` of a run's report.json against seconds since the first step (a boolean reads
-// as 0 or 1).
-// `key` of each step, or of its "diagnostics" (what the filter reports by name).
+// Per-step `key` of a run's report.json, or of its "diagnostics" (what the filter reports by
+// name), against seconds since the first step (a boolean reads as 0 or 1).
 Series overTime(const RunResult& run, const std::string& key, bool diagnostic = false) {
     Series s;
     s.label = run.label + " (N" + std::to_string(run.particles) + ")";
-    const std::string path = (fs::path(run.dir) / "report.json").string();
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return s;
-    std::stringstream text;
-    text << in.rdbuf();
-    JsonValue report;
+    nlohmann::json report;
     try {
-        report = parseJson(text.str(), path);
+        report = readReportJson((fs::path(run.dir) / "report.json").string());
     } catch (const IoError&) {
         return s;
     }
+    const auto steps = report.find("steps");
+    if (steps == report.end() || !steps->is_array()) return s;
     double t0 = std::nan("");
-    for (const auto& step : report["steps"].items) {
-        const JsonValue& value = diagnostic ? step["diagnostics"][key] : step[key];
-        const double t = step["t"].number();
-        const double v =
-            value.type == JsonValue::Type::Bool ? (value.boolean ? 1.0 : 0.0) : value.number();
+    for (const auto& step : *steps) {
+        const double t = numberAt(step, {"t"});
+        const double v = diagnostic ? numberAt(step, {"diagnostics", key.c_str()})
+                                    : numberAt(step, {key.c_str()});
         if (!std::isfinite(t)) continue;
         if (!std::isfinite(t0)) t0 = t;
         if (!std::isfinite(v)) continue;

@@ -1,4 +1,4 @@
-#include "JsonReader.h"
+#include "ReportJson.h"
 
 #include <rbpf/bench/BenchRunner.h>
 #include <rbpf/bench/MapQuality.h>
@@ -176,23 +176,25 @@ std::string fileTail(const std::string& path, std::size_t max_bytes) {
 void scoreRun(RunResult& run, const DatasetSpec& dataset) {
     try {
         const std::string report_path = (fs::path(run.dir) / "report.json").string();
-        const JsonValue report = parseJson(readAll(report_path), report_path);
-        const JsonValue& totals = report["totals"];
-        run.wall_s = totals["wall_seconds"].number();
-        run.cpu_s = totals["cpu_seconds"].number();
-        run.peak_rss_mb = totals["peak_rss_bytes"].number() / (1024.0 * 1024.0);
-        run.resampling_count = totals["resampling_count"].number();
+        const nlohmann::json report = readReportJson(report_path);
+        run.wall_s = numberAt(report, {"totals", "wall_seconds"});
+        run.cpu_s = numberAt(report, {"totals", "cpu_seconds"});
+        run.peak_rss_mb = numberAt(report, {"totals", "peak_rss_bytes"}) / (1024.0 * 1024.0);
+        run.resampling_count = numberAt(report, {"totals", "resampling_count"});
         // Figures a filter reports by name (annealed-ga's GA rounds; NaN for other filters).
-        run.ga_rounds = totals["diagnostics"]["ga_round"].number();
+        run.ga_rounds = numberAt(report, {"totals", "diagnostics", "ga_round"});
         double anc = 0, neff = 0, alpha = 0;
         std::size_t n_anc = 0, n_neff = 0, n_alpha = 0;
-        for (const auto& s : report["steps"].items) {
-            if (std::isfinite(s["distinct_ancestors"].number()))
-                anc += s["distinct_ancestors"].number(), ++n_anc;
-            if (std::isfinite(s["n_eff"].number())) neff += s["n_eff"].number(), ++n_neff;
-            const double a = s["diagnostics"]["alpha_mean"].number();
-            if (std::isfinite(a)) alpha += a, ++n_alpha;
-        }
+        const auto steps = report.find("steps");
+        if (steps != report.end() && steps->is_array())
+            for (const auto& s : *steps) {
+                const double d = numberAt(s, {"distinct_ancestors"});
+                if (std::isfinite(d)) anc += d, ++n_anc;
+                const double e = numberAt(s, {"n_eff"});
+                if (std::isfinite(e)) neff += e, ++n_neff;
+                const double a = numberAt(s, {"diagnostics", "alpha_mean"});
+                if (std::isfinite(a)) alpha += a, ++n_alpha;
+            }
         if (n_anc) run.distinct_ancestors_mean = anc / static_cast<double>(n_anc);
         if (n_neff) run.n_eff_mean = neff / static_cast<double>(n_neff);
         if (n_alpha) run.alpha_mean = alpha / static_cast<double>(n_alpha);

@@ -3,11 +3,11 @@ rbpf_add_library(rbpf_bench
   SOURCES
     Stats.cpp
     MapQuality.cpp
-    JsonReader.cpp
+    ReportJson.cpp
     Plot.cpp
     BenchSpec.cpp
     BenchRunner.cpp
     BenchReport.cpp
     BenchPlots.cpp
-  LINK mrpt::io ${OpenCV_LIBS})
+  LINK mrpt::io ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 target_include_directories(rbpf_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,6 +1,7 @@
 #include <rbpf/eval/EvalReport.h>
 #include <rbpf/eval/TrajectoryIO.h>
-#include <rbpf/export/JsonWriter.h>
+
+#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <cstdio>
@@ -29,61 +30,45 @@ EvalReport evaluateFiles(const std::string& estimate_file, const std::string& re
 }
 
 std::string toJson(const EvalReport& report) {
-    exporter::JsonWriter w(2);
-    const auto count = [](std::size_t n) { return static_cast<std::uint64_t>(n); };
-    w.beginObject();
-    w.key("estimate").value(report.estimate_file);
-    w.key("reference").value(report.reference_file);
-    w.key("ate").beginObject();
-    w.key("rmse").value(report.ate.rmse);
-    w.key("mean").value(report.ate.mean);
-    w.key("median").value(report.ate.median);
-    w.key("max").value(report.ate.max);
-    w.key("matched").value(count(report.ate.matched));
-    w.key("unmatched").value(count(report.ate.unmatched));
-    w.key("pairing").value(report.ate.pairing() == Pairing::Order ? "order" : "time");
-    w.key("reference_repeats").value(count(report.ate.reference_repeats));
-    w.endObject();
-    w.key("relations").beginArray();
-    for (const auto& rel : report.relations) {
-        w.beginObject();
-        w.key("file").value(rel.file);
-        w.key("translation").beginObject();
-        w.key("mean").value(rel.error.translation_mean);
-        w.key("std").value(rel.error.translation_std);
-        w.endObject();
-        w.key("rotation_deg").beginObject();
-        w.key("mean").value(rel.error.rotation_mean_deg);
-        w.key("std").value(rel.error.rotation_std_deg);
-        w.endObject();
-        w.key("count").value(count(rel.error.count));
-        w.key("unmatched").value(count(rel.error.unmatched));
-        w.key("ambiguous").value(count(rel.error.ambiguous));
-        w.endObject();
-    }
-    w.endArray();
-    if (const auto& mn = report.motion_noise) {
-        w.key("motion_noise").beginObject();
-        w.key("srr").value(mn->motion.srr);
-        w.key("srt").value(mn->motion.srt);
-        w.key("str").value(mn->motion.str);
-        w.key("stt").value(mn->motion.stt);
-        w.key("sigma0").value(mn->motion.sigma0);
-        w.key("sigma0_theta").value(mn->motion.sigma0_theta);
-        w.key("linear_update").value(mn->linear_update);
-        w.key("angular_update").value(mn->angular_update);
-        w.key("increments").value(count(mn->fit.increments));
-        w.key("unmatched").value(count(mn->fit.unmatched));
-        w.key("rms_ratio").beginObject();
-        w.key("x").value(mn->fit.x);
-        w.key("y").value(mn->fit.y);
-        w.key("theta").value(mn->fit.theta);
-        w.key("all").value(mn->fit.all);
-        w.endObject();
-        w.endObject();
-    }
-    w.endObject();
-    return w.str() + "\n";
+    using Json = nlohmann::ordered_json;
+    Json j;
+    j["estimate"] = report.estimate_file;
+    j["reference"] = report.reference_file;
+    const AteResult& ate = report.ate;
+    j["ate"] = {{"rmse", ate.rmse},
+                {"mean", ate.mean},
+                {"median", ate.median},
+                {"max", ate.max},
+                {"matched", ate.matched},
+                {"unmatched", ate.unmatched},
+                {"pairing", ate.pairing() == Pairing::Order ? "order" : "time"},
+                {"reference_repeats", ate.reference_repeats}};
+    Json& relations = j["relations"] = Json::array();
+    for (const auto& rel : report.relations)
+        relations.push_back(
+            {{"file", rel.file},
+             {"translation",
+              {{"mean", rel.error.translation_mean}, {"std", rel.error.translation_std}}},
+             {"rotation_deg",
+              {{"mean", rel.error.rotation_mean_deg}, {"std", rel.error.rotation_std_deg}}},
+             {"count", rel.error.count},
+             {"unmatched", rel.error.unmatched},
+             {"ambiguous", rel.error.ambiguous}});
+    if (const auto& mn = report.motion_noise)
+        j["motion_noise"] = {
+            {"srr", mn->motion.srr},
+            {"srt", mn->motion.srt},
+            {"str", mn->motion.str},
+            {"stt", mn->motion.stt},
+            {"sigma0", mn->motion.sigma0},
+            {"sigma0_theta", mn->motion.sigma0_theta},
+            {"linear_update", mn->linear_update},
+            {"angular_update", mn->angular_update},
+            {"increments", mn->fit.increments},
+            {"unmatched", mn->fit.unmatched},
+            {"rms_ratio",
+             {{"x", mn->fit.x}, {"y", mn->fit.y}, {"theta", mn->fit.theta}, {"all", mn->fit.all}}}};
+    return j.dump(2) + "\n";
 }
 
 namespace {

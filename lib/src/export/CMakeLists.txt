@@ -1,5 +1,5 @@
 target_sources(rbpf_core PRIVATE
-  JsonWriter.cpp
+  ParamJson.cpp
   TrajectoryWriter.cpp
   MapImage.cpp
   OctomapExport.cpp

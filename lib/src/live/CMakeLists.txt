@@ -40,4 +40,4 @@ rbpf_add_library(rbpf_live_session
     LiveConfig.cpp
     LiveSession.cpp
     LiveRun.cpp
-  LINK rbpf_live rbpf_devsim)
+  LINK rbpf_live rbpf_devsim nlohmann_json::nlohmann_json)

@@ -1,5 +1,4 @@
 #include <rbpf/core/Errors.h>
-#include <rbpf/export/JsonWriter.h>
 #include <rbpf/live/LiveRun.h>
 #include <rbpf/live/LiveSession.h>
 #include <rbpf/live/SimulatedRobot.h>
@@ -7,6 +6,8 @@
 #include <rbpf/run/MapOutputs.h>
 
 #include <mrpt/core/Clock.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -45,64 +46,54 @@ std::string liveJson(LiveSession& session, const LiveJsonInputs& in, const LiveF
     const auto& all = in.timings->all();
     const auto& updates = in.timings->updates();
 
-    exporter::JsonWriter j;
-    j.beginObject();
-    j.key("mode").value(config.simulated ? "simulated" : "hardware");
-    j.key("stop_reason").value(in.run->stopReason());
-    j.key("filter").value(in.run->config().filter);
-    j.key("particles").value(in.run->config().particles);
-    j.key("session_seconds").value(in.run->elapsedSeconds());
-    j.key("data_seconds").value(data_s);
-    j.key("engine_seconds").value(engine_s);
-    j.key("real_time_factor").value(f.real_time_factor);
-    j.key("scans_received").value(ss.scans_received);
-    j.key("steps_produced").value(ss.steps_produced);
-    j.key("steps_recorded").value(ss.steps_recorded);
-    j.key("steps_processed").value(f.steps);
-    j.key("steps_without_odometry").value(ss.steps_without_odometry);
-    j.key("odometry_samples").value(ss.odometry_samples);
-    j.key("latency_ms").beginObject();
-    j.key("mean").value(f.latency_mean_ms);
-    j.key("p50").value(1000.0 * percentile(all, 0.5));
-    j.key("p95").value(f.latency_p95_ms);
-    j.key("max").value(1000.0 * percentile(all, 1.0));
-    j.endObject();
-    j.key("map_update_latency_ms").beginObject();
-    j.key("updates").value(f.map_updates);
-    j.key("p50").value(1000.0 * percentile(updates, 0.5));
-    j.key("p95").value(f.update_p95_ms);
-    j.key("max").value(1000.0 * percentile(updates, 1.0));
-    j.endObject();
-    j.key("lidar").beginObject();
-    j.key("driver").value(config.lidar.mrptClass());
-    j.key("port").value(config.lidar.port);
-    j.key("lost").value(ls.lost_count);
-    j.key("reconnects").value(ls.reconnects);
-    j.key("last_error").value(ls.last_error);
-    j.endObject();
-    j.key("kobuki").beginObject();
-    j.key("port").value(config.kobuki.port);
-    j.key("packets").value(ks.packets);
-    j.key("lost").value(ks.lost_count);
-    j.key("reconnects").value(ks.reconnects);
-    j.key("last_error").value(ks.last_error);
-    j.endObject();
+    using Json = nlohmann::ordered_json;
+    Json j;
+    j["mode"] = config.simulated ? "simulated" : "hardware";
+    j["stop_reason"] = in.run->stopReason();
+    j["filter"] = in.run->config().filter;
+    j["particles"] = in.run->config().particles;
+    j["session_seconds"] = in.run->elapsedSeconds();
+    j["data_seconds"] = data_s;
+    j["engine_seconds"] = engine_s;
+    j["real_time_factor"] = f.real_time_factor;
+    j["scans_received"] = ss.scans_received;
+    j["steps_produced"] = ss.steps_produced;
+    j["steps_recorded"] = ss.steps_recorded;
+    j["steps_processed"] = f.steps;
+    j["steps_without_odometry"] = ss.steps_without_odometry;
+    j["odometry_samples"] = ss.odometry_samples;
+    j["latency_ms"] = {{"mean", f.latency_mean_ms},
+                       {"p50", 1000.0 * percentile(all, 0.5)},
+                       {"p95", f.latency_p95_ms},
+                       {"max", 1000.0 * percentile(all, 1.0)}};
+    j["map_update_latency_ms"] = {{"updates", f.map_updates},
+                                  {"p50", 1000.0 * percentile(updates, 0.5)},
+                                  {"p95", f.update_p95_ms},
+                                  {"max", 1000.0 * percentile(updates, 1.0)}};
+    j["lidar"] = {{"driver", config.lidar.mrptClass()},
+                  {"port", config.lidar.port},
+                  {"lost", ls.lost_count},
+                  {"reconnects", ls.reconnects},
+                  {"last_error", ls.last_error}};
+    j["kobuki"] = {{"port", config.kobuki.port},
+                   {"packets", ks.packets},
+                   {"lost", ks.lost_count},
+                   {"reconnects", ks.reconnects},
+                   {"last_error", ks.last_error}};
     if (SimulatedRobot* sim = session.simulator()) {
         const Pose2 s0 = sim->startPose();
-        j.key("simulation").beginObject();
-        j.key("world").value(config.simulation.world);
-        j.key("world_seed").value(config.simulation.world_seed);
-        j.key("start_pose").beginArray().value(s0.x).value(s0.y).value(s0.theta).endArray();
-        j.key("waypoints_reached").value(session.waypointsReached());
-        j.key("tour_complete").value(session.tourFinished());
-        j.key("drop_at").value(in.drop_at);
-        // Includes the frames before the session started and any in flight at a cable pull.
-        j.key("lidar_frames_sent").value(sim->lidar().stats().frames);
-        j.key("lidar_connections").value(sim->lidar().stats().connections);
-        j.endObject();
+        // lidar_frames_sent includes the frames before the session started and any in flight
+        // at a cable pull.
+        j["simulation"] = {{"world", config.simulation.world},
+                           {"world_seed", config.simulation.world_seed},
+                           {"start_pose", {s0.x, s0.y, s0.theta}},
+                           {"waypoints_reached", session.waypointsReached()},
+                           {"tour_complete", session.tourFinished()},
+                           {"drop_at", in.drop_at},
+                           {"lidar_frames_sent", sim->lidar().stats().frames},
+                           {"lidar_connections", sim->lidar().stats().connections}};
     }
-    j.endObject();
-    return j.str() + "\n";
+    return j.dump(2) + "\n";
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
-#include <rbpf/export/JsonWriter.h>
+#include <rbpf/export/ParamJson.h>
 #include <rbpf/run/Report.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -11,50 +13,29 @@ namespace rbpf::run {
 
 namespace {
 
-using exporter::JsonWriter;
+using Json = nlohmann::ordered_json;
 
-void writeParam(JsonWriter& j, const ParamValue& v) {
-    if (const auto* b = std::get_if<bool>(&v))
-        j.value(*b);
-    else if (const auto* i = std::get_if<std::int64_t>(&v))
-        j.value(*i);
-    else if (const auto* d = std::get_if<double>(&v))
-        j.value(*d);
-    else
-        j.value(std::get<std::string>(v));
-}
-
-void writeCount(JsonWriter& j, const char* name, std::size_t n) {
-    if (n) j.key(name).value(static_cast<std::uint64_t>(n));
-}
-
-void writeMean(JsonWriter& j, const char* name, double v) {
-    if (!std::isnan(v)) j.key(name).value(v);
-}
-
-void writeStep(JsonWriter& j, const filter::StepStats& s) {
-    j.beginObject();
-    j.key("i").value(static_cast<std::uint64_t>(s.index));
-    j.key("t").value(s.timestamp);
-    j.key("n_eff").value(s.n_eff);
-    j.key("resampled").value(s.resampled);
-    j.key("ms").value(s.ms);
-    writeMean(j, "tempering", s.tempering);
-    writeCount(j, "match_failures", s.match_failures);
+Json stepJson(const filter::StepStats& s) {
+    Json j;
+    j["i"] = s.index;
+    j["t"] = s.timestamp;
+    j["n_eff"] = s.n_eff;
+    j["resampled"] = s.resampled;
+    j["ms"] = s.ms;
+    if (!std::isnan(s.tempering)) j["tempering"] = s.tempering;
+    if (s.match_failures) j["match_failures"] = s.match_failures;
     if (!s.diagnostics.empty()) {
-        j.key("diagnostics").beginObject();
-        for (const auto& d : s.diagnostics) j.key(d.name).value(d.value);
-        j.endObject();
+        Json& d = j["diagnostics"];
+        for (const auto& x : s.diagnostics) d[x.name] = x.value;
     }
-    j.key("distinct_ancestors").value(static_cast<std::uint64_t>(s.distinct_ancestors));
+    j["distinct_ancestors"] = s.distinct_ancestors;
     if (s.flags) {
-        j.key("flags").beginArray();
-        if (s.flags & filter::StepStats::kEmptyScan) j.value("empty_scan");
-        if (s.flags & filter::StepStats::kNoOdometry) j.value("no_odometry");
-        if (s.flags & filter::StepStats::kSkipped) j.value("skipped");
-        j.endArray();
+        Json& f = j["flags"] = Json::array();
+        if (s.flags & filter::StepStats::kEmptyScan) f.push_back("empty_scan");
+        if (s.flags & filter::StepStats::kNoOdometry) f.push_back("no_odometry");
+        if (s.flags & filter::StepStats::kSkipped) f.push_back("skipped");
     }
-    j.endObject();
+    return j;
 }
 
 }  // namespace
@@ -89,57 +70,42 @@ std::string buildReportJson(const ReportInputs& in) {
     }
     const double n = static_cast<double>(rec.steps.size());
 
-    JsonWriter j(1);
-    j.beginObject();
-    j.key("rbpf_version").value(RBPF_VERSION);
-    j.key("input").value(in.input);
-    j.key("filter").beginObject();
-    j.key("name").value(in.config->filter);
-    j.key("particles").value(static_cast<std::uint64_t>(in.config->particles));
-    j.key("seed").value(static_cast<std::uint64_t>(in.config->seed));
-    j.key("params").beginObject();
-    for (const auto& [name, v] : in.params->values()) {
-        j.key(name);
-        writeParam(j, v);
-    }
-    j.endObject();
-    j.endObject();
-    j.key("source").beginObject();
-    j.key("min_range").value(in.config->source.min_range);
-    j.endObject();
+    Json j;
+    j["rbpf_version"] = RBPF_VERSION;
+    j["input"] = in.input;
+    Json& run = j["filter"];
+    run["name"] = in.config->filter;
+    run["particles"] = in.config->particles;
+    run["seed"] = in.config->seed;
+    Json& params = run["params"] = Json::object();
+    for (const auto& [name, v] : in.params->values()) params[name] = exporter::paramJson(v);
+    j["source"]["min_range"] = in.config->source.min_range;
 
-    j.key("totals").beginObject();
-    j.key("steps").value(static_cast<std::uint64_t>(rec.steps.size()));
-    j.key("filter_updates").value(static_cast<std::uint64_t>(updates));
-    j.key("empty_scans").value(static_cast<std::uint64_t>(empty));
-    j.key("resampling_count").value(static_cast<std::uint64_t>(resamplings));
-    j.key("wall_seconds").value(in.wall_seconds);
-    j.key("cpu_seconds").value(in.usage.cpu_seconds);
-    j.key("peak_rss_bytes").value(static_cast<std::uint64_t>(in.usage.peak_rss_bytes));
-    j.key("ms_per_step_mean").value(n > 0 ? ms_total / n : 0.0);
-    j.key("ms_per_step_max").value(ms_max);
-    j.key("map_bytes_per_particle").value(in.memory.map_bytes_per_particle);
-    j.key("map_bytes_total").value(in.memory.map_bytes_total);
-    j.key("diagnostics").beginObject();
-    for (const Total& t : totals) {
-        j.key(t.name);
-        if (t.kind == filter::Diagnostic::Kind::Mean) {
-            if (t.steps)
-                j.value(t.sum / static_cast<double>(t.steps));
-            else
-                j.null();
-        } else {
-            j.value(t.sum);
-        }
+    Json& t = j["totals"];
+    t["steps"] = rec.steps.size();
+    t["filter_updates"] = updates;
+    t["empty_scans"] = empty;
+    t["resampling_count"] = resamplings;
+    t["wall_seconds"] = in.wall_seconds;
+    t["cpu_seconds"] = in.usage.cpu_seconds;
+    t["peak_rss_bytes"] = in.usage.peak_rss_bytes;
+    t["ms_per_step_mean"] = n > 0 ? ms_total / n : 0.0;
+    t["ms_per_step_max"] = ms_max;
+    t["map_bytes_per_particle"] = in.memory.map_bytes_per_particle;
+    t["map_bytes_total"] = in.memory.map_bytes_total;
+    Json& diagnostics = t["diagnostics"] = Json::object();
+    for (const Total& d : totals) {
+        if (d.kind != filter::Diagnostic::Kind::Mean)
+            diagnostics[d.name] = d.sum;
+        else if (d.steps)
+            diagnostics[d.name] = d.sum / static_cast<double>(d.steps);
+        else
+            diagnostics[d.name] = nullptr;
     }
-    j.endObject();
-    j.endObject();
 
-    j.key("steps").beginArray();
-    for (const auto& s : rec.steps) writeStep(j, s);
-    j.endArray();
-    j.endObject();
-    return j.str() + "\n";
+    Json& steps = j["steps"] = Json::array();
+    for (const auto& s : rec.steps) steps.push_back(stepJson(s));
+    return j.dump(1) + "\n";
 }
 
 }  // namespace rbpf::run
