@@ -3,6 +3,7 @@
 #include <rbpf/core/Errors.h>
 #include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/io/Source.h>
+#include "Datasets.h"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@
 namespace rbpf::annealed_ga {
 namespace {
 
-const std::string kAces = std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz";
+const std::string kAces = rbpf::test::radish("aces.clf.gz");
 
 /// annealed-ga at 8 particles with `seed`, its defaults but for `settings` (name, value).
 filter::EngineConfig acesConfig(std::uint64_t seed,

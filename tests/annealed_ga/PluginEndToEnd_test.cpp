@@ -1,4 +1,5 @@
 // End to end: the annealed-ga plugin through the real `rbpf map`, scored by `rbpf eval`.
+#include <AcesScores.h>
 #include <RunCommand.h>
 #include <TempDir.h>
 
@@ -21,32 +22,8 @@ namespace {
 
 const std::string kRadish = std::string(RBPF_DATASETS_DIR) + "/radish/";
 
-struct Scores {
-    double ate = 1e9, local = 1e9, loops = 1e9;
-};
-
-Scores score(const fs::path& estimate) {
-    const auto r = runCommand(rbpfExe() + " eval --json --estimate " + shellQuote(estimate) +
-                              " --reference " + shellQuote(kRadish + "aces.ref.txt") +
-                              " --relations " + shellQuote(kRadish + "aces.relations") +
-                              " --relations " + shellQuote(kRadish + "aces.loops"));
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    Scores s;
-    std::smatch m;
-    if (std::regex_search(r.output, m, std::regex("\"rmse\"\\s*:\\s*([0-9.eE+-]+)")))
-        s.ate = std::stod(m[1]);
-    const std::regex tr("\"translation\"\\s*:\\s*\\{\\s*\"mean\"\\s*:\\s*([0-9.eE+-]+)");
-    std::vector<double> means;
-    for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), tr);
-         it != std::sregex_iterator(); ++it)
-        means.push_back(std::stod((*it)[1]));
-    EXPECT_EQ(means.size(), 2u) << r.output;
-    if (means.size() == 2) {
-        s.local = means[0];
-        s.loops = means[1];
-    }
-    return s;
-}
+using Scores = rbpf::test::AcesScores;
+using rbpf::test::scoreOnAces;
 
 void runMode(const std::string& mode) {
     const TempDir dir;
@@ -61,8 +38,8 @@ void runMode(const std::string& mode) {
     text << report.rdbuf();
     EXPECT_NE(text.str().find("\"annealed-ga\""), std::string::npos);
     EXPECT_NE(text.str().find("\"ga_round\""), std::string::npos);  // its own diagnostic
-    const Scores f = score(out / "trajectory.txt");
-    const Scores o = score(out / "odometry.txt");
+    const Scores f = scoreOnAces(out / "trajectory.txt");
+    const Scores o = scoreOnAces(out / "odometry.txt");
     std::printf(
         "aces, annealed-ga mode %s, 8 particles: ATE %.3f m (odometry %.3f), local %.4f m "
         "(%.4f), loops %.3f m (%.3f)\n",

@@ -1,5 +1,6 @@
 // End to end: both baseline plugins through the real `rbpf` executable on aces, scored with
 // `rbpf eval --json` against the reference.
+#include <AcesScores.h>
 #include <RunCommand.h>
 #include <TempDir.h>
 
@@ -25,9 +26,8 @@ namespace {
 
 const std::string kRadish = std::string(RBPF_DATASETS_DIR) + "/radish/";
 
-struct Scores {
-    double ate = NAN, local = NAN, loop = NAN;
-};
+using Scores = rbpf::test::AcesScores;
+using rbpf::test::scoreOnAces;
 
 std::vector<std::vector<double>> readRows(const fs::path& p) {
     std::ifstream in(p);
@@ -40,30 +40,6 @@ std::vector<std::vector<double>> readRows(const fs::path& p) {
         rows.push_back(v);
     }
     return rows;
-}
-
-double firstNumberAfter(const std::string& text, std::size_t from, const std::string& key) {
-    const std::regex re("\"" + key + "\"\\s*:\\s*\\{\\s*\"mean\"\\s*:\\s*([0-9.eE+-]+)");
-    std::smatch m;
-    const std::string tail = text.substr(from);
-    return std::regex_search(tail, m, re) ? std::stod(m[1]) : NAN;
-}
-
-/// ATE RMSE, local (relations) and loop (loops) mean translation errors of `estimate`.
-Scores score(const fs::path& estimate) {
-    const auto r = runCommand(rbpfExe() + " eval --json --estimate " + shellQuote(estimate) +
-                              " --reference " + shellQuote(kRadish + "aces.ref.txt") +
-                              " --relations " + shellQuote(kRadish + "aces.relations") +
-                              " --relations " + shellQuote(kRadish + "aces.loops"));
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    Scores s;
-    std::smatch m;
-    if (std::regex_search(r.output, m, std::regex("\"rmse\"\\s*:\\s*([0-9.eE+-]+)")))
-        s.ate = std::stod(m[1]);
-    const std::size_t loops = r.output.find("aces.loops");
-    s.local = firstNumberAfter(r.output, 0, "translation");
-    if (loops != std::string::npos) s.loop = firstNumberAfter(r.output, loops, "translation");
-    return s;
 }
 
 struct MapRun {
@@ -113,14 +89,14 @@ TEST(BaselinesCli, GaussianResamplingMapsAcesBetterThanOdometry) {
     const MapRun run = mapAces(dir.dir(), "gaussian-resampling", 30);
     ASSERT_EQ(run.exit_code, 0) << run.output;
     expectSaneOutputs(run);
-    const Scores f = score(run.out / "trajectory.txt");
-    const Scores o = score(run.out / "odometry.txt");
+    const Scores f = scoreOnAces(run.out / "trajectory.txt");
+    const Scores o = scoreOnAces(run.out / "odometry.txt");
     std::printf(
         "aces gaussian-resampling (30 particles, seed 7): ATE %.3f m, local %.4f m, loop "
         "%.3f m; odometry: ATE %.3f m, local %.4f m, loop %.3f m\n",
-        f.ate, f.local, f.loop, o.ate, o.local, o.loop);
+        f.ate, f.local, f.loops, o.ate, o.local, o.loops);
     EXPECT_LT(f.ate, o.ate);
-    EXPECT_LT(f.loop, o.loop);
+    EXPECT_LT(f.loops, o.loops);
     EXPECT_LT(f.local, 0.5) << "locally smooth";
 
     std::ifstream in(run.out / "report.json");
@@ -139,12 +115,12 @@ TEST(BaselinesCli, MrptRbpfMapsAcesSanelyAndQuietly) {
     const MapRun run = mapAces(dir.dir(), "mrpt-rbpf", 10);
     ASSERT_EQ(run.exit_code, 0) << run.output;
     expectSaneOutputs(run);
-    const Scores f = score(run.out / "trajectory.txt");
-    const Scores o = score(run.out / "odometry.txt");
+    const Scores f = scoreOnAces(run.out / "trajectory.txt");
+    const Scores o = scoreOnAces(run.out / "odometry.txt");
     std::printf(
         "aces mrpt-rbpf (pfOptimalProposal, 10 particles, seed 7): ATE %.3f m, local "
         "%.4f m, loop %.3f m; odometry: ATE %.3f m, local %.4f m, loop %.3f m\n",
-        f.ate, f.local, f.loop, o.ate, o.local, o.loop);
+        f.ate, f.local, f.loops, o.ate, o.local, o.loops);
     // Sane, not good (MRPT's own rbpf-slam does poorly on these logs): within twice
     // odometry's error, locally smooth.
     EXPECT_LT(f.ate, 2.0 * o.ate);

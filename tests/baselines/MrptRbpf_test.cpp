@@ -1,5 +1,6 @@
 // The mrpt-rbpf adapter: configuration from MRPT's shipped .ini and from parameters, errors,
 // and the engine contract on the first scans of aces.
+#include "Datasets.h"
 #include "TempDir.h"
 
 #include <MrptRbpfConfig.h>
@@ -26,7 +27,7 @@ namespace {
 
 const std::string kShippedIni =
     "/usr/share/mrpt/config_files/rbpf-slam/gridmapping_optimal_sampling.ini";
-const std::string kAces = std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz";
+const std::string kAces = rbpf::test::radish("aces.clf.gz");
 
 rbpf::filter::EngineConfig configWith(std::size_t particles,
                                       const std::vector<std::pair<std::string, std::string>>& kv) {

@@ -2,6 +2,7 @@
 // code (1 usage/config, 2 input), never a crash.
 #include <RunCommand.h>
 #include <TempDir.h>
+#include "Datasets.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ using rbpf::test::TempDir;
 
 namespace {
 
-const std::string kAces = std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz";
+const std::string kAces = rbpf::test::radish("aces.clf.gz");
 
 /// This test program's scratch folder, removed when it exits.
 const TempDir& scratch() {

@@ -5,6 +5,7 @@
 #include <ReadFile.h>
 #include <RunCommand.h>
 #include <TempDir.h>
+#include "Datasets.h"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +21,7 @@ using rbpf::test::TempDir;
 
 namespace {
 
-const std::string kAces = std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz";
+const std::string kAces = rbpf::test::radish("aces.clf.gz");
 
 const TempDir& scratch() {
     static const TempDir dir;

@@ -13,24 +13,10 @@ using rbpf::test::TempDir;
 
 namespace {
 
-struct CliRun {
-    int exit_code = -1;
-    std::string out;  ///< stdout
-    std::string err;  ///< stderr
-};
+using rbpf::test::CliRun;
 
 // Runs `rbpf eval <args>` from this build, stdout and stderr kept apart.
-CliRun rbpfEval(const TempDir& dir, const std::string& args) {
-    const std::string out = dir.file("stdout"), err = dir.file("stderr");
-    const std::string cmd = shellQuote(std::string(RBPF_BIN_DIR) + "/rbpf") + " eval " + args +
-                            " >" + shellQuote(out) + " 2>" + shellQuote(err);
-    const int status = std::system(cmd.c_str());
-    CliRun r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = rbpf::test::readFile(out);
-    r.err = rbpf::test::readFile(err);
-    return r;
-}
+CliRun rbpfEval(const std::string& args) { return rbpf::test::runRbpf("eval " + args); }
 
 const std::string kRadish = std::string(RBPF_DATASETS_DIR) + "/radish/";
 
@@ -39,8 +25,8 @@ const std::string kRadish = std::string(RBPF_DATASETS_DIR) + "/radish/";
 TEST(EvalCli, TextReportOnIntelAgainstItself) {
     TempDir dir;
     const std::string ref = shellQuote(kRadish + "intel.ref.txt");
-    const CliRun r = rbpfEval(dir, "--estimate " + ref + " --reference " + ref + " --relations " +
-                                       shellQuote(kRadish + "intel.relations"));
+    const CliRun r = rbpfEval("--estimate " + ref + " --reference " + ref + " --relations " +
+                              shellQuote(kRadish + "intel.relations"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("rmse 0.000000"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("matched 910  unmatched 0"), std::string::npos) << r.out;
@@ -53,8 +39,8 @@ TEST(EvalCli, JsonReport) {
     const std::string est = dir.write("est.txt", "1 0 0 0\n2 2 0 0\n3 2 1 1.5707963\n");
     const std::string rel = dir.write("a.relations", "1 2 1 0 0 0 0 0\n2 3 0 1 0 0 0 1.5707963\n");
     const CliRun r =
-        rbpfEval(dir, "--json --estimate=" + shellQuote(est) + " --reference " + shellQuote(ref) +
-                          " --relations " + shellQuote(rel) + " --relations " + shellQuote(rel));
+        rbpfEval("--json --estimate=" + shellQuote(est) + " --reference " + shellQuote(ref) +
+                 " --relations " + shellQuote(rel) + " --relations " + shellQuote(rel));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out.front(), '{');
     EXPECT_NE(r.out.find("\"ate\": {"), std::string::npos) << r.out;
@@ -73,7 +59,7 @@ TEST(EvalCli, MissingFileExitsTwoNamingIt) {
     const std::string ref = dir.write("ref.txt", "1 0 0 0\n");
     const std::string missing = dir.file("no-such-estimate.txt");
     const CliRun r =
-        rbpfEval(dir, "--estimate " + shellQuote(missing) + " --reference " + shellQuote(ref));
+        rbpfEval("--estimate " + shellQuote(missing) + " --reference " + shellQuote(ref));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
 }
@@ -81,8 +67,7 @@ TEST(EvalCli, MissingFileExitsTwoNamingIt) {
 TEST(EvalCli, BadLineExitsTwoNamingFileAndLine) {
     TempDir dir;
     const std::string ref = dir.write("ref.txt", "1 0 0 0\n# c\n2 x 0 0\n");
-    const CliRun r =
-        rbpfEval(dir, "--estimate " + shellQuote(ref) + " --reference " + shellQuote(ref));
+    const CliRun r = rbpfEval("--estimate " + shellQuote(ref) + " --reference " + shellQuote(ref));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find(ref + ":3:"), std::string::npos) << r.err;
 }
@@ -90,21 +75,20 @@ TEST(EvalCli, BadLineExitsTwoNamingFileAndLine) {
 TEST(EvalCli, MissingArgumentExitsOne) {
     TempDir dir;
     const std::string ref = dir.write("ref.txt", "1 0 0 0\n");
-    CliRun r = rbpfEval(dir, "--estimate " + shellQuote(ref));
+    CliRun r = rbpfEval("--estimate " + shellQuote(ref));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("--reference"), std::string::npos) << r.err;
 
-    r = rbpfEval(dir, "--reference " + shellQuote(ref) + " --estimate");
+    r = rbpfEval("--reference " + shellQuote(ref) + " --estimate");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("--estimate"), std::string::npos) << r.err;
 
-    r = rbpfEval(dir,
-                 "--estimate " + shellQuote(ref) + " --reference " + shellQuote(ref) + " --bogus");
+    r = rbpfEval("--estimate " + shellQuote(ref) + " --reference " + shellQuote(ref) + " --bogus");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
 
-    r = rbpfEval(dir, "--estimate " + shellQuote(ref) + " --reference " + shellQuote(ref) +
-                          " --tolerance abc");
+    r = rbpfEval("--estimate " + shellQuote(ref) + " --reference " + shellQuote(ref) +
+                 " --tolerance abc");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("--tolerance"), std::string::npos) << r.err;
 }
@@ -113,12 +97,12 @@ TEST(EvalCli, NoCommonTimestampsExitsTwo) {
     TempDir dir;
     const std::string ref = dir.write("ref.txt", "1 0 0 0\n2 1 0 0\n");
     const std::string est = dir.write("est.txt", "1.5 0 0 0\n");
-    CliRun r = rbpfEval(dir, "--estimate " + shellQuote(est) + " --reference " + shellQuote(ref));
+    CliRun r = rbpfEval("--estimate " + shellQuote(est) + " --reference " + shellQuote(ref));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find(est), std::string::npos) << r.err;
     // A wider tolerance pairs them.
-    r = rbpfEval(dir, "--estimate " + shellQuote(est) + " --reference " + shellQuote(ref) +
-                          " --tolerance 0.5");
+    r = rbpfEval("--estimate " + shellQuote(est) + " --reference " + shellQuote(ref) +
+                 " --tolerance 0.5");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("matched 1  unmatched 0"), std::string::npos) << r.out;
 }
@@ -128,14 +112,13 @@ TEST(EvalCli, NoCommonTimestampsExitsTwo) {
 TEST(EvalCli, LogWithOneTimestampForAllScans) {
     TempDir dir;
     const std::string ref = shellQuote(kRadish + "freiburg-campus.ref.txt");
-    CliRun r = rbpfEval(dir, "--estimate " + ref + " --reference " + ref);
+    CliRun r = rbpfEval("--estimate " + ref + " --reference " + ref);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("rmse 0.000000"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("matched 2008  unmatched 0"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("paired by scan order: 2008 reference poses"), std::string::npos) << r.out;
     const std::string rel = kRadish + "freiburg-campus.relations";
-    r = rbpfEval(dir,
-                 "--estimate " + ref + " --reference " + ref + " --relations " + shellQuote(rel));
+    r = rbpfEval("--estimate " + ref + " --reference " + ref + " --relations " + shellQuote(rel));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find(rel), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("none can be scored"), std::string::npos) << r.err;
@@ -159,7 +142,7 @@ TEST(EvalCli, MotionNoiseScoresTheEstimateAsOdometry) {
     const std::string odo = dir.write("odometry.txt", straightLine(0.25, 100));
     const std::string ref = dir.write("ref.txt", straightLine(0.275, 100));
     const std::string files = " --estimate " + shellQuote(odo) + " --reference " + shellQuote(ref);
-    CliRun r = rbpfEval(dir, "--motion-noise --set linear_update=0.9" + files);
+    CliRun r = rbpfEval("--motion-noise --set linear_update=0.9" + files);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(
         r.out.find(
@@ -172,17 +155,17 @@ TEST(EvalCli, MotionNoiseScoresTheEstimateAsOdometry) {
               std::string::npos)
         << r.out;
     // A model twice as wide in x/y reads about half as wide.
-    r = rbpfEval(dir,
-                 "--json --motion-noise --set linear_update=0.9 --set srr=0.2 --set "
-                 "sigma0=0.02" +
-                     files);
+    r = rbpfEval(
+        "--json --motion-noise --set linear_update=0.9 --set srr=0.2 --set "
+        "sigma0=0.02" +
+        files);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("\"motion_noise\": {"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"srr\": 0.2"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"increments\": 25"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"x\": 0.4545"), std::string::npos) << r.out;
     // Without the flag there is no such section.
-    r = rbpfEval(dir, files);
+    r = rbpfEval(files);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out.find("motion noise"), std::string::npos) << r.out;
 }
@@ -202,15 +185,15 @@ TEST(EvalCli, MotionNoiseBadInputIsNamed) {
         {"--set srr=0.2", "only with --motion-noise"},
     };
     for (const auto& c : cases) {
-        const CliRun r = rbpfEval(dir, c.args + files);
+        const CliRun r = rbpfEval(c.args + files);
         EXPECT_EQ(r.exit_code, 1) << c.args;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
     }
     // 2.5 m in all: no update at linear_update 5 m.
     const CliRun r =
-        rbpfEval(dir, "--motion-noise --set linear_update=5 --set angular_update=5 --estimate " +
-                          shellQuote(dir.write("short.txt", straightLine(0.25, 10))) +
-                          " --reference " + shellQuote(odo));
+        rbpfEval("--motion-noise --set linear_update=5 --set angular_update=5 --estimate " +
+                 shellQuote(dir.write("short.txt", straightLine(0.25, 10))) + " --reference " +
+                 shellQuote(odo));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("short.txt"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("no odometry increment to score"), std::string::npos) << r.err;

@@ -14,6 +14,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+// Every Step of `path`; the source says it read the whole file.
 std::vector<Step> readAll(const std::string& path, const SourceOptions& o = {}) {
     auto src = openSource(path, o);
     std::vector<Step> steps;
@@ -177,7 +178,7 @@ TEST(CarmenSource, ReadsRobotLaserAndRearLaser) {
 }
 
 TEST(CarmenSource, AcesDatasetHas440IncreasingScansOf180Beams) {
-    const auto steps = readAll(test::datasets() + "/radish/aces.clf.gz");
+    const auto steps = readAll(rbpf::test::radish("aces.clf.gz"));
     ASSERT_EQ(steps.size(), 440u);
     for (std::size_t i = 0; i < steps.size(); ++i) {
         ASSERT_EQ(steps[i].index, i);

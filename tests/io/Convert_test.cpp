@@ -1,3 +1,4 @@
+#include "RunCommand.h"
 #include "TestFiles.h"
 
 #include <rbpf/eval/TrajectoryIO.h>
@@ -14,21 +15,11 @@
 namespace rbpf::io {
 namespace {
 
-std::vector<Step> readAll(const std::string& path) {
-    auto src = openSource(path);
-    std::vector<Step> steps;
-    while (auto s = src->next()) steps.push_back(std::move(*s));
-    return steps;
-}
-
-// Runs the rbpf CLI; returns its exit code and fills `out` with stdout+stderr, captured in `dir`.
-int rbpf(const std::string& args, std::string* out, const std::string& dir) {
-    const std::string capture = dir + "/cli-output.txt";
-    const std::string cmd =
-        std::string(RBPF_BIN_DIR) + "/rbpf " + args + " > '" + capture + "' 2>&1";
-    const int status = std::system(cmd.c_str());
-    if (out) *out = test::readFile(capture);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// Runs the rbpf CLI; returns its exit code and fills `out` with stdout+stderr.
+int rbpf(const std::string& args, std::string* out) {
+    const auto r = rbpf::test::runCommand(rbpf::test::rbpfExe() + " " + args);
+    if (out) *out = r.output;
+    return r.exit_code;
 }
 
 void expectSameSteps(const std::vector<Step>& a, const std::vector<Step>& b) {
@@ -57,18 +48,18 @@ void expectSameSteps(const std::vector<Step>& a, const std::vector<Step>& b) {
 
 TEST(Convert, CarmenToSensoryFramesToObservationsKeepsScansAndOdometry) {
     test::TempDir dir;
-    const std::string in = test::datasets() + "/radish/aces.clf.gz";
+    const std::string in = rbpf::test::radish("aces.clf.gz");
     const std::string sf = dir.file("aces-sf.rawlog.gz");
     const std::string obs = dir.file("aces-obs.rawlog");
     std::string out;
-    ASSERT_EQ(rbpf("convert '" + in + "' '" + sf + "'", &out, dir.file("")), 0) << out;
+    ASSERT_EQ(rbpf("convert '" + in + "' '" + sf + "'", &out), 0) << out;
     EXPECT_NE(out.find("converted 440 scans"), std::string::npos) << out;
     EXPECT_EQ(detectLogFormat(sf), LogFormat::RawlogSensoryFrames);
-    ASSERT_EQ(rbpf("convert '" + sf + "' '" + obs + "'", &out, dir.file("")), 0) << out;
+    ASSERT_EQ(rbpf("convert '" + sf + "' '" + obs + "'", &out), 0) << out;
     EXPECT_EQ(detectLogFormat(obs), LogFormat::RawlogObservations);
-    const auto original = readAll(in);
-    expectSameSteps(original, readAll(sf));
-    expectSameSteps(original, readAll(obs));
+    const auto original = test::readSteps(in);
+    expectSameSteps(original, test::readSteps(sf));
+    expectSameSteps(original, test::readSteps(obs));
 }
 
 // infinite-corridor's clock starts at -0.446 s: MRPT's own Clock::toDouble would read those
@@ -78,11 +69,10 @@ TEST(Convert, TimesBefore1970SurviveARawlog) {
     const std::string in = test::datasets() + "/radish/infinite-corridor.clf.gz";
     const std::string obs = dir.file("corridor-obs.rawlog");
     std::string out;
-    ASSERT_EQ(rbpf("convert '" + in + "' '" + obs + "' --format obs", &out, dir.file("")), 0)
-        << out;
-    const auto original = readAll(in);
+    ASSERT_EQ(rbpf("convert '" + in + "' '" + obs + "' --format obs", &out), 0) << out;
+    const auto original = test::readSteps(in);
     ASSERT_LT(original.front().timestamp, 0.0);
-    expectSameSteps(original, readAll(obs));
+    expectSameSteps(original, test::readSteps(obs));
 }
 
 // The scans unchanged and each one's odometry its pose in the reference: paired by time on
@@ -95,12 +85,11 @@ TEST(Convert, OdometryFromAReferenceIsThatReference) {
         const std::string ref = test::datasets() + "/radish/" + name + ".ref.txt";
         const std::string exact = dir.file(name + "-exact.rawlog");
         std::string out;
-        ASSERT_EQ(rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "'", &out,
-                       dir.file("")),
+        ASSERT_EQ(rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "'", &out),
                   0)
             << out;
         EXPECT_NE(out.find(", odometry from " + ref), std::string::npos) << out;
-        const auto original = readAll(in);
+        const auto original = test::readSteps(in);
         auto expected = original;
         const auto poses = eval::readTrajectory(ref);
         ASSERT_EQ(poses.size(), expected.size());
@@ -108,7 +97,7 @@ TEST(Convert, OdometryFromAReferenceIsThatReference) {
             ASSERT_NEAR(poses[i].t, expected[i].timestamp, 1e-3);
             expected[i].odometry = poses[i].pose;
         }
-        const auto converted = readAll(exact);
+        const auto converted = test::readSteps(exact);
         expectSameSteps(expected, converted);
         // The log's own odometry differs, so the test sees the replacement.
         EXPECT_GT(std::hypot(original.back().odometry.x - converted.back().odometry.x,
@@ -125,9 +114,7 @@ TEST(Convert, AReferenceWithoutAScansPoseIsAnError) {
     test::writeText(ref, "5 1 2 0.5\n5.5 1 2 0.5\n");
     const std::string exact = dir.file("exact.rawlog");
     std::string out;
-    EXPECT_EQ(rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "'", &out,
-                   dir.file("")),
-              2)
+    EXPECT_EQ(rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "'", &out), 2)
         << out;
     EXPECT_NE(out.find(ref + ": no pose for scan 2 (t = 6 s) within 0.001 s"), std::string::npos)
         << out;
@@ -135,17 +122,14 @@ TEST(Convert, AReferenceWithoutAScansPoseIsAnError) {
     // A wider tolerance finds 5.5 s for the scan at 6 s.
     ASSERT_EQ(
         rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "' --tolerance 0.6",
-             &out, dir.file("")),
+             &out),
         0)
         << out;
-    EXPECT_EQ(readAll(exact).size(), 2u);
-    EXPECT_EQ(rbpf("convert '" + in + "' '" + exact + "' --tolerance 1", &out, dir.file("")), 1)
-        << out;
+    EXPECT_EQ(test::readSteps(exact).size(), 2u);
+    EXPECT_EQ(rbpf("convert '" + in + "' '" + exact + "' --tolerance 1", &out), 1) << out;
     EXPECT_NE(out.find("--tolerance: only with --odometry-from"), std::string::npos) << out;
     test::writeText(ref, "5 1 2\n");
-    EXPECT_EQ(rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "'", &out,
-                   dir.file("")),
-              2)
+    EXPECT_EQ(rbpf("convert '" + in + "' '" + exact + "' --odometry-from '" + ref + "'", &out), 2)
         << out;
     EXPECT_NE(out.find(ref + ":1"), std::string::npos) << out;
 }
@@ -156,28 +140,25 @@ TEST(Convert, ExplicitFormatAndErrorsGiveTheDocumentedExitCodes) {
     test::writeText(in, "FLASER 3 1 2 3 0 0 0 1 0 0 5 h 5\nFLASER 3 1 2 3 0 0 0 2 0 0 6 h 6\n");
     const std::string out_obs = dir.file("tiny.rawlog");
     std::string out;
-    ASSERT_EQ(rbpf("convert '" + in + "' '" + out_obs + "' --format obs", &out, dir.file("")), 0)
-        << out;
+    ASSERT_EQ(rbpf("convert '" + in + "' '" + out_obs + "' --format obs", &out), 0) << out;
     EXPECT_EQ(detectLogFormat(out_obs), LogFormat::RawlogObservations);
-    EXPECT_EQ(readAll(out_obs).size(), 2u);
-    EXPECT_EQ(rbpf("convert '" + in + "' x.rawlog --format xml", &out, dir.file("")), 1) << out;
+    EXPECT_EQ(test::readSteps(out_obs).size(), 2u);
+    EXPECT_EQ(rbpf("convert '" + in + "' x.rawlog --format xml", &out), 1) << out;
     EXPECT_NE(out.find("--format"), std::string::npos) << out;
-    EXPECT_EQ(rbpf("convert only-one-arg", &out, dir.file("")), 1) << out;
-    EXPECT_EQ(rbpf("convert /nonexistent.clf '" + dir.file("o.rawlog") + "'", &out, dir.file("")),
-              2)
-        << out;
+    EXPECT_EQ(rbpf("convert only-one-arg", &out), 1) << out;
+    EXPECT_EQ(rbpf("convert /nonexistent.clf '" + dir.file("o.rawlog") + "'", &out), 2) << out;
     EXPECT_NE(out.find("/nonexistent.clf"), std::string::npos) << out;
     // A failed conversion leaves no half-written output behind.
     const std::string bad = dir.file("bad.log");
     test::writeText(bad, "FLASER 3 1 2 3 0 0 0 1 0 0 5 h 5\nFLASER 3 1 2\n");
     const std::string partial = dir.file("partial.rawlog");
-    EXPECT_EQ(rbpf("convert '" + bad + "' '" + partial + "'", &out, dir.file("")), 2) << out;
+    EXPECT_EQ(rbpf("convert '" + bad + "' '" + partial + "'", &out), 2) << out;
     EXPECT_NE(out.find(bad + ":2:"), std::string::npos) << out;
     EXPECT_FALSE(std::filesystem::exists(partial));
 }
 
 TEST(LogSummary, DescribesAces) {
-    const LogSummary s = summarizeLog(test::datasets() + "/radish/aces.clf.gz");
+    const LogSummary s = summarizeLog(rbpf::test::radish("aces.clf.gz"));
     EXPECT_EQ(s.format, LogFormat::Carmen);
     EXPECT_EQ(s.scans, 440u);
     EXPECT_EQ(s.odometry_records, 440u);
@@ -215,17 +196,17 @@ TEST(LogSummary, CountsScanTimesThatRepeatOrStepBack) {
 
 TEST(LogSummary, InfoCommandPrintsTextAndJson) {
     test::TempDir dir;
-    const std::string in = test::datasets() + "/radish/aces.clf.gz";
+    const std::string in = rbpf::test::radish("aces.clf.gz");
     std::string out;
-    ASSERT_EQ(rbpf("info '" + in + "'", &out, dir.file("")), 0) << out;
+    ASSERT_EQ(rbpf("info '" + in + "'", &out), 0) << out;
     EXPECT_NE(out.find("scans:             440"), std::string::npos) << out;
     EXPECT_NE(out.find("timestamps:        increasing"), std::string::npos) << out;
-    ASSERT_EQ(rbpf("info '" + in + "' --json", &out, dir.file("")), 0) << out;
+    ASSERT_EQ(rbpf("info '" + in + "' --json", &out), 0) << out;
     EXPECT_NE(out.find("\"scans\": 440,"), std::string::npos) << out;
     EXPECT_NE(out.find("\"format\": \"carmen\""), std::string::npos) << out;
     EXPECT_NE(out.find("\"beam_counts\": [180]"), std::string::npos) << out;
-    EXPECT_EQ(rbpf("info", &out, dir.file("")), 1) << out;
-    EXPECT_EQ(rbpf("info /nonexistent.rawlog", &out, dir.file("")), 2) << out;
+    EXPECT_EQ(rbpf("info", &out), 1) << out;
+    EXPECT_EQ(rbpf("info /nonexistent.rawlog", &out), 2) << out;
 }
 
 }  // namespace

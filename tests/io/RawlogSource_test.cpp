@@ -24,13 +24,6 @@
 namespace rbpf::io {
 namespace {
 
-std::vector<Step> readAll(const std::string& path) {
-    auto src = openSource(path);
-    std::vector<Step> steps;
-    while (auto s = src->next()) steps.push_back(std::move(*s));
-    return steps;
-}
-
 // A clockwise (rightToLeft=false) 5-beam scan with one NaN and one reading at maxRange.
 mrpt::obs::CObservation2DRangeScan::Ptr clockwiseScan(double t) {
     auto s = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
@@ -67,7 +60,7 @@ void writeObservationsLog(Stream& out) {
 
 void checkObservationsLog(const std::string& path) {
     EXPECT_EQ(detectLogFormat(path), LogFormat::RawlogObservations);
-    const auto steps = readAll(path);
+    const auto steps = test::readSteps(path);
     ASSERT_EQ(steps.size(), 2u);
     const Step& s = steps[0];
     EXPECT_NEAR(s.timestamp, 1000.25, 1e-6);
@@ -139,7 +132,7 @@ void writeSensoryFramesLog(Stream& out) {
 
 void checkSensoryFramesLog(const std::string& path) {
     EXPECT_EQ(detectLogFormat(path), LogFormat::RawlogSensoryFrames);
-    const auto steps = readAll(path);
+    const auto steps = test::readSteps(path);
     ASSERT_EQ(steps.size(), 3u);
     EXPECT_NEAR(steps[0].odometry.x, 0.0, 1e-9);
     EXPECT_NEAR(steps[1].odometry.x, 1.0, 1e-6);
@@ -234,7 +227,7 @@ TEST_P(WriterRoundTrip, ReadsBackTheSameSteps) {
     EXPECT_EQ(detectLogFormat(path), layout == RawlogLayout::Observations
                                          ? LogFormat::RawlogObservations
                                          : LogFormat::RawlogSensoryFrames);
-    expectSame(steps, readAll(path));
+    expectSame(steps, test::readSteps(path));
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -296,7 +289,7 @@ TEST(RawlogSource, ReadsMrptSampleSensoryFrameLog) {
     const std::string path =
         "/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog";
     EXPECT_EQ(detectLogFormat(path), LogFormat::RawlogSensoryFrames);
-    const auto steps = readAll(path);
+    const auto steps = test::readSteps(path);
     // The sample holds 225 sensory frames with one 361-beam SICK scan each, 224 actions.
     ASSERT_EQ(steps.size(), 225u);
     double path_length = 0;

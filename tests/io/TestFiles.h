@@ -2,8 +2,12 @@
 
 // Helpers for io tests: a private temporary folder, text and gzip files written on the fly.
 
+#include "Datasets.h"
+
 #include "ReadFile.h"  // tests/support
 #include "TempDir.h"
+
+#include <rbpf/io/Source.h>
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -13,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace rbpf::io::test {
 
@@ -31,6 +36,14 @@ inline void writeGzip(const std::string& path, const std::string& data) {
     gzclose(f);
 }
 
-inline std::string datasets() { return RBPF_DATASETS_DIR; }
+using rbpf::test::datasets;
+
+/// Every Step of the log at `path`, read through openSource(path, options).
+inline std::vector<Step> readSteps(const std::string& path, const SourceOptions& options = {}) {
+    auto source = openSource(path, options);
+    std::vector<Step> steps;
+    while (auto s = source->next()) steps.push_back(std::move(*s));
+    return steps;
+}
 
 }  // namespace rbpf::io::test

@@ -278,8 +278,7 @@ TEST(LiveCli, BadConfigKeyIsNamed) {
     const auto r3 = runCommand(rbpfExe() + " live " + shellQuote(dir.file("bad3.yaml")) +
                                " --out " + shellQuote(dir.file("o")));
     EXPECT_EQ(r3.exit_code, 1) << r3.output;
-    EXPECT_NE(r3.output.find("bad3.yaml: key 'simulated': 'maybe' is not a boolean"),
-              std::string::npos)
+    EXPECT_NE(r3.output.find("bad3.yaml: simulated: 'maybe' is not a boolean"), std::string::npos)
         << r3.output;
 }
 

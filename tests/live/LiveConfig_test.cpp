@@ -27,7 +27,7 @@ TEST(LiveConfig, SimulatedTakesEveryBooleanSpellingAndNamesTheFileOtherwise) {
             read(v, false);
             ADD_FAILURE() << "accepted " << v;
         } catch (const rbpf::ConfigError& e) {
-            EXPECT_NE(std::string(e.what()).find(dir.file("live.yaml") + ": key 'simulated'"),
+            EXPECT_NE(std::string(e.what()).find(dir.file("live.yaml") + ": simulated: "),
                       std::string::npos)
                 << e.what();
         }

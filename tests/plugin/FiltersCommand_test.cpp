@@ -17,23 +17,11 @@ namespace {
 using rbpf::test::shellQuote;
 using test::pluginFile;
 
-struct CliRun {
-    int exit_code = -1;
-    std::string out, err;
-};
+using rbpf::test::CliRun;
 
 // `env` is a prefix such as "RBPF_PLUGIN_PATH=/x"; stdout and stderr are captured apart.
 CliRun runRbpf(const std::string& env, const std::string& args) {
-    const rbpf::test::TempDir dir;
-    const std::string cmd = "env " + env + " " + shellQuote(std::string(RBPF_BIN_DIR) + "/rbpf") +
-                            " " + args + " >" + shellQuote(dir.file("out")) + " 2>" +
-                            shellQuote(dir.file("err"));
-    const int status = std::system(cmd.c_str());
-    CliRun r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = rbpf::test::readFile(dir.file("out"));
-    r.err = rbpf::test::readFile(dir.file("err"));
-    return r;
+    return rbpf::test::runRbpf(args, env);
 }
 
 bool has(const std::string& text, const std::string& part) {

@@ -3,6 +3,7 @@
 #include <rbpf/io/Source.h>
 #include <rbpf/plugin/FilterRegistry.h>
 #include <rbpf/run/Runner.h>
+#include "Datasets.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@ TEST(Runner, RecordsEveryStepAndRewindsTheRecord) {
     const auto registry = plugin::FilterRegistry::discover();
     filter::EngineConfig config;
     config.particles = 4;
-    run::Runner runner(io::openSource(std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz"),
+    run::Runner runner(io::openSource(rbpf::test::radish("aces.clf.gz")),
                        registry.create("basic", config));
     for (int i = 0; i < 6; ++i) ASSERT_TRUE(runner.step());
     const run::RunRecord before = runner.record();

@@ -3,6 +3,7 @@
 // time over the speed; a stop ends a log run; a comparison shares one reading; finish() writes
 // the folder and hands the end to an extension; the summary of a log read ahead is what
 // summarizeLog says.
+#include "Datasets.h"
 #include "ReadFile.h"
 #include "TempDir.h"
 
@@ -21,7 +22,7 @@ using namespace rbpf;
 
 namespace {
 
-const std::string kAces = std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz";
+const std::string kAces = rbpf::test::radish("aces.clf.gz");
 
 std::shared_ptr<const plugin::FilterRegistry> registry() {
     static const auto r =

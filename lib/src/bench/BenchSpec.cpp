@@ -1,6 +1,6 @@
 #include <rbpf/bench/BenchSpec.h>
+#include <rbpf/core/ConfigValue.h>
 #include <rbpf/core/Errors.h>
-#include <rbpf/core/NumberText.h>
 #include <rbpf/core/YamlFile.h>
 
 #include <mrpt/containers/yaml.h>
@@ -21,7 +21,7 @@ namespace {
 struct Ctx {
     std::string file;
     [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw ConfigError(file + ": key '" + key + "': " + what);
+        throw ConfigError(file + ": " + key + ": " + what);
     }
     void onlyKeys(const yaml& node, const std::string& prefix,
                   const std::set<std::string>& known) const {
@@ -42,11 +42,11 @@ struct Ctx {
         return out;
     }
     std::uint64_t count(const std::string& text, const std::string& key, bool allow_zero) const {
-        const auto v = parseInteger(text);
-        if (!v || *v < (allow_zero ? 0 : 1))
-            fail(key, "'" + text + "' is not a " + (allow_zero ? "non-negative" : "positive") +
-                          " integer");
-        return static_cast<std::uint64_t>(*v);
+        try {
+            return static_cast<std::uint64_t>(config::toInteger(text, key, allow_zero ? 0 : 1));
+        } catch (const ConfigError& e) {
+            throw ConfigError(file + ": " + e.what());
+        }
     }
     // A mapping of option -> value as command-line arguments; true -> a bare flag.
     std::vector<std::string> options(const yaml& node, const std::string& key) const {
@@ -187,9 +187,11 @@ BenchSpec loadBenchSpec(const std::string& path) {
             ctx.fail("target", "needs exactly one of at_least, at_most");
         q.higher_is_better = t.has("at_least");
         const std::string k = q.higher_is_better ? "at_least" : "at_most";
-        const auto threshold = parseFinite(ctx.scalar(t[k], "target." + k));
-        if (!threshold) ctx.fail("target." + k, "must be a number");
-        q.threshold = *threshold;
+        try {
+            q.threshold = config::toReal(ctx.scalar(t[k], "target." + k), "target." + k);
+        } catch (const ConfigError& e) {
+            throw ConfigError(path + ": " + e.what());
+        }
         spec.target = q;
     }
     return spec;

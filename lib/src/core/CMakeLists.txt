@@ -1,4 +1,5 @@
 target_sources(rbpf_core PRIVATE
+  ConfigValue.cpp
   NumberText.cpp
   Params.cpp
   YamlFile.cpp

@@ -1,13 +1,13 @@
+#include <rbpf/core/ConfigValue.h>
 #include <rbpf/core/Errors.h>
 #include <rbpf/live/KobukiDriverParams.h>
-#include "ConfigValues.h"
 
 namespace rbpf::live {
 namespace {
-using detail::forEachKey;
-using detail::toBool;
-using detail::toDouble;
-using detail::toInteger;
+using config::forEachKey;
+using config::toBool;
+using config::toInteger;
+using config::toReal;
 
 }  // namespace
 
@@ -36,20 +36,20 @@ KobukiDriverParams KobukiDriverParams::fromYaml(const mrpt::containers::yaml& no
                    else if (key == "use_gyro_heading")
                        p.use_gyro_heading = toBool(v, where);
                    else if (key == "lost_timeout_s")
-                       p.lost_timeout_s = toDouble(v, where);
+                       p.lost_timeout_s = toReal(v, where);
                    else if (key == "reconnect_period_s")
-                       p.reconnect_period_s = toDouble(v, where);
+                       p.reconnect_period_s = toReal(v, where);
                    else if (key == "command_timeout_s")
-                       p.command_timeout_s = toDouble(v, where);
+                       p.command_timeout_s = toReal(v, where);
                    else if (key == "max_queued_samples")
                        p.max_queued_samples =
                            static_cast<std::size_t>(toInteger(v, where, 1, 10000000));
                    else if (key == "battery_capacity_v")
-                       p.battery_capacity_v = toDouble(v, where);
+                       p.battery_capacity_v = toReal(v, where);
                    else if (key == "battery_low_v")
-                       p.battery_low_v = toDouble(v, where);
+                       p.battery_low_v = toReal(v, where);
                    else if (key == "battery_dangerous_v")
-                       p.battery_dangerous_v = toDouble(v, where);
+                       p.battery_dangerous_v = toReal(v, where);
                    else
                        throw ConfigError(where + ": unknown key");
                });

@@ -1,7 +1,8 @@
+#include <rbpf/core/ConfigValue.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/NumberText.h>
 #include <rbpf/live/DeviceClock.h>
 #include <rbpf/live/LidarDevice.h>
-#include "ConfigValues.h"
 
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/Clock.h>
@@ -21,9 +22,9 @@
 namespace rbpf::live {
 
 namespace {
-using detail::forEachKey;
-using detail::toDouble;
-using detail::toInteger;
+using config::forEachKey;
+using config::toInteger;
+using config::toReal;
 
 using Clock = std::chrono::steady_clock;
 using mrpt::hwdrivers::C2DRangeFinderAbstract;
@@ -73,7 +74,7 @@ void LidarDeviceParams::validate(const std::string& key_path) const {
 double LidarDeviceParams::sickFovDeg(const std::string& key_path) const {
     const auto fov = mrpt.find("FOV");
     if (mrptClass(key_path) != "CSickLaserSerial" || fov == mrpt.end()) return 180.0;
-    const double deg = toDouble(fov->second, key_path + ".mrpt.FOV");
+    const double deg = toReal(fov->second, key_path + ".mrpt.FOV");
     if (deg != 180.0 && deg != 100.0)
         throw ConfigError(key_path + ".mrpt.FOV: must be 180 or 100 (deg), got '" + fov->second +
                           "'");
@@ -132,21 +133,21 @@ LidarDeviceParams LidarDeviceParams::fromYaml(const mrpt::containers::yaml& node
             else if (key == "baud")
                 p.baud = static_cast<int>(toInteger(v, where, 0, 10000000));
             else if (key == "pose_x")
-                p.pose.x = toDouble(v, where);
+                p.pose.x = toReal(v, where);
             else if (key == "pose_y")
-                p.pose.y = toDouble(v, where);
+                p.pose.y = toReal(v, where);
             else if (key == "pose_z")
-                p.pose_z = toDouble(v, where);
+                p.pose_z = toReal(v, where);
             else if (key == "pose_yaw_deg")
-                p.pose.theta = toDouble(v, where) * M_PI / 180.0;
+                p.pose.theta = toReal(v, where) * M_PI / 180.0;
             else if (key == "label")
                 p.label = v;
             else if (key == "lost_timeout_s")
-                p.lost_timeout_s = toDouble(v, where);
+                p.lost_timeout_s = toReal(v, where);
             else if (key == "open_timeout_s")
-                p.open_timeout_s = toDouble(v, where);
+                p.open_timeout_s = toReal(v, where);
             else if (key == "reconnect_period_s")
-                p.reconnect_period_s = toDouble(v, where);
+                p.reconnect_period_s = toReal(v, where);
             else
                 throw ConfigError(where + ": unknown key");
         },

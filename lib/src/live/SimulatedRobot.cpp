@@ -1,8 +1,8 @@
+#include <rbpf/core/ConfigValue.h>
 #include <rbpf/core/Errors.h>
 #include <rbpf/live/SimulatedRobot.h>
 #include <rbpf/sim/Lidar.h>
 #include <rbpf/sim/WorldGenerator.h>
-#include "ConfigValues.h"
 
 #include <cmath>
 #include <filesystem>
@@ -14,9 +14,9 @@
 namespace rbpf::live {
 
 namespace {
-using detail::forEachKey;
-using detail::toDouble;
-using detail::toInteger;
+using config::forEachKey;
+using config::toInteger;
+using config::toReal;
 
 }  // namespace
 
@@ -48,25 +48,25 @@ SimulatedRobotParams SimulatedRobotParams::fromYaml(const mrpt::containers::yaml
                    else if (key == "laps")
                        p.laps = static_cast<int>(toInteger(v, where, 1, 1000000));
                    else if (key == "speed")
-                       p.speed = toDouble(v, where);
+                       p.speed = toReal(v, where);
                    else if (key == "turn_rate")
-                       p.turn_rate = toDouble(v, where);
+                       p.turn_rate = toReal(v, where);
                    else if (key == "range_noise")
-                       p.range_noise = toDouble(v, where);
+                       p.range_noise = toReal(v, where);
                    else if (key == "noise_seed")
                        p.noise_seed = static_cast<std::uint64_t>(toInteger(v, where, 0, kMaxSeed));
                    else if (key == "lidar_port")
                        p.lidar_port = static_cast<std::uint16_t>(toInteger(v, where, 0, 65535));
                    else if (key == "lidar_x")
-                       p.lidar_mount.x = toDouble(v, where);
+                       p.lidar_mount.x = toReal(v, where);
                    else if (key == "lidar_y")
-                       p.lidar_mount.y = toDouble(v, where);
+                       p.lidar_mount.y = toReal(v, where);
                    else if (key == "lidar_yaw_deg")
-                       p.lidar_mount.theta = toDouble(v, where) * M_PI / 180.0;
+                       p.lidar_mount.theta = toReal(v, where) * M_PI / 180.0;
                    else if (key == "kobuki_link")
                        p.kobuki_link = v;
                    else if (key == "link_batch_s")
-                       p.link_batch_s = toDouble(v, where);
+                       p.link_batch_s = toReal(v, where);
                    else
                        throw ConfigError(where + ": unknown key");
                });

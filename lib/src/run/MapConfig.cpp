@@ -1,5 +1,5 @@
+#include <rbpf/core/ConfigValue.h>
 #include <rbpf/core/Errors.h>
-#include <rbpf/core/NumberText.h>
 #include <rbpf/core/YamlFile.h>
 #include <rbpf/run/MapConfig.h>
 
@@ -14,22 +14,6 @@ namespace rbpf::run {
 
 namespace {
 
-double parseReal(const std::string& text, const std::string& key) {
-    const auto v = parseFinite(text);
-    if (!v) throw ConfigError("key '" + key + "': '" + text + "' is not a number");
-    return *v;
-}
-
-long long parseInt(const std::string& text, const std::string& key, long long min) {
-    const auto parsed = parseInteger(text);
-    if (!parsed) throw ConfigError("key '" + key + "': '" + text + "' is not an integer");
-    const long long v = *parsed;
-    if (v < min)
-        throw ConfigError("key '" + key + "': " + text + " is below the minimum " +
-                          std::to_string(min));
-    return v;
-}
-
 /// The field of `limits` that key "source.<name>" sets.
 double& limitsField(io::InputLimits& limits, const std::string& key) {
     if (key == "source.max_speed") return limits.max_speed;
@@ -38,67 +22,50 @@ double& limitsField(io::InputLimits& limits, const std::string& key) {
     return limits.max_range;
 }
 
-bool parseBool(const std::string& text, const std::string& key) {
-    if (const auto b = parseBoolean(text)) return *b;
-    throw ConfigError("key '" + key + "': '" + text + "' is not a boolean");
-}
-
 /// Sets one scalar key path. `where` prefixes messages (a file name, or "--set").
 void setKey(MapConfig& c, const std::string& key, const std::string& value) {
     static const std::string kParams = "filter.params.";
     if (key == "filter.name" || key == "filter") {
-        if (value.empty()) throw ConfigError("key '" + key + "' is empty");
+        if (value.empty()) throw ConfigError(key + ": is empty");
         c.filter = value;
     } else if (key == "filter.particles" || key == "particles") {
-        c.particles = static_cast<std::size_t>(parseInt(value, key, 1));
+        c.particles = static_cast<std::size_t>(config::toInteger(value, key, 1));
     } else if (key == "filter.seed" || key == "seed") {
-        c.seed = static_cast<std::uint64_t>(parseInt(value, key, 0));
+        c.seed = static_cast<std::uint64_t>(config::toInteger(value, key, 0));
     } else if (key.compare(0, kParams.size(), kParams) == 0) {
         c.params.push_back({key.substr(kParams.size()), value, key});
     } else if (key == "source.min_range") {
-        c.source.min_range = parseReal(value, key);
+        c.source.min_range = config::toReal(value, key);
     } else if (key == "source.max_speed" || key == "source.max_turn_rate" ||
                key == "source.max_time_gap" || key == "source.max_range") {
-        const double v = parseReal(value, key);
-        if (!(v > 0.0)) throw ConfigError("key '" + key + "' must be > 0");
+        const double v = config::toReal(value, key);
+        if (!(v > 0.0)) throw ConfigError(key + ": must be > 0");
         limitsField(c.source.limits, key) = v;
     } else if (key == "source.strict") {
-        c.source.limits.strict = parseBool(value, key);
+        c.source.limits.strict = config::toBool(value, key);
     } else if (key == "output.octomap") {
-        c.write_octomap = parseBool(value, key);
+        c.write_octomap = config::toBool(value, key);
     } else if (key == "output.octomap_height") {
-        c.octomap_height = parseReal(value, key);
-        if (c.octomap_height <= 0) throw ConfigError("key '" + key + "' must be > 0");
+        c.octomap_height = config::toReal(value, key);
+        if (!(c.octomap_height > 0)) throw ConfigError(key + ": must be > 0");
     } else {
-        throw ConfigError(
-            "unknown key '" + key +
-            "' (known: filter.name, filter.particles, filter.seed, filter.params.<name>, "
-            "source.min_range, source.max_speed, source.max_turn_rate, source.max_time_gap, "
-            "source.max_range, source.strict, output.octomap, "
-            "output.octomap_height)");
+        config::unknownKey(key, {"filter.name", "filter.particles", "filter.seed",
+                                 "filter.params.<name>", "source.min_range", "source.max_speed",
+                                 "source.max_turn_rate", "source.max_time_gap", "source.max_range",
+                                 "source.strict", "output.octomap", "output.octomap_height"});
     }
 }
 
-void applyNode(MapConfig& c, const mrpt::containers::yaml& node, const std::string& prefix,
-               const std::string& file) {
-    for (const auto& kv : node.asMap()) {
-        const std::string key = prefix + kv.first.as<std::string>();
-        const auto& v = kv.second;
-        try {
-            if (v.isMap()) {
-                applyNode(c, v, key + ".", file);
-            } else if (v.isScalar()) {
-                setKey(c, key, v.as<std::string>());
-            } else if (v.isNullNode()) {
-                throw ConfigError("key '" + key + "' has no value");
-            } else {
-                throw ConfigError("key '" + key + "' must be a scalar or a mapping");
-            }
-        } catch (const ConfigError& e) {
-            const std::string what = e.what();
-            if (what.rfind(file, 0) == 0) throw;
-            throw ConfigError(file + ": " + what);
-        }
+void applyNode(MapConfig& c, const mrpt::containers::yaml& node, const std::string& key) {
+    if (node.isMap()) {
+        for (const auto& kv : node.asMap())
+            applyNode(c, kv.second, (key.empty() ? "" : key + ".") + kv.first.as<std::string>());
+    } else if (node.isScalar()) {
+        setKey(c, key, node.as<std::string>());
+    } else if (node.isNullNode()) {
+        throw ConfigError(key + ": has no value");
+    } else {
+        throw ConfigError(key + ": must be a scalar or a mapping");
     }
 }
 
@@ -108,7 +75,15 @@ void MapConfig::applyYamlFile(const std::string& path) {
     const mrpt::containers::yaml doc = readYamlFile(path, "config file");
     if (doc.isNullNode() || (doc.isMap() && doc.asMap().empty())) return;
     if (!doc.isMap()) throw ConfigError(path + ": the top level must be a mapping");
-    applyNode(*this, doc, "", path);
+    try {
+        applyNode(*this, doc, "");
+    } catch (const ConfigError& e) {
+        throw ConfigError(path + ": " + e.what());
+    }
+}
+
+void MapConfig::applyYaml(const mrpt::containers::yaml& section, const std::string& key) {
+    applyNode(*this, section, key);
 }
 
 void MapConfig::applySet(const std::string& assignment) {

@@ -1,7 +1,7 @@
 #include <rbpf/sim/SimConfig.h>
 
+#include <rbpf/core/ConfigValue.h>
 #include <rbpf/core/Errors.h>
-#include <rbpf/core/NumberText.h>
 #include <rbpf/core/YamlFile.h>
 
 #include <mrpt/containers/yaml.h>
@@ -14,23 +14,6 @@
 namespace rbpf::sim {
 
 namespace {
-
-double real(const std::string& text, const std::string& where) {
-    const auto v = parseFinite(text);
-    if (!v) throw ConfigError(where + ": '" + text + "' is not a number");
-    return *v;
-}
-
-long long integer(const std::string& text, const std::string& where) {
-    const auto v = parseInteger(text);
-    if (!v) throw ConfigError(where + ": '" + text + "' is not an integer");
-    return *v;
-}
-
-bool boolean(const std::string& text, const std::string& where) {
-    if (const auto b = parseBoolean(text)) return *b;
-    throw ConfigError(where + ": '" + text + "' is not a boolean");
-}
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -79,81 +62,84 @@ void SimConfig::set(const std::string& key_in, const std::string& v, const std::
         if (v.empty()) throw ConfigError(where + ": is empty");
         world = v;
     } else if (key == "resolution") {
-        resolution = real(v, where);
+        resolution = config::toReal(v, where);
     } else if (key == "world-size") {
         const auto x = v.find_first_of("x,");
         if (x == std::string::npos) throw ConfigError(where + ": '" + v + "' is not WIDTHxHEIGHT");
-        size_x = real(v.substr(0, x), where);
-        size_y = real(v.substr(x + 1), where);
+        size_x = config::toReal(v.substr(0, x), where);
+        size_y = config::toReal(v.substr(x + 1), where);
         if (!(size_x > 0 && size_y > 0)) throw ConfigError(where + ": sizes must be > 0");
     } else if (key == "seed") {
-        const long long s = integer(v, where);
+        const long long s = config::toInteger(v, where);
         if (s < 0) throw ConfigError(where + ": must be >= 0");
         seed = static_cast<std::uint64_t>(s);
     } else if (key == "waypoints") {
         waypoints = v;
     } else if (key == "laps") {
-        path.laps = static_cast<int>(std::clamp<long long>(integer(v, where), -1, 1000000));
+        path.laps =
+            static_cast<int>(std::clamp<long long>(config::toInteger(v, where), -1, 1000000));
     } else if (key == "speed") {
-        path.speed = real(v, where);
+        path.speed = config::toReal(v, where);
     } else if (key == "turn-rate") {
-        path.turn_rate = real(v, where) * kDeg;
+        path.turn_rate = config::toReal(v, where) * kDeg;
     } else if (key == "rate") {
-        path.rate = real(v, where);
+        path.rate = config::toReal(v, where);
     } else if (key == "clearance") {
-        path.clearance = real(v, where);
+        path.clearance = config::toReal(v, where);
     } else if (key == "explore-spacing") {
-        path.explore_spacing = real(v, where);
+        path.explore_spacing = config::toReal(v, where);
     } else if (key == "start-time") {
-        path.start_time = real(v, where);
+        path.start_time = config::toReal(v, where);
     } else if (key == "beams") {
-        lidar.beams = static_cast<int>(std::clamp<long long>(integer(v, where), -1, 1000000));
+        lidar.beams =
+            static_cast<int>(std::clamp<long long>(config::toInteger(v, where), -1, 1000000));
     } else if (key == "fov") {
-        lidar.fov = real(v, where) * kDeg;
+        lidar.fov = config::toReal(v, where) * kDeg;
     } else if (key == "max-range") {
-        lidar.max_range = real(v, where);
+        lidar.max_range = config::toReal(v, where);
     } else if (key == "min-range") {
-        lidar.min_range = real(v, where);
+        lidar.min_range = config::toReal(v, where);
     } else if (key == "range-noise") {
-        lidar.range_noise = real(v, where);
+        lidar.range_noise = config::toReal(v, where);
     } else if (key == "dropout") {
-        lidar.dropout = real(v, where);
+        lidar.dropout = config::toReal(v, where);
     } else if (key == "spurious") {
-        lidar.spurious = real(v, where);
+        lidar.spurious = config::toReal(v, where);
     } else if (key == "wheelbase") {
-        odometry.wheelbase = real(v, where);
+        odometry.wheelbase = config::toReal(v, where);
     } else if (key == "wheel-radius-error") {
-        odometry.wheel_radius_error_left = odometry.wheel_radius_error_right = real(v, where);
+        odometry.wheel_radius_error_left = odometry.wheel_radius_error_right =
+            config::toReal(v, where);
     } else if (key == "wheel-radius-error-left") {
-        odometry.wheel_radius_error_left = real(v, where);
+        odometry.wheel_radius_error_left = config::toReal(v, where);
     } else if (key == "wheel-radius-error-right") {
-        odometry.wheel_radius_error_right = real(v, where);
+        odometry.wheel_radius_error_right = config::toReal(v, where);
     } else if (key == "wheelbase-error") {
-        odometry.wheelbase_error = real(v, where);
+        odometry.wheelbase_error = config::toReal(v, where);
     } else if (key == "srr") {
-        odometry.srr = real(v, where);
+        odometry.srr = config::toReal(v, where);
     } else if (key == "srt") {
-        odometry.srt = real(v, where);
+        odometry.srt = config::toReal(v, where);
     } else if (key == "str") {
-        odometry.str = real(v, where);
+        odometry.str = config::toReal(v, where);
     } else if (key == "stt") {
-        odometry.stt = real(v, where);
+        odometry.stt = config::toReal(v, where);
     } else if (key == "gyro") {
-        odometry.gyro = boolean(v, where);
+        odometry.gyro = config::toBool(v, where);
     } else if (key == "gyro-noise") {
-        odometry.gyro_noise = real(v, where);
+        odometry.gyro_noise = config::toReal(v, where);
     } else if (key == "exact") {
-        if (boolean(v, where)) makeExact();
+        if (config::toBool(v, where)) makeExact();
     } else if (key == "odom-start") {
-        if (v != "world" && v != "origin")
-            throw ConfigError(where + ": '" + v + "' is not one of: world, origin");
-        odometry_at_origin = v == "origin";
+        odometry_at_origin = config::toChoice(v, where, {"world", "origin"}) == "origin";
     } else if (key == "format") {
-        if (v != "obs" && v != "sf")
-            throw ConfigError(where + ": '" + v + "' is not one of: obs, sf");
-        layout = v == "obs" ? io::RawlogLayout::Observations : io::RawlogLayout::SensoryFrames;
+        layout = config::toChoice(v, where, {"obs", "sf"}) == "obs"
+                     ? io::RawlogLayout::Observations
+                     : io::RawlogLayout::SensoryFrames;
     } else {
-        throw ConfigError(where + ": unknown key '" + key_in + "'");
+        std::vector<std::string> known = valueKeys();
+        for (const auto& k : flagKeys()) known.push_back(k);
+        config::unknownKey(where, known);
     }
 }
 
@@ -170,10 +156,11 @@ void SimConfig::applyYamlFile(const std::string& file) {
     if (doc.isNullNode()) return;
     if (!doc.isMap()) throw ConfigError(file + ": the top level must be a mapping of keys");
     // "exact" first, so explicit noise values in the same file win over it.
-    if (doc.has("exact")) set("exact", doc["exact"].as<std::string>(), file + ": key 'exact'");
+    if (doc.has("exact"))
+        set("exact", config::scalar(doc["exact"], file + ": exact"), file + ": exact");
     for (const auto& kv : doc.asMap()) {
         const std::string key = kv.first.as<std::string>();
-        const std::string where = file + ": key '" + key + "'";
+        const std::string where = file + ": " + key;
         if (key == "exact") continue;
         if (key == "waypoints" && kv.second.isSequence()) {
             // [[x, y], ...] -> the list form
@@ -187,8 +174,7 @@ void SimConfig::applyYamlFile(const std::string& file) {
             set(key, list, where);
             continue;
         }
-        if (!kv.second.isScalar()) throw ConfigError(where + ": must be a scalar");
-        set(key, kv.second.as<std::string>(), where);
+        set(key, config::scalar(kv.second, where), where);
     }
 }
 

@@ -8,6 +8,10 @@
 #include <utility>
 #include <vector>
 
+namespace mrpt::containers {
+class yaml;
+}
+
 namespace rbpf::run {
 
 /// The filter `rbpf map`, `rbpf live` and the GUI run when none is named: the paper's filter.
@@ -29,9 +33,13 @@ struct MapConfig {
     std::vector<ParamText> params;
 
     /// Applies a YAML file (keys: filter.{name,particles,seed,params.*}, source.*, output.*).
-    /// Throws ConfigError naming the file and key path for unknown keys or bad values,
-    /// IoError when the file cannot be read.
+    /// Throws ConfigError "<file>: <key path>: <what>" for unknown keys or bad values (the one
+    /// format of every config, core/ConfigValue.h), IoError when the file cannot be read.
     void applyYamlFile(const std::string& path);
+    /// Applies one section of a YAML document, as applyYamlFile does, `key` its key path
+    /// ("filter", "source", "output"): a live config's map sections. ConfigError names the key
+    /// path, not the file.
+    void applyYaml(const mrpt::containers::yaml& section, const std::string& key);
     /// Applies one `key=value` (key paths as in YAML; a bare name means filter.params.<name>).
     void applySet(const std::string& assignment);
 
