@@ -231,14 +231,23 @@ QString MainWindow::exportFolder() const {
     return QDir::tempPath();
 }
 
-QString MainWindow::askSavePath(const QString& title, const QString& filter,
-                                const QString& suffix) {
+QString MainWindow::askSavePath(const QString& title, const QString& filter, const QString& what) {
+    // The log's name (without its extensions) and the step shown, then what is saved.
+    QString base = QFileInfo(log_path_).fileName();
+    for (const char* ext : {".gz", ".clf", ".log", ".rawlog"})
+        if (base.endsWith(ext)) base.chop(static_cast<int>(qstrlen(ext)));
+    QString name =
+        base.isEmpty() ? what : QString("%1-step-%2-%3").arg(base).arg(processedSteps()).arg(what);
     // Qt's own dialog, not the platform's: the same on every desktop, and tests can drive it.
-    QString p = QFileDialog::getSaveFileName(this, title, exportFolder(), filter, nullptr,
-                                             QFileDialog::DontUseNativeDialog);
-    if (!p.isEmpty() && QFileInfo(p).suffix().isEmpty()) p += "." + suffix;
-    if (!p.isEmpty() && options_.use_settings)
-        QSettings().setValue("exportDir", QFileInfo(p).path());
+    QFileDialog dialog(this, title, exportFolder(), filter);
+    dialog.setOption(QFileDialog::DontUseNativeDialog);
+    dialog.setAcceptMode(QFileDialog::AcceptSave);
+    dialog.setDefaultSuffix(QFileInfo(what).suffix());
+    dialog.selectFile(name);
+    if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
+    QString p = dialog.selectedFiles().front();
+    if (QFileInfo(p).suffix().isEmpty()) p += "." + QFileInfo(what).suffix();
+    if (options_.use_settings) QSettings().setValue("exportDir", QFileInfo(p).path());
     return p;
 }
 
@@ -258,6 +267,7 @@ void MainWindow::stopCompare() {
     stopWorker(compare_worker_, compare_thread_);
     ++compare_session_;  // a frame of it still queued is dropped
     compare_frame_.reset();
+    plots_->setCompare({});
     if (compare_view_) {
         delete compare_view_;
         compare_view_ = nullptr;
@@ -410,6 +420,7 @@ void MainWindow::onCompareFrame(const FramePtr& frame) {
     compare_frame_ = frame;
     const QString right = QString::fromStdString(filter_panel_->compareConfig().filter);
     if (compare_view_) compare_view_->setFrame(frame);
+    plots_->addCompareFrame(*frame);
     QString text = tr("Left: %1 at step %2\nRight: %3 at step %4\n")
                        .arg(filter_panel_->filterName())
                        .arg(processedSteps())
@@ -438,6 +449,10 @@ void MainWindow::onCompareFrame(const FramePtr& frame) {
 }
 
 void MainWindow::onParticleClicked(int index) {
+    if (index < 0) {
+        clearInspector();
+        return;
+    }
     inspected_ = static_cast<std::size_t>(index);
     if (!last_frame_ || !last_frame_->snapshot) return;
     const auto& ps = last_frame_->snapshot->particles;
@@ -597,6 +612,11 @@ void MainWindow::startCompare() {
         compare_view_ = new MapView(this);
         compare_view_->setObjectName("compareView");
         compare_view_->setGrid(map_view_->grid());
+        // The panes are zoomed and panned together: a move in either is made in the other.
+        connect(map_view_, &MapView::viewMovedByUser, compare_view_,
+                [this] { compare_view_->followView(*map_view_); });
+        connect(compare_view_, &MapView::viewMovedByUser, map_view_,
+                [this] { map_view_->followView(*compare_view_); });
         views_->addWidget(compare_view_);
     }
     compare_worker_ = new SessionWorker(registry_, options_.checkpoint_every);
@@ -606,6 +626,7 @@ void MainWindow::startCompare() {
     SessionConfig config;
     config.map = filter_panel_->compareConfig(options_.map);
     compare_view_->setCaption(tr("right: %1").arg(QString::fromStdString(config.map.filter)));
+    plots_->setCompare(tr("%1 (right)").arg(QString::fromStdString(config.map.filter)));
     map_view_->setCaption(tr("left: %1").arg(filter_panel_->filterName()));
     config.session = ++compare_session_;
     QMetaObject::invokeMethod(

@@ -168,7 +168,9 @@ class MainWindow : public QMainWindow {
     void openRecent(const QString& path);
     void updateThreshold();
     /// A save dialog in exportFolder(); a name typed without a suffix gets `suffix`.
-    QString askSavePath(const QString& title, const QString& filter, const QString& suffix);
+    /// A Save dialog in exportFolder(), its name field filled in with the log's name and `what`
+    /// ("aces-step-120-map.png"); a name typed without a suffix gets `what`'s.
+    QString askSavePath(const QString& title, const QString& filter, const QString& what);
     /// The folder exports are proposed in: the last export's, the log's, Documents or home,
     /// the first writable one.
     QString exportFolder() const;

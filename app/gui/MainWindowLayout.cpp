@@ -160,25 +160,26 @@ void MainWindow::buildActions() {
     file->addAction(
         tr("Export map PNG..."), this,
         [this] {
-            const QString p = askSavePath(tr("Export map PNG"), tr("PNG (*.png)"), "png");
+            const QString p = askSavePath(tr("Export map PNG"), tr("PNG (*.png)"), "map.png");
             if (!p.isEmpty()) exportMapPng(p);
         },
         QKeySequence(tr("Ctrl+E")));
     file->addAction(tr("Export map PGM + YAML..."), this, [this] {
-        const QString p = askSavePath(tr("Export map PGM"), tr("PGM (*.pgm)"), "pgm");
+        const QString p = askSavePath(tr("Export map PGM"), tr("PGM (*.pgm)"), "map.pgm");
         if (!p.isEmpty()) exportMapPgmYaml(p);
     });
     file->addAction(
         tr("Export trajectory..."), this,
         [this] {
-            const QString p = askSavePath(tr("Export trajectory"), tr("Text (*.txt)"), "txt");
+            const QString p =
+                askSavePath(tr("Export trajectory"), tr("Text (*.txt)"), "trajectory.txt");
             if (!p.isEmpty()) exportTrajectory(p);
         },
         QKeySequence(tr("Ctrl+Shift+T")));  // Ctrl+T is Live > Stop live session
     file->addAction(
         tr("Export screenshot..."), this,
         [this] {
-            const QString p = askSavePath(tr("Screenshot"), tr("PNG (*.png)"), "png");
+            const QString p = askSavePath(tr("Screenshot"), tr("PNG (*.png)"), "screenshot.png");
             if (!p.isEmpty()) exportScreenshot(p);
         },
         QKeySequence(tr("Ctrl+Shift+S")));

@@ -45,12 +45,17 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
     connect(zoom_in_, &QToolButton::clicked, this, [this] {
         auto_fit_ = false;
         zoomBy(1.25);
+        emit viewMovedByUser();
     });
     connect(zoom_out_, &QToolButton::clicked, this, [this] {
         auto_fit_ = false;
         zoomBy(0.8);
+        emit viewMovedByUser();
     });
-    connect(zoom_fit_, &QToolButton::clicked, this, [this] { setAutoFit(); });
+    connect(zoom_fit_, &QToolButton::clicked, this, [this] {
+        setAutoFit();
+        emit viewMovedByUser();
+    });
     placeButtons();
 }
 
@@ -201,6 +206,17 @@ void MapView::fit() {
     const double sx = width() / std::max(1e-6, x1 - x0);
     const double sy = height() / std::max(1e-6, y1 - y0);
     scale_ = std::clamp(0.95 * std::min(sx, sy), 0.05, 2000.0);
+    update();
+}
+
+void MapView::followView(const MapView& other) {
+    if (other.auto_fit_) {
+        setAutoFit();
+        return;
+    }
+    auto_fit_ = false;
+    centre_ = other.centre_;
+    scale_ = other.scale_;
     update();
 }
 
@@ -449,6 +465,7 @@ void MapView::wheelEvent(QWheelEvent* event) {
     const QPointF after = screenToWorld(pos);
     centre_ += before - after;
     update();
+    emit viewMovedByUser();
     event->accept();
 }
 
@@ -470,6 +487,7 @@ void MapView::mouseMoveEvent(QMouseEvent* event) {
         centre_ += QPointF(-d.x() / scale_, d.y() / scale_);
         last_pos_ = event->pos();
         update();
+        emit viewMovedByUser();
     }
 }
 
@@ -478,7 +496,8 @@ void MapView::mouseReleaseEvent(QMouseEvent* event) {
     pressed_ = false;
     if (!dragging_) {
         selected_ = particleAt(event->pos());
-        if (selected_) emit particleClicked(static_cast<int>(*selected_));
+        // -1: a click away from every particle (the inspector lets go of the one it showed).
+        emit particleClicked(selected_ ? static_cast<int>(*selected_) : -1);
         update();
     }
     dragging_ = false;

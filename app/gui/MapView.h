@@ -53,6 +53,12 @@ class MapView : public QWidget {
     /// Shows world point (x, y) at the centre at `pixels_per_metre`; stops auto-fit.
     void centreOn(double x, double y, double pixels_per_metre);
 
+    /// Shows what `other` shows: its centre and scale, or fitting when it fits (a comparison's
+    /// second pane). Emits nothing.
+    void followView(const MapView& other);
+    QPointF centre() const { return centre_; }
+    bool autoFit() const { return auto_fit_; }
+
     const FramePtr& frame() const { return frame_; }
     /// Paint events so far (the frame-rate counter).
     std::uint64_t paintCount() const { return paints_; }
@@ -74,6 +80,9 @@ class MapView : public QWidget {
 
    signals:
     void cursorMoved(double x, double y);
+    /// The user zoomed or panned (wheel, drag, the zoom buttons, Fit).
+    void viewMovedByUser();
+    /// A click within a few pixels of a particle (the nearest), or -1 away from every one.
     void particleClicked(int index);
 
    protected:

@@ -37,7 +37,12 @@ class ExactDoubleSpinBox : public QDoubleSpinBox {
    public:
     explicit ExactDoubleSpinBox(QWidget* parent) : QDoubleSpinBox(parent) {
         setDecimals(kMaxDecimals);  // no rounding of the value itself
+        connect(this, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                [this] { updateGeometry(); });
     }
+    // Wide enough for the value shown, whole (Qt sizes a spin box by its range's ends).
+    QSize sizeHint() const override { return fitted(QDoubleSpinBox::sizeHint()); }
+    QSize minimumSizeHint() const override { return fitted(QDoubleSpinBox::minimumSizeHint()); }
     QString textFromValue(double v) const override { return shortest(v); }
     double valueFromText(const QString& text) const override { return text.toDouble(); }
     QValidator::State validate(QString& text, int& /*pos*/) const override {
@@ -54,6 +59,14 @@ class ExactDoubleSpinBox : public QDoubleSpinBox {
     }
 
    private:
+    QSize fitted(QSize size) const {
+        const int arrows_and_frame = 40;
+        size.setWidth(
+            std::max(size.width(),
+                     fontMetrics().horizontalAdvance(textFromValue(value())) + arrows_and_frame));
+        return size;
+    }
+
     static constexpr int kMaxDecimals = 323;  // Qt's limit: DBL_MAX_10_EXP + DBL_DIG
 };
 }  // namespace
@@ -61,6 +74,9 @@ class ExactDoubleSpinBox : public QDoubleSpinBox {
 ParamForm::ParamForm(QWidget* parent) : QWidget(parent) {
     layout_ = new QFormLayout(this);
     layout_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    // A row whose name and value do not both fit puts the value under its name, so no value is
+    // cut off (mrpt-rbpf's "MappingApplication", "pfOptimalProposal" in a narrow panel).
+    layout_->setRowWrapPolicy(QFormLayout::WrapLongRows);
 }
 
 void ParamForm::setSpecs(const std::vector<ParamSpec>& specs) {
@@ -103,12 +119,17 @@ void ParamForm::setSpecs(const std::vector<ParamSpec>& specs) {
                 auto* box = new QComboBox(this);
                 for (const auto& c : s.choices) box->addItem(QString::fromStdString(c));
                 box->setCurrentText(asText(s.default_value));
+                box->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+                box->setMinimumWidth(box->sizeHint().width());  // the longest choice, whole
                 connect(box, &QComboBox::currentTextChanged, this, &ParamForm::edited);
                 editor = box;
                 break;
             }
             case ParamSpec::Type::String: {
                 auto* line = new QLineEdit(asText(s.default_value), this);
+                // Wide enough for the default, whole (a value typed longer scrolls in it).
+                line->setMinimumWidth(
+                    std::max(80, line->fontMetrics().horizontalAdvance(line->text()) + 16));
                 connect(line, &QLineEdit::textChanged, this, &ParamForm::edited);
                 editor = line;
                 break;

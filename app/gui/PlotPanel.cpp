@@ -26,7 +26,7 @@ constexpr qint64 kRedrawMs = 250;
 
 PlotPanel::Plot PlotPanel::makePlot(const QString& title, const QString& y_title) {
     Plot p;
-    p.title = title;
+    p.base = p.title = title;
     auto* chart = new QChart();
     chart->setTitle(title);
     chart->legend()->hide();
@@ -67,6 +67,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
         d.choice = new QComboBox(d.box);
         d.choice->setObjectName(QString("diagnosticChoice%1").arg(k));
         d.choice->setToolTip(tr("Which of the figures this filter reports to plot"));
+        d.choice->setEnabled(false);  // until the filter reports one
         column->addWidget(d.choice);
         column->addWidget(d.plot.view, 1);
         connect(d.choice, &QComboBox::currentTextChanged, this, [this, k] {
@@ -90,6 +91,19 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     diversity_.view->chart()->addSeries(resampling_marks_);
     resampling_marks_->attachAxis(diversity_.x);
     resampling_marks_->attachAxis(diversity_.y);
+
+    const auto secondSeries = [](Plot& p) {
+        auto* series = new QLineSeries(p.view->chart());
+        series->setPen(QPen(QColor(220, 120, 0), 1.5, Qt::DashLine));
+        p.view->chart()->addSeries(series);
+        series->attachAxis(p.x);
+        series->attachAxis(p.y);
+        series->setVisible(false);
+        return series;
+    };
+    compare_n_eff_ = secondSeries(n_eff_);
+    compare_ms_ = secondSeries(ms_);
+    compare_diversity_ = secondSeries(diversity_);
 
     error_ = makePlot(tr("best path against the reference (click: seek there)"), tr("m"));
     error_.view->setMinimumSize(440, 240);
@@ -155,6 +169,55 @@ QVector<QPointF> PlotPanel::headingErrorPoints() const {
     return pts;
 }
 
+void PlotPanel::setCompare(const QString& name) {
+    compare_name_ = name;
+    compare_stats_.clear();
+    for (QLineSeries* series : {compare_n_eff_, compare_ms_, compare_diversity_}) {
+        series->clear();
+        series->setName(name);
+        series->setVisible(!name.isEmpty());
+    }
+    // The second filter's series are orange and dashed; the titles say whose they are.
+    for (Plot* p : {&n_eff_, &ms_, &diversity_}) {
+        p->title = name.isEmpty() ? p->base : p->base + tr(" - orange: %1").arg(name);
+        p->view->chart()->setTitle(p->title);
+    }
+}
+
+void PlotPanel::addCompareFrame(const Frame& frame) {
+    if (compare_name_.isEmpty()) return;
+    compare_stats_.resize(std::min(compare_stats_.size(), frame.first_index));
+    compare_stats_.insert(compare_stats_.end(), frame.new_stats.begin(), frame.new_stats.end());
+    drawCompare(std::max<double>(10.0, static_cast<double>(stats_.size())));
+}
+
+QVector<QPointF> PlotPanel::compareNEffPoints() const { return compare_n_eff_->pointsVector(); }
+
+void PlotPanel::drawCompare(double x_max) {
+    if (compare_name_.isEmpty()) return;
+    QVector<QPointF> n_eff, ms, diversity;
+    for (const auto& s : compare_stats_) {
+        const double x = static_cast<double>(s.index + 1);
+        if (std::isfinite(s.n_eff)) n_eff.append({x, s.n_eff});
+        ms.append({x, s.ms});
+        if (s.distinct_ancestors > 0)
+            diversity.append({x, static_cast<double>(s.distinct_ancestors)});
+    }
+    compare_n_eff_->replace(n_eff);
+    compare_ms_->replace(ms);
+    compare_diversity_->replace(diversity);
+    // Both series within the axes.
+    const auto top = [](const QVector<QPointF>& pts, double floor) {
+        for (const QPointF& p : pts) floor = std::max(floor, p.y());
+        return floor;
+    };
+    for (auto [plot, pts] :
+         {std::pair{&n_eff_, &n_eff}, std::pair{&ms_, &ms}, std::pair{&diversity_, &diversity}}) {
+        plot->x->setRange(0.0, x_max);
+        if (!pts->isEmpty()) plot->y->setMax(std::max(plot->y->max(), top(*pts, 0.0) * 1.08));
+    }
+}
+
 QStringList PlotPanel::diagnosticNames() const { return diagnostic_names_; }
 
 QString PlotPanel::diagnosticTitle(int k) const {
@@ -174,6 +237,7 @@ void PlotPanel::updateDiagnosticChoices() {
             diagnostic_names_.append(name);
             diagnostic_is_mean_.push_back(d.kind == filter::Diagnostic::Kind::Mean);
         }
+    for (DiagnosticPlot& d : diagnostic_) d.choice->setEnabled(!diagnostic_names_.isEmpty());
     if (diagnostic_names_.size() == known) return;
     // Each plot starts on one of the filter's per-step values (Means first), a different one
     // for each plot; a choice the user made stays.
@@ -245,6 +309,7 @@ void PlotPanel::reset() {
     for (DiagnosticPlot& d : diagnostic_) {
         d.choice->blockSignals(true);
         d.choice->clear();
+        d.choice->setEnabled(false);
         d.choice->blockSignals(false);
     }
     for (Plot* p : {&n_eff_, &ms_, &diagnostic_[0].plot, &diagnostic_[1].plot, &diversity_}) {
@@ -347,6 +412,7 @@ void PlotPanel::redraw(const Frame& frame) {
     }
     hist_.series->replace(outline);
     hist_.y->setRange(0, top * 1.1);
+    drawCompare(x_max);
 }
 
 }  // namespace rbpf::gui

@@ -42,6 +42,13 @@ class PlotPanel : public QWidget {
     /// Takes the frame's new statistics; redraws at most 4 times a second unless `force`.
     void addFrame(const Frame& frame, bool force);
     const std::vector<filter::StepStats>& stats() const { return stats_; }
+    /// A comparison's second filter, named `name`: N_eff, time per step and diversity get a
+    /// second series for it (empty name: the comparison ended, the series go).
+    void setCompare(const QString& name);
+    /// Takes a frame of the comparison's second filter.
+    void addCompareFrame(const Frame& frame);
+    /// What the second N_eff series shows now: (step, N_eff).
+    QVector<QPointF> compareNEffPoints() const;
     /// The best path's errors against the reference (the last score); none: no reference.
     void setReferenceErrors(const std::optional<eval::AteResult>& ate);
     /// What the error plot shows now: (step, position error m) and (step, heading error deg).
@@ -68,7 +75,8 @@ class PlotPanel : public QWidget {
 
    private:
     struct Plot {
-        QString title;  ///< its own title, before any note
+        QString base;   ///< its name
+        QString title;  ///< its own title (the name, and what a comparison adds), before any note
         QtCharts::QChartView* view = nullptr;
         QtCharts::QLineSeries* series = nullptr;
         QtCharts::QValueAxis* x = nullptr;
@@ -84,8 +92,15 @@ class PlotPanel : public QWidget {
     void updateDiagnosticChoices();
     void drawDiagnostic(DiagnosticPlot& d, double x_max);
 
+    void drawCompare(double x_max);
+
     std::vector<filter::StepStats> stats_;
     Plot n_eff_, ms_, diversity_, error_;
+    /// The comparison's second filter: its stats and a second series on N_eff, ms, diversity.
+    QString compare_name_;
+    std::vector<filter::StepStats> compare_stats_;
+    QtCharts::QLineSeries *compare_n_eff_ = nullptr, *compare_ms_ = nullptr,
+                          *compare_diversity_ = nullptr;
     DiagnosticPlot diagnostic_[2];
     QStringList diagnostic_names_;
     std::vector<bool> diagnostic_is_mean_;

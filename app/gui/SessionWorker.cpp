@@ -302,7 +302,9 @@ void SessionWorker::finishLive(std::string reason) {
         const live::LiveFigures& f = run->figures();
         const auto ss = run->live().sourceStats();
         emit liveFinished(dir, tr("Live session %1: %2 scans received, %3 recorded, %4 mapped; "
-                                  "real-time factor %5; latency p95 %6 ms. Saved in %7")
+                                  "real-time factor %5 (seconds of data mapped per second of "
+                                  "filter time: above 1 the filter keeps up with the sensor); "
+                                  "latency p95 %6 ms (scan to map). Saved in %7")
                                    .arg(QString::fromStdString(session_->stopReason()))
                                    .arg(ss.scans_received)
                                    .arg(ss.steps_recorded)

@@ -34,6 +34,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowTest.RealTimePacingFollowsTheSpeed
               MainWindowTest.RealTimePacingPlaysOnWhereTheLogsClockJumps
               MainWindowTest.SelectedParticleShowsItsMatchRegionAndGaussian
+              MainWindowTest.ParticlesAreClickableAtEveryZoom
               LiveWindowTest.SimulatedRobotDrivenByKeysAndPadStopsOnRelease
               LiveWindowTest.TourFromTheMenuEndsTheSessionAndSavesTheMap
               LiveWindowTest.ClosingTheWindowMidSessionSavesEverything

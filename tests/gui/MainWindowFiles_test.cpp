@@ -77,6 +77,7 @@ struct DialogSeen {
     QString title;
     QString directory;
     QFileDialog::AcceptMode mode = QFileDialog::AcceptOpen;
+    QString prefilled;  ///< the file name box as the dialog opened
 };
 
 /// Arms a timer that waits for a modal QFileDialog, enters `path` in its file name box and
@@ -106,6 +107,7 @@ std::shared_ptr<DialogSeen> answerFileDialog(const QString& path) {
         seen->directory = dialog->directory().absolutePath();
         seen->mode = dialog->acceptMode();
         auto* edit = dialog->findChild<QLineEdit*>("fileNameEdit");
+        if (edit) seen->prefilled = edit->text();
         if (path.isEmpty() || !edit) {
             QTest::keyClick(dialog, Qt::Key_Escape);
             return;
@@ -277,6 +279,19 @@ TEST(MainWindowFilesTest, ExportDialogsWriteDecodableFiles) {
         EXPECT_EQ(seen->mode, QFileDialog::AcceptSave) << text.toStdString();
         return seen->found;
     };
+
+    // Each dialog opens on a default name, in a folder that can be written (the log's is not).
+    const auto prefilledBy = [&](const QString& text) {
+        auto seen = answerFileDialog(QString());  // looks, then cancels
+        action(w.get(), text)->trigger();
+        EXPECT_TRUE(seen->found) << text.toStdString();
+        EXPECT_TRUE(QFileInfo(seen->directory).isWritable()) << seen->directory.toStdString();
+        return seen->prefilled;
+    };
+    EXPECT_EQ(prefilledBy("Export map PNG..."), "aces-step-8-map.png");
+    EXPECT_EQ(prefilledBy("Export map PGM + YAML..."), "aces-step-8-map.pgm");
+    EXPECT_EQ(prefilledBy("Export trajectory..."), "aces-step-8-trajectory.txt");
+    EXPECT_EQ(prefilledBy("Export screenshot..."), "aces-step-8-screenshot.png");
 
     // Typed without a suffix: the filter's suffix is added.
     ASSERT_TRUE(exportVia("Export map PNG...", dir.filePath("map")));

@@ -4,11 +4,15 @@
 // growing the window, and the Scores panel shows its last line when its lines wrap.
 #include "FilterPanel.h"
 #include "MapView.h"
+#include "ParamForm.h"
 #include "ScopedSettings.h"
 #include "WindowDriver.h"
 
+#include <QComboBox>
 #include <QDockWidget>
+#include <QLineEdit>
 #include <QScreen>
+#include <QScrollArea>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -125,4 +129,38 @@ TEST(MainWindowLayoutTest, ComparisonAndWrappedScoresDoNotGrowANarrowWindow) {
     test::settleLayout();
     EXPECT_EQ(w->size(), start);
     test::screenshot(w.get(), "compare_narrow_window");
+}
+
+// Every parameter's value is shown whole in the Filter panel at the window's start size: a name
+// and a value that do not both fit put the value under the name (mrpt-rbpf's "MappingApplication"
+// and "pfOptimalProposal" were cut to "MappingApplic...").
+TEST(MainWindowLayoutTest, ParameterValuesAreShownWhole) {
+    auto w = test::showWindow();
+    FilterPanel* panel = w->filterPanel();
+    auto* scroll = panel->findChild<QScrollArea*>();
+    ASSERT_NE(scroll, nullptr);
+    for (const char* filter : {"mrpt-rbpf", "annealed-ga"}) {
+        if (!panel->selectFilter(filter)) continue;
+        test::settleLayout();
+        int checked = 0;
+        for (auto* e : panel->form()->findChildren<QWidget*>()) {
+            QString text;
+            if (auto* line = qobject_cast<QLineEdit*>(e))
+                text = line->text();
+            else if (auto* combo = qobject_cast<QComboBox*>(e))
+                text = combo->currentText();
+            else
+                continue;
+            if (text.isEmpty()) continue;
+            ++checked;
+            const int needed = e->fontMetrics().horizontalAdvance(text);
+            EXPECT_GE(e->width(), needed + 8) << filter << "." << e->objectName().toStdString()
+                                              << ": '" << text.toStdString() << "'";
+            const int right = e->mapTo(scroll->viewport(), QPoint(e->width(), 0)).x();
+            EXPECT_LE(right, scroll->viewport()->width())
+                << filter << "." << e->objectName().toStdString() << " runs out of the panel";
+        }
+        EXPECT_GT(checked, 2) << filter;
+        test::screenshot(w.get(), QString("filter_panel_values_whole_%1").arg(filter));
+    }
 }

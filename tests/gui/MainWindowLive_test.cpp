@@ -284,6 +284,9 @@ TEST_F(LiveWindowTest, ALiveConfigsFilterAndDurationAreThoseRun) {
     EXPECT_TRUE(text.contains("\"stop_reason\": \"duration\"")) << text.toStdString();
     EXPECT_TRUE(text.contains("\"filter\": \"basic\"")) << text.toStdString();
     EXPECT_TRUE(text.contains("\"particles\": 7")) << text.toStdString();
+    // The summary's real-time factor says what it measures.
+    EXPECT_TRUE(window_->summaryText().contains("seconds of data mapped per second of filter time"))
+        << window_->summaryText().toStdString();
     QFile report(QDir(window_->lastLiveFolder()).filePath("report.json"));
     ASSERT_TRUE(report.open(QIODevice::ReadOnly));
     EXPECT_TRUE(QString::fromUtf8(report.readAll()).contains("\"srr\": 0.15"));

@@ -17,6 +17,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QMessageBox>
+#include <QMouseEvent>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -352,7 +353,35 @@ TEST_F(MainWindowTest, CompareInLockstep) {
             return window_->processedSteps() == 60 && window_->lastCompareFrame()->processed == 60;
         },
         120000));
+    // The plots carry the second filter too: its N_eff up to the step both are at.
+    ASSERT_TRUE(test::waitFor([&] {
+        const auto pts = window_->plotPanel()->compareNEffPoints();
+        return !pts.isEmpty() && pts.back().x() == 60.0;
+    })) << window_->plotPanel()->compareNEffPoints().size();
     test::screenshot(window_.get(), "compare_view");
+
+    // Zoomed and panned together: the zoom button of one pane, a drag in the other.
+    MapView* left = window_->mapView();
+    MapView* other = window_->compareView();
+    auto* zoom_in = left->findChild<QToolButton*>("zoomIn");
+    ASSERT_NE(zoom_in, nullptr);
+    const double before = left->scale();
+    QTest::mouseClick(zoom_in, Qt::LeftButton);
+    QTest::mouseClick(zoom_in, Qt::LeftButton);
+    EXPECT_NEAR(other->scale(), left->scale(), 1e-9);
+    EXPECT_NEAR(other->scale(), before * 1.25 * 1.25, 1e-6 * before);
+    const QPoint from = other->rect().center();
+    QTest::mousePress(other, Qt::LeftButton, {}, from);
+    for (int i = 1; i <= 8; ++i) {
+        QMouseEvent move(QEvent::MouseMove, from + QPoint(10 * i, 5 * i), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(other, &move);
+    }
+    QTest::mouseRelease(other, Qt::LeftButton, {}, from + QPoint(80, 40));
+    EXPECT_NEAR(left->centre().x(), other->centre().x(), 1e-9);
+    EXPECT_NEAR(left->centre().y(), other->centre().y(), 1e-9);
+    EXPECT_FALSE(left->autoFit());
+    test::screenshot(window_.get(), "compare_view_zoomed_together");
 }
 
 TEST_F(MainWindowTest, ScanDrawnOnTheMapWalls) {
@@ -621,4 +650,59 @@ TEST_F(MainWindowTest, SelectedParticleShowsItsMatchRegionAndGaussian) {
     EXPECT_TRUE(text.contains("Gaussian mu")) << text.toStdString();
     after.save(QString(RBPF_GUI_SCREENSHOT_DIR) + "/selected_particle_proposal.png");
     test::screenshot(window_.get(), "main_window_selected_particle");
+}
+
+// A click within a few screen pixels of a particle selects it at any zoom: fitted to the map
+// (the particles a pixel or two apart), zoomed out four times, and zoomed in to 2 px per mm; a
+// click far from every particle selects none.
+TEST_F(MainWindowTest, ParticlesAreClickableAtEveryZoom) {
+    open(test::dataset("aces.clf.gz"));
+    window_->filterPanel()->setParticles(8);
+    window_->restartSession();
+    ASSERT_TRUE(
+        test::waitFor([&] { return window_->lastFrame() && window_->processedSteps() == 0; }));
+    stepTo(20);
+    MapView* view = window_->mapView();
+    const auto particles = [&] { return window_->lastFrame()->snapshot->particles; };
+    const auto clickNear = [&](std::size_t k) {
+        const auto ps = particles();
+        const QPointF at = view->worldToScreen(ps[k].pose.x, ps[k].pose.y) + QPointF(3.0, -2.0);
+        QTest::mouseClick(view, Qt::LeftButton, {}, at.toPoint());
+        QTest::qWait(50);
+        return at;
+    };
+    const auto selectedWithin = [&](const QPointF& click, double px) {
+        const QString text = window_->inspectorText();
+        const auto ps = particles();
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (!text.startsWith(QString("particle %1").arg(i))) continue;
+            const QPointF d = view->worldToScreen(ps[i].pose.x, ps[i].pose.y) - click;
+            return std::hypot(d.x(), d.y()) <= px;
+        }
+        return false;
+    };
+    view->fit();
+    QTest::qWait(50);
+    QPointF click = clickNear(5);
+    EXPECT_TRUE(selectedWithin(click, 8.0)) << window_->inspectorText().toStdString();
+    view->zoomBy(0.25);
+    QTest::qWait(50);
+    click = clickNear(2);
+    EXPECT_TRUE(selectedWithin(click, 8.0)) << window_->inspectorText().toStdString();
+    const auto p7 = particles()[7].pose;
+    view->centreOn(p7.x, p7.y, 2000.0);
+    QTest::qWait(50);
+    click = clickNear(7);
+    EXPECT_TRUE(selectedWithin(click, 8.0)) << window_->inspectorText().toStdString();
+    EXPECT_TRUE(window_->inspectorText().startsWith("particle 7"))
+        << "zoomed in, the particle clicked is the one selected";
+    test::screenshot(window_.get(), "main_window_particle_clicked_zoomed_in");
+    // Far from every particle: the selection is cleared.
+    view->fit();
+    QTest::qWait(50);
+    const QPointF corner(5.0, 5.0);
+    QTest::mouseClick(view, Qt::LeftButton, {}, corner.toPoint());
+    QTest::qWait(50);
+    EXPECT_FALSE(window_->inspectorText().startsWith("particle"))
+        << window_->inspectorText().toStdString();
 }
