@@ -10,6 +10,7 @@
 #include <rbpf/eval/Ate.h>
 #include <rbpf/export/MapImage.h>
 #include <rbpf/export/TrajectoryWriter.h>
+#include <rbpf/live/LiveSession.h>
 
 #include <QAction>
 #include <QApplication>
@@ -380,6 +381,17 @@ void MainWindow::onFrame(const FramePtr& frame) {
     map_view_->setFrame(frame);
     plots_->addFrame(*frame, force);
     const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    // A simulated live session is scored against the simulator's ground truth as it drives.
+    // Its true poses are taken at the times of the best path's poses (as ground-truth.txt is).
+    if (live_ && live_->simulator() && frame->snapshot &&
+        (force || now - last_score_ms_ > kScoreIntervalMs)) {
+        const std::vector<TimedPose> truth = live_->groundTruth();
+        std::vector<TimedPose> at_steps;
+        at_steps.reserve(frame->snapshot->best_path.size());
+        for (const auto& p : frame->snapshot->best_path)
+            at_steps.push_back({p.t, live::poseAt(truth, p.t)});
+        scores_->setReference(std::move(at_steps), tr("the simulator's ground truth"));
+    }
     if (scores_->hasReference() && frame->snapshot &&
         (force || now - last_score_ms_ > kScoreIntervalMs)) {
         scores_->score(frame->snapshot->best_path);

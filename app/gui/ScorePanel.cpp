@@ -18,7 +18,15 @@ ScorePanel::ScorePanel(QWidget* parent) : QWidget(parent) {
 void ScorePanel::loadReference(const QString& path) {
     reference_ = eval::readTrajectory(path.toStdString());
     reference_path_ = path;
+    reference_name_ = QFileInfo(path).fileName();
     ate_.reset();
+    label_->setText(text());
+}
+
+void ScorePanel::setReference(std::vector<TimedPose> reference, const QString& name) {
+    reference_ = std::move(reference);
+    reference_path_.clear();
+    reference_name_ = name;
     label_->setText(text());
 }
 
@@ -33,6 +41,7 @@ void ScorePanel::clear() {
     reference_.clear();
     relations_.clear();
     reference_path_.clear();
+    reference_name_.clear();
     relations_path_.clear();
     ate_.reset();
     relative_.reset();
@@ -61,9 +70,7 @@ QString ScorePanel::text() const {
     if (reference_.empty()) {
         t += tr("No reference trajectory (File > Load reference).\n");
     } else {
-        t += tr("Reference: %1 (%2 poses)\n")
-                 .arg(QFileInfo(reference_path_).fileName())
-                 .arg(reference_.size());
+        t += tr("Reference: %1 (%2 poses)\n").arg(reference_name_).arg(reference_.size());
         if (ate_ && ate_->matched > 0) {
             t += tr("ATE RMSE %1 m  mean %2 m  max %3 m  (%4 matched, %5 unmatched)\n")
                      .arg(ate_->rmse, 0, 'f', 3)

@@ -26,6 +26,9 @@ class ScorePanel : public QWidget {
     /// Read with eval::readTrajectory / readRelations; they throw IoError naming file and line.
     void loadReference(const QString& path);
     void loadRelations(const QString& path);
+    /// A reference that is not a file (a simulated live session's ground truth, as it grows),
+    /// shown as `name`.
+    void setReference(std::vector<TimedPose> reference, const QString& name);
     void clear();
     bool hasReference() const { return !reference_.empty(); }
     const std::vector<TimedPose>& reference() const { return reference_; }
@@ -42,6 +45,8 @@ class ScorePanel : public QWidget {
     std::vector<TimedPose> reference_;
     std::vector<eval::Relation> relations_;
     QString reference_path_, relations_path_;
+    QString
+        reference_name_;  ///< what the reference is (its file's name, or what setReference said)
     std::optional<eval::AteResult> ate_;
     std::optional<eval::RelativeErrorResult> relative_;
     WrappingLabel* label_ = nullptr;

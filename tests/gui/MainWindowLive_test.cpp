@@ -5,6 +5,8 @@
 #include "FilterPanel.h"
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
+#include "PlotPanel.h"
+#include "ScorePanel.h"
 #include "TeleopPad.h"
 #include "WindowDriver.h"
 
@@ -18,6 +20,7 @@
 #include <QFile>
 #include <QImage>
 #include <QMessageBox>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QToolButton>
 
@@ -184,6 +187,26 @@ TEST_F(LiveWindowTest, TeleopIntoAWallStopsAtItWithTheBumperShown) {
 TEST_F(LiveWindowTest, TourFromTheMenuEndsTheSessionAndSavesTheMap) {
     startSimulated(2);
     action("driveTour")->trigger();
+    // While it drives, the run is scored against the simulator's ground truth (50 poses in).
+    ASSERT_TRUE(test::waitFor(
+        [&] {
+            const QString t = window_->scorePanel()->text();
+            const auto n = QRegularExpression("\\((\\d+) matched").match(t);
+            return t.contains("the simulator's ground truth") && n.hasMatch() &&
+                   n.captured(1).toInt() >= 50;
+        },
+        30000))
+        << window_->scorePanel()->text().toStdString();
+    {
+        const QString t = window_->scorePanel()->text();
+        const QRegularExpression rmse("ATE RMSE ([0-9.]+) m");
+        const auto m = rmse.match(t);
+        ASSERT_TRUE(m.hasMatch()) << t.toStdString();
+        EXPECT_LT(m.captured(1).toDouble(), 0.3) << t.toStdString();
+        EXPECT_TRUE(t.contains(" 0 unmatched")) << t.toStdString();
+        EXPECT_FALSE(window_->plotPanel()->positionErrorPoints().isEmpty());
+    }
+    test::screenshot(window_.get(), "live_scored_against_ground_truth");
     // The lab tour takes ~30 s; the session ends by itself when it is done.
     ASSERT_TRUE(test::waitFor([&] { return !window_->lastLiveFolder().isEmpty(); }, 90000));
     const QString folder = window_->lastLiveFolder();
