@@ -1,5 +1,7 @@
 #include "PlotPanel.h"
 
+#include <rbpf/io/Step.h>
+
 #include <QComboBox>
 #include <QEvent>
 #include <QGridLayout>
@@ -105,6 +107,24 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     compare_ms_ = secondSeries(ms_);
     compare_diversity_ = secondSeries(diversity_);
 
+    scan_ = makePlot(tr("scan"), tr("range (m)"));
+    scan_.x->setTitleText(tr("beam angle (deg)"));
+    scan_.x->setRange(-180.0, 180.0);
+    scan_.series->setVisible(false);
+    const auto scatter = [this](const QColor& colour, double size) {
+        auto* s = new QScatterSeries(scan_.view->chart());
+        s->setMarkerSize(size);
+        s->setColor(colour);
+        s->setBorderColor(colour);
+        scan_.view->chart()->addSeries(s);
+        s->attachAxis(scan_.x);
+        s->attachAxis(scan_.y);
+        return s;
+    };
+    scan_returns_ = scatter(QColor(40, 110, 200), 3.5);
+    scan_no_return_ = scatter(QColor(150, 150, 150), 4.0);
+    scan_invalid_ = scatter(QColor(210, 40, 40), 5.0);
+
     error_ = makePlot(tr("best path against the reference (click: seek there)"), tr("m"));
     error_.view->setMinimumSize(440, 240);
     error_.series->setName(tr("position (m)"));
@@ -131,7 +151,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     grid->addWidget(ms_.view, 1, 0);
     grid->addWidget(diagnostic_[1].box, 1, 1);
     grid->addWidget(diversity_.view, 1, 2);
-    grid->addWidget(error_.view, 2, 0, 1, 3);
+    grid->addWidget(scan_.view, 2, 0);
+    grid->addWidget(error_.view, 2, 1, 1, 2);
     setReferenceErrors(std::nullopt);
     since_redraw_.start();
 }
@@ -216,6 +237,44 @@ void PlotPanel::drawCompare(double x_max) {
         plot->x->setRange(0.0, x_max);
         if (!pts->isEmpty()) plot->y->setMax(std::max(plot->y->max(), top(*pts, 0.0) * 1.08));
     }
+}
+
+QString PlotPanel::scanTitle() const { return scan_.view->chart()->title(); }
+
+void PlotPanel::drawScan(const Frame& frame) {
+    QVector<QPointF> returns, none, invalid;
+    double top = 1.0;
+    if (frame.step) {
+        const io::Scan& scan = frame.step->scan;
+        const double deg = 180.0 / M_PI;
+        const double max_range = scan.max_range > 0 ? scan.max_range : 1.0;
+        for (std::size_t k = 0; k < scan.size(); ++k) {
+            const double a = (scan.sensor_pose.theta + scan.angle(k)) * deg;
+            const double r = scan.ranges[k];
+            if (k < scan.valid.size() && scan.valid[k]) {
+                returns.append({a, r});
+                top = std::max(top, r);
+            } else if (std::isfinite(r) && r >= max_range) {
+                none.append({a, max_range});
+            } else {
+                invalid.append({a, std::isfinite(r) ? std::clamp(r, 0.0, max_range) : 0.0});
+            }
+        }
+        if (!none.isEmpty()) top = std::max(top, max_range);
+    }
+    scan_returns_->replace(returns);
+    scan_no_return_->replace(none);
+    scan_invalid_->replace(invalid);
+    scan_.y->setRange(0.0, top * 1.05);
+    scan_counts_ = {static_cast<int>(returns.size()), static_cast<int>(none.size()),
+                    static_cast<int>(invalid.size())};
+    scan_.view->chart()->setTitle(
+        frame.step ? tr("scan %1: %2 returns, %3 no return (grey), %4 invalid (red)")
+                         .arg(frame.step->index + 1)
+                         .arg(returns.size())
+                         .arg(none.size())
+                         .arg(invalid.size())
+                   : scan_.title);
 }
 
 QStringList PlotPanel::diagnosticNames() const { return diagnostic_names_; }
@@ -319,6 +378,9 @@ void PlotPanel::reset() {
     }
     threshold_series_->clear();
     resampling_marks_->clear();
+    for (QScatterSeries* series : {scan_returns_, scan_no_return_, scan_invalid_}) series->clear();
+    scan_counts_ = {};
+    scan_.view->chart()->setTitle(scan_.title);
     hist_.series->clear();
     setReferenceErrors(std::nullopt);
 }
@@ -413,6 +475,7 @@ void PlotPanel::redraw(const Frame& frame) {
     hist_.series->replace(outline);
     hist_.y->setRange(0, top * 1.1);
     drawCompare(x_max);
+    drawScan(frame);
 }
 
 }  // namespace rbpf::gui

@@ -1,7 +1,8 @@
 #pragma once
 
 // Qt Charts of the run: N_eff with the beta*N resampling threshold, the weight histogram of the
-// current particles, milliseconds per step, two of the figures the filter reports by name (its
+// current particles, the current scan (ranges by beam angle, beams without a return and invalid
+// ones marked), milliseconds per step, two of the figures the filter reports by name (its
 // StepStats diagnostics, each plot with a chooser), the particles' diversity (distinct
 // ancestors; resamplings and the steps of the filter's Event diagnostics marked) and, with a
 // reference, the best path's position and heading error against it, against the step. A click
@@ -57,6 +58,13 @@ class PlotPanel : public QWidget {
     /// The chart views, for tests that click them.
     QtCharts::QChartView* errorView() const { return error_.view; }
     QtCharts::QChartView* diversityView() const { return diversity_.view; }
+    /// What the scan inspector shows of the current scan: returns, beams without a return (at or
+    /// beyond the sensor's range, drawn at it) and invalid beams (NaN, negative, too short).
+    struct ScanCounts {
+        int returns = 0, no_return = 0, invalid = 0;
+    };
+    ScanCounts scanCounts() const { return scan_counts_; }
+    QString scanTitle() const;
     /// The names of the figures the filter reported so far, in the order it first did.
     QStringList diagnosticNames() const;
     /// Diagnostic plot `k` (0 or 1): its chooser, and the title it shows now (it says so when
@@ -93,6 +101,7 @@ class PlotPanel : public QWidget {
     void drawDiagnostic(DiagnosticPlot& d, double x_max);
 
     void drawCompare(double x_max);
+    void drawScan(const Frame& frame);
 
     std::vector<filter::StepStats> stats_;
     Plot n_eff_, ms_, diversity_, error_;
@@ -101,6 +110,11 @@ class PlotPanel : public QWidget {
     std::vector<filter::StepStats> compare_stats_;
     QtCharts::QLineSeries *compare_n_eff_ = nullptr, *compare_ms_ = nullptr,
                           *compare_diversity_ = nullptr;
+    /// The scan inspector: the current scan's ranges against the beam angle.
+    Plot scan_;
+    QtCharts::QScatterSeries *scan_no_return_ = nullptr, *scan_invalid_ = nullptr,
+                             *scan_returns_ = nullptr;
+    ScanCounts scan_counts_;
     DiagnosticPlot diagnostic_[2];
     QStringList diagnostic_names_;
     std::vector<bool> diagnostic_is_mean_;

@@ -35,6 +35,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowTest.RealTimePacingPlaysOnWhereTheLogsClockJumps
               MainWindowTest.SelectedParticleShowsItsMatchRegionAndGaussian
               MainWindowTest.ParticlesAreClickableAtEveryZoom
+              MainWindowTest.ScanInspectorMarksNoReturnAndInvalidBeams
               LiveWindowTest.SimulatedRobotDrivenByKeysAndPadStopsOnRelease
               LiveWindowTest.TourFromTheMenuEndsTheSessionAndSavesTheMap
               LiveWindowTest.ClosingTheWindowMidSessionSavesEverything

@@ -706,3 +706,48 @@ TEST_F(MainWindowTest, ParticlesAreClickableAtEveryZoom) {
     EXPECT_FALSE(window_->inspectorText().startsWith("particle"))
         << window_->inspectorText().toStdString();
 }
+
+// The scan inspector plots the current scan's ranges by beam angle and tells the beams that
+// returned from those without a return (at the sensor's range) and the invalid ones (NaN,
+// negative): a 4-beam CARMEN log with one of each, then aces.
+TEST_F(MainWindowTest, ScanInspectorMarksNoReturnAndInvalidBeams) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString tiny = dir.filePath("tiny.log");
+    {
+        QFile f(tiny);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(
+            "PARAM robot_front_laser_max 10.0 nohost 0\n"
+            "ODOM 0 0 0 0 0 0 1.0 nohost 1.0\n"
+            "FLASER 4 1.5 nan 10.0 -1 9 9 9 7 7 7 1.5 nohost 1.5\n"
+            "ODOM 2 4 1.0 0 0 0 2.0 nohost 2.0\n"
+            "FLASER 4 0.005 2 3 4 9 9 9 7 7 7 3.0 nohost 3.0\n");
+    }
+    open(tiny);
+    stepTo(1);
+    PlotPanel* plots = window_->plotPanel();
+    ASSERT_TRUE(test::waitFor([&] { return plots->scanCounts().returns > 0; }));
+    EXPECT_EQ(plots->scanCounts().returns, 1);
+    EXPECT_EQ(plots->scanCounts().no_return, 1);  // 10.0: the sensor's maximum
+    EXPECT_EQ(plots->scanCounts().invalid, 2);    // nan, -1
+    EXPECT_TRUE(plots->scanTitle().contains("scan 1: 1 returns, 1 no return"))
+        << plots->scanTitle().toStdString();
+
+    window_->openLog(test::dataset("aces.clf.gz"));
+    ASSERT_TRUE(test::waitFor([&] {
+        return window_->currentLog().endsWith("radish/aces.clf.gz") && window_->lastFrame() &&
+               window_->processedSteps() == 0;
+    }));
+    stepTo(5);
+    const auto& scan = window_->lastFrame()->step->scan;
+    int valid = 0;
+    for (unsigned char v : scan.valid) valid += v ? 1 : 0;
+    EXPECT_EQ(plots->scanCounts().returns, valid);
+    EXPECT_EQ(
+        plots->scanCounts().returns + plots->scanCounts().no_return + plots->scanCounts().invalid,
+        static_cast<int>(scan.size()));
+    EXPECT_TRUE(plots->scanTitle().startsWith("scan 5:")) << plots->scanTitle().toStdString();
+    test::screenshot(window_.get(), "main_window_scan_inspector");
+    test::screenshot(plots, "plot_panel_scan_inspector");
+}
