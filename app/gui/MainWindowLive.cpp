@@ -114,9 +114,9 @@ void MainWindow::startLive(const live::LiveConfig& config) {
     }
     filter_panel_->markApplied();
     stopCompare();
-    session_ = ++next_session_;
-    const quint64 session = session_;
-    clearViewsForNewLog();
+    // The log shown stays until the devices answer (onLogOpened then clears the views and takes
+    // the new session's id): a start that fails leaves it as it was.
+    const quint64 session = ++next_session_;
     const QString dir = newLiveFolder();
     live_starting_ = true;
     updateLiveActions();
@@ -224,7 +224,11 @@ void MainWindow::onLiveFailed() {
     // openLive() failed before the session started (the error dialog says why).
     if (!live_starting_) return;
     live_starting_ = false;
-    step_label_->setText(tr("no log"));
+    summary_->setPlainText(log_summary_);  // it said "Connecting ..."
+    if (last_frame_)
+        updateStepLabel();
+    else
+        step_label_->setText(tr("no log"));
     updateLiveActions();
 }
 

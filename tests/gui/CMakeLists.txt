@@ -45,6 +45,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               LiveWindowTest.StoppedSessionCountsTheStepsItRecorded
               LiveWindowTest.ALiveSessionEndsTheComparisonOfTheLogBefore
               LiveWindowTest.ALiveConfigsFilterAndDurationAreThoseRun
+              LiveWindowTest.AFailedLiveStartKeepsTheLogShown
               MainWindowFilesTest.DragEnterAcceptsOnlyLocalFiles MainWindowFilesTest.DropOpensLogs
               MainWindowFilesTest.DropOfNonLogShowsDialog
               MainWindowFilesTest.OpenDialogOpensTheTypedPath

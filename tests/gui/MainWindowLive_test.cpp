@@ -19,6 +19,7 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QLabel>
 #include <QMessageBox>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -283,6 +284,41 @@ TEST_F(LiveWindowTest, DevicesThatDoNotAnswerGiveADialog) {
     visibleErrorBox(window_.get())->close();
     // Still alive: the simulated robot starts.
     startSimulated(2);
+}
+
+// A live start whose devices do not answer leaves the log shown as it was: its map, its summary,
+// its step, and it steps on (the views were cleared before the devices were asked).
+TEST_F(LiveWindowTest, AFailedLiveStartKeepsTheLogShown) {
+    window_->openLog(test::dataset("aces.clf.gz"));
+    ASSERT_TRUE(test::waitFor([&] { return window_->lastFrame() != nullptr; }, 30000));
+    for (std::size_t n = 1; n <= 5; ++n) {
+        window_->stepOnce();
+        ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == n; }));
+    }
+    const QString summary = window_->summaryText();
+    const QImage map_before = window_->lastFrame()->map_image;
+    QTemporaryDir dir;
+    const QString config = dir.filePath("hw.yaml");
+    {
+        std::ofstream out(config.toStdString());
+        out << "connect_timeout_s: 0.5\nkobuki: {port: /nonexistent/kobuki}\n"
+               "lidar: {driver: hokuyo, port: /nonexistent/ttyACM0}\n";
+    }
+    window_->connectRobot(config);
+    ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) != nullptr; }, 20000));
+    visibleErrorBox(window_.get())->close();
+    ASSERT_TRUE(test::waitFor([&] { return action("startSimulatedRobot")->isEnabled(); }, 5000));
+    EXPECT_EQ(window_->summaryText(), summary);
+    EXPECT_TRUE(window_->currentLog().endsWith("aces.clf.gz"));
+    ASSERT_TRUE(window_->lastFrame());
+    EXPECT_EQ(window_->processedSteps(), 5u);
+    EXPECT_EQ(window_->lastFrame()->map_image, map_before);
+    auto* step = window_->findChild<QLabel*>("stepLabel");
+    ASSERT_NE(step, nullptr);
+    EXPECT_TRUE(step->text().startsWith("step 5 / ")) << step->text().toStdString();
+    window_->stepOnce();
+    EXPECT_TRUE(test::waitFor([&] { return window_->processedSteps() == 6; }));
+    test::screenshot(window_.get(), "live_failed_start_keeps_the_log");
 }
 
 // A live config is run as `rbpf live CONFIG` runs it: its filter settings are shown in the
