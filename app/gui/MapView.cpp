@@ -112,8 +112,13 @@ void MapView::drawScaleBar(QPainter& painter) const {
     painter.drawLine(a, b);
     painter.setPen(QPen(Qt::white, 3.0, Qt::SolidLine, Qt::FlatCap));
     painter.drawLine(a, b);
+    // White on a dark outline: readable over the dark background and over light map alike.
+    const QPointF at(a.x(), a.y() - 6.0);
+    painter.setPen(Qt::black);
+    for (const QPointF d : {QPointF(-1, 0), QPointF(1, 0), QPointF(0, -1), QPointF(0, 1)})
+        painter.drawText(at + d, label);
     painter.setPen(Qt::white);
-    painter.drawText(QPointF(a.x(), a.y() - 6.0), label);
+    painter.drawText(at, label);
 }
 
 void MapView::drawLegend(QPainter& painter) const {
