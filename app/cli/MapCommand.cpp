@@ -7,6 +7,9 @@
 #include <rbpf/run/MapConfig.h>
 #include <rbpf/run/Session.h>
 
+#include <pthread.h>
+
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -19,7 +22,15 @@ namespace {
 constexpr const char* kMapUsage =
     "usage: rbpf map INPUT --out DIR [--filter F] [--particles N] [--seed S] [--config C.yaml]\n"
     "                [--set key=value]... [--plugin-path DIR]... [--strict] [--quiet]\n"
-    "                [--print-config]\n";
+    "                [--print-config]\n"
+    "  SIGINT or SIGTERM: the outputs of the scans mapped so far are written, exit 4 (a second\n"
+    "  signal stops at once)\n";
+
+// SIGINT or SIGTERM: the step in hand is finished and the outputs of what was mapped are
+// written (exit 4); a second signal of either kind ends the process at once. Both are blocked
+// while the run goes (in every thread: the engine's workers inherit the mask) and taken between
+// steps with sigtimedwait, so neither can land in a worker thread or in the middle of a step.
+constexpr int kExitInterrupted = 4;
 
 run::MapConfig buildConfig(const Args& args) {
     run::MapConfig config;
@@ -68,13 +79,33 @@ int runMap(const std::vector<std::string>& argv) {
     const std::string input = args.positional().front();
     const bool quiet = args.flag("quiet");
 
+    sigset_t stop_signals, before;
+    sigemptyset(&stop_signals);
+    sigaddset(&stop_signals, SIGINT);
+    sigaddset(&stop_signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop_signals, &before);
     const auto session = run::Session::openLog(input, config, registry);
     ProgressLine progress(!quiet);
-    while (const auto stats = session->step())
+    int signal = 0;
+    const timespec now{0, 0};
+    while (const auto stats = session->step()) {
         progress.update(session->processed(), session->progress(), stats->n_eff, stats->particles);
+        if ((signal = sigtimedwait(&stop_signals, nullptr, &now)) > 0) break;
+    }
+    if (signal < 0) signal = 0;
+    // From here a signal takes its default action: it ends the process at once.
+    pthread_sigmask(SIG_SETMASK, &before, nullptr);
     progress.finish();
+    if (signal)
+        session->requestStop(signal == SIGINT ? "interrupted (SIGINT)" : "interrupted (SIGTERM)");
     const double wall = session->elapsedSeconds();
     session->finish(*out);
+    if (signal) {
+        std::fprintf(stderr, "rbpf map: %s after %zu scans; their outputs are in %s\n",
+                     session->stopReason().c_str(), session->processed(), out->c_str());
+        std::printf("%s\n", (std::filesystem::path(*out) / "map.png").string().c_str());
+        return kExitInterrupted;
+    }
 
     if (!quiet) {
         const std::size_t steps = session->processed();

@@ -32,6 +32,7 @@ class MapView : public QWidget {
     void setFrame(FramePtr frame);
     /// Ground truth already expressed in the map frame (empty: none drawn).
     void setReference(std::vector<TimedPose> reference);
+    const std::vector<TimedPose>& reference() const { return reference_; }
     void setLayers(bool particles, bool best_path, bool odometry, bool reference, bool scan);
     /// A caption drawn at the top left (a comparison's "left: <filter>"); empty: none.
     void setCaption(const QString& caption);

@@ -340,8 +340,11 @@ TEST_F(MainWindowTest, CompareInLockstep) {
     }));
     EXPECT_FALSE(window_->lastCompareFrame()->map_image.isNull());
     EXPECT_EQ(window_->lastCompareFrame()->snapshot->step, 12u);
-    // Both runs score against aces.ref.txt at the same step.
+    // Both runs score against aces.ref.txt at the same step, each pane with the reference drawn
+    // in its own map frame.
     const QString summary = label->text();
+    EXPECT_FALSE(window_->compareView()->reference().empty());
+    EXPECT_FALSE(window_->mapView()->reference().empty());
     EXPECT_TRUE(summary.contains(QString::fromStdString(right))) << summary.toStdString();
     EXPECT_TRUE(summary.contains("ATE RMSE")) << summary.toStdString();
     // Seeking back moves both.

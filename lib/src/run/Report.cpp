@@ -80,6 +80,7 @@ std::string buildReportJson(const ReportInputs& in) {
     Json& params = run["params"] = Json::object();
     for (const auto& [name, v] : in.params->values()) params[name] = exporter::paramJson(v);
     j["source"]["min_range"] = in.config->source.min_range;
+    j["stop_reason"] = in.stop_reason;
 
     Json& t = j["totals"];
     t["steps"] = rec.steps.size();

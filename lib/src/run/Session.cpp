@@ -253,6 +253,7 @@ void Session::finish(const std::string& dir) {
     report.memory = runner_->engine().memory();
     report.usage = currentResourceUsage();
     report.wall_seconds = wall;
+    report.stop_reason = stopReason();
     writeTextFile((std::filesystem::path(dir) / "report.json").string(), buildReportJson(report));
     if (extension_) extension_->finish(dir, *this);
 }

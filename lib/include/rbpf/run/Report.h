@@ -19,10 +19,11 @@ struct ReportInputs {
     filter::MemoryStats memory;
     ResourceUsage usage;
     double wall_seconds = 0.0;
+    std::string stop_reason;  ///< why the run ended (Session::stopReason)
 };
 
-/// report.json: inputs, parameters, seed, per-step stats and totals (wall and CPU seconds,
-/// peak memory, map bytes per particle, resampling count).
+/// report.json: inputs, parameters, seed, why the run ended, per-step stats and totals (wall and
+/// CPU seconds, peak memory, map bytes per particle, resampling count).
 std::string buildReportJson(const ReportInputs& in);
 
 }  // namespace rbpf::run

@@ -1,0 +1,98 @@
+// `rbpf map` stopped by SIGTERM or SIGINT keeps its work: the step in hand is finished, every
+// output of what was mapped is written, report.json says why it stopped, exit 4. A second signal
+// (of either kind) ends the process at once.
+#include "Datasets.h"
+#include "ReadFile.h"
+#include "TempDir.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+namespace {
+
+// Starts `rbpf map` on intel at 30 particles into `out` (stderr to `log`); returns its pid.
+pid_t startMap(const std::string& out, const std::string& log) {
+    const std::string exe = std::string(RBPF_BIN_DIR) + "/rbpf";
+    const std::string input = rbpf::test::radish("intel.clf.gz");
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        std::freopen(log.c_str(), "w", stderr);
+        std::freopen("/dev/null", "w", stdout);
+        ::execl(exe.c_str(), exe.c_str(), "map", input.c_str(), "--out", out.c_str(), "--particles",
+                "30", "--set", "output.octomap=false", static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    return pid;
+}
+
+// Waits up to 60 s for `pid`; its wait status, or -1 (then it is killed).
+int reap(pid_t pid) {
+    int status = 0;
+    for (int i = 0; i < 3000; ++i) {
+        if (::waitpid(pid, &status, WNOHANG) == pid) return status;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    return -1;
+}
+
+std::size_t lines(const std::string& path) {
+    std::ifstream in(path);
+    std::size_t n = 0;
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] != '#') ++n;
+    return n;
+}
+
+}  // namespace
+
+TEST(MapInterruptCli, SigtermWritesWhatWasMappedAndSaysSo) {
+    rbpf::test::TempDir dir;
+    const std::string out = dir.file("intel");
+    const pid_t pid = startMap(out, dir.file("stderr"));
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    ::kill(pid, SIGTERM);
+    const int status = reap(pid);
+    const std::string err = rbpf::test::readFile(dir.file("stderr"));
+    ASSERT_TRUE(WIFEXITED(status)) << "status " << status << ": " << err;
+    EXPECT_EQ(WEXITSTATUS(status), 4) << err;
+    EXPECT_NE(err.find("interrupted (SIGTERM) after"), std::string::npos) << err;
+    for (const char* f : {"map.png", "map.pgm", "map.yaml", "trajectory.txt", "trajectory.tum",
+                          "trajectory-online.txt", "odometry.txt", "report.json"})
+        EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+    const auto report = nlohmann::json::parse(rbpf::test::readFile(out + "/report.json"));
+    EXPECT_EQ(report["stop_reason"], "interrupted (SIGTERM)");
+    const std::size_t steps = report["totals"]["steps"].get<std::size_t>();
+    std::printf("intel, 30 particles, SIGTERM after 3 s: %zu of 910 scans mapped and written\n",
+                steps);
+    EXPECT_GT(steps, 5u);
+    EXPECT_LT(steps, 910u);
+    EXPECT_EQ(lines(out + "/trajectory-online.txt"), steps);
+    EXPECT_EQ(lines(out + "/odometry.txt"), steps);
+}
+
+TEST(MapInterruptCli, ASecondSignalStopsAtOnce) {
+    rbpf::test::TempDir dir;
+    const std::string out = dir.file("intel");
+    const pid_t pid = startMap(out, dir.file("stderr"));
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    ::kill(pid, SIGINT);
+    ::kill(pid, SIGTERM);  // while the first is still being handled
+    const int status = reap(pid);
+    ASSERT_TRUE(WIFSIGNALED(status))
+        << "status " << status << ": " << rbpf::test::readFile(dir.file("stderr"));
+    EXPECT_TRUE(WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGINT) << WTERMSIG(status);
+}
