@@ -116,9 +116,10 @@ TEST(LiveCli, SimulatedTourMapsTheWorldAndReplaysToTheSameTrajectory) {
         runCommand("timeout 60 " + rbpfExe() + " live " + shellQuote(dir.file("live.yaml")) +
                    " --simulated --out " + shellQuote(out) + " --particles 30 --seed 3");
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    for (const char* f : {"map.png", "map.pgm", "map.yaml", "trajectory.txt", "trajectory.tum",
-                          "trajectory-online.txt", "odometry.txt", "report.json", "live.rawlog",
-                          "live.json", "ground-truth.txt"})
+    for (const char* f :
+         {"map.png", "map.pgm", "map.yaml", "map.gridmap", "map.simplemap", "trajectory.txt",
+          "trajectory.tum", "trajectory-online.txt", "odometry.txt", "report.json", "live.rawlog",
+          "live.json", "ground-truth.txt"})
         EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
     const std::string live = readFile(out + "/live.json");
     EXPECT_NE(live.find("\"tour_complete\": true"), std::string::npos) << live;

@@ -1,4 +1,5 @@
 target_sources(rbpf_core PRIVATE
+  MrptMapFiles.cpp
   ParamJson.cpp
   TrajectoryWriter.cpp
   MapImage.cpp

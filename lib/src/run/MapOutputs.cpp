@@ -1,5 +1,6 @@
 #include <rbpf/core/Errors.h>
 #include <rbpf/export/MapImage.h>
+#include <rbpf/export/MrptMapFiles.h>
 #include <rbpf/export/OctomapExport.h>
 #include <rbpf/export/TrajectoryWriter.h>
 #include <rbpf/run/MapOutputs.h>
@@ -34,6 +35,10 @@ void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state
         octo.column_height = config.octomap_height;
         exporter::writeOctomap(*final_state.map, file("map.bt"), octo);
     }
+    exporter::writeGridmap(*final_state.map, file("map.gridmap"));
+    // The final path pairs with the scans when it has one pose per step (every filter's does).
+    if (final_state.best_path.size() == record.observations.size())
+        exporter::writeSimplemap(final_state.best_path, record.observations, file("map.simplemap"));
     exporter::writeTrajectory(file("trajectory.txt"), final_state.best_path);
     exporter::writeTum(file("trajectory.tum"), final_state.best_path);
     exporter::writeTrajectory(file("trajectory-online.txt"), record.online);

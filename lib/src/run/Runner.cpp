@@ -27,6 +27,7 @@ std::optional<filter::StepStats> Runner::step() {
     record_.steps.push_back(stats);
     record_.online.push_back({s->timestamp, stats.best_pose});
     record_.odometry.push_back({s->timestamp, s->odometry});
+    record_.observations.push_back(s->observation);
     last_step_ = std::make_shared<const io::Step>(std::move(*s));
     return stats;
 }
@@ -37,6 +38,7 @@ void Runner::rewindRecord(std::size_t steps, std::shared_ptr<const io::Step> las
     record_.steps.resize(steps);
     record_.online.resize(steps);
     record_.odometry.resize(steps);
+    record_.observations.resize(steps);
 }
 
 }  // namespace rbpf::run

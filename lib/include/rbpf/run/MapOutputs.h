@@ -9,9 +9,9 @@
 namespace rbpf::run {
 
 /// Writes the `rbpf map` output folder (created if missing): map.png, map.pgm + map.yaml,
-/// map.bt (when config.write_octomap), trajectory.txt, trajectory.tum, trajectory-online.txt,
-/// odometry.txt. report.json is written separately (buildReportJson). Throws IoError naming the
-/// file that cannot be written.
+/// map.bt (when config.write_octomap), map.gridmap and map.simplemap (MRPT's own files),
+/// trajectory.txt, trajectory.tum, trajectory-online.txt, odometry.txt. report.json is written
+/// separately (buildReportJson). Throws IoError naming the file that cannot be written.
 void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state,
                      const RunRecord& record, const MapConfig& config);
 
