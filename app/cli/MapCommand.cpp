@@ -24,13 +24,16 @@ constexpr const char* kMapUsage =
     "                [--set key=value]... [--plugin-path DIR]... [--strict] [--quiet]\n"
     "                [--print-config]\n"
     "  SIGINT or SIGTERM: the outputs of the scans mapped so far are written, exit 4 (a second\n"
-    "  signal stops at once)\n";
+    "  signal stops at once). A log cut short or corrupt part-way: the scans before the error\n"
+    "  are mapped, exit 5 (--strict: exit 2, nothing written)\n";
 
 // SIGINT or SIGTERM: the step in hand is finished and the outputs of what was mapped are
 // written (exit 4); a second signal of either kind ends the process at once. Both are blocked
 // while the run goes (in every thread: the engine's workers inherit the mask) and taken between
 // steps with sigtimedwait, so neither can land in a worker thread or in the middle of a step.
 constexpr int kExitInterrupted = 4;
+/// The log was cut short or corrupt part-way: what was read before it is mapped.
+constexpr int kExitInputCut = 5;
 
 run::MapConfig buildConfig(const Args& args) {
     run::MapConfig config;
@@ -105,6 +108,14 @@ int runMap(const std::vector<std::string>& argv) {
                      session->stopReason().c_str(), session->processed(), out->c_str());
         std::printf("%s\n", (std::filesystem::path(*out) / "map.png").string().c_str());
         return kExitInterrupted;
+    }
+    if (!session->inputError().empty()) {
+        std::fprintf(stderr,
+                     "rbpf map: %s\nrbpf map: the %zu scans read before it are mapped; their "
+                     "outputs are in %s (--strict makes this an error)\n",
+                     session->inputError().c_str(), session->processed(), out->c_str());
+        std::printf("%s\n", (std::filesystem::path(*out) / "map.png").string().c_str());
+        return kExitInputCut;
     }
 
     if (!quiet) {

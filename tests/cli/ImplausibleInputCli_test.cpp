@@ -2,13 +2,14 @@
 // max_map_extent, instead of std::bad_alloc or tens of GB. Each log is the first 400 lines of
 // aces with one line changed. The commands run under a 4 GB address-space limit, so a regression
 // fails with an allocation error rather than taking the machine.
-#include <ReadFile.h>
-#include <RunCommand.h>
-#include <TempDir.h>
 #include "Datasets.h"
+#include "ReadFile.h"
+#include "RunCommand.h"
+#include "TempDir.h"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -152,13 +153,27 @@ TEST(ImplausibleInputCli, MapBeyondMaxMapExtentStopsNamingTheStep) {
 }
 
 /// Maps aces with field `index` of line `line` set to `value`: exit 2, "LOG:LINE: message".
+// A record no policy can use, part-way through the log: the scans before it are mapped and
+// written, the error is named, exit 5; with --strict it is the error it was (exit 2, nothing
+// written).
 void expectErrorAt(std::size_t line, std::size_t index, const std::string& value,
                    const std::string& message) {
     const std::string log = logWith("error.clf", line, withField(line, index, value));
-    const auto r = map(log, outDir("error-out"));
-    EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find(log + ":" + std::to_string(line) + ": " + message), std::string::npos)
-        << r.output;
+    const std::string where = log + ":" + std::to_string(line) + ": " + message;
+    const std::string out = outDir("error-out");
+    const auto r = map(log, out);
+    EXPECT_EQ(r.exit_code, 5) << r.output;
+    EXPECT_NE(r.output.find(where), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("scans read before it are mapped"), std::string::npos) << r.output;
+    EXPECT_TRUE(std::filesystem::exists(out + "/map.png"));
+    EXPECT_NE(rbpf::test::readFile(out + "/report.json")
+                  .find("\"stop_reason\": \"input ended early: " + where),
+              std::string::npos);
+    const std::string strict_out = outDir("error-strict-out");
+    const auto strict = map(log, strict_out, "--strict");
+    EXPECT_EQ(strict.exit_code, 2) << strict.output;
+    EXPECT_NE(strict.output.find(where), std::string::npos) << strict.output;
+    EXPECT_FALSE(std::filesystem::exists(strict_out + "/map.png"));
 }
 
 TEST(ImplausibleInputCli, NonFiniteScanTimestampIsAnErrorNamingTheLine) {

@@ -1,6 +1,7 @@
-// `rbpf map` stopped by SIGTERM or SIGINT keeps its work: the step in hand is finished, every
-// output of what was mapped is written, report.json says why it stopped, exit 4. A second signal
-// (of either kind) ends the process at once.
+// `rbpf map` keeps its work. Stopped by SIGTERM or SIGINT: the step in hand is finished, every
+// output of what was mapped is written, report.json says why it stopped, exit 4; a second signal
+// (of either kind) ends the process at once. A log cut short: what was read before the cut is
+// mapped, exit 5.
 #include "Datasets.h"
 #include "ReadFile.h"
 #include "TempDir.h"
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -96,4 +98,43 @@ TEST(MapInterruptCli, ASecondSignalStopsAtOnce) {
     ASSERT_TRUE(WIFSIGNALED(status))
         << "status " << status << ": " << rbpf::test::readFile(dir.file("stderr"));
     EXPECT_TRUE(WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGINT) << WTERMSIG(status);
+}
+
+// A gzip log cut short (a copy that did not finish): the scans before the cut are mapped and
+// written, the cut is named, exit 5; --strict makes it the error it was (exit 2, nothing written).
+TEST(MapCutLogCli, ALogCutShortMapsWhatWasReadable) {
+    rbpf::test::TempDir dir;
+    const std::string cut = dir.file("intel-cut.clf.gz");
+    {
+        std::ifstream in(rbpf::test::radish("intel.clf.gz"), std::ios::binary);
+        std::string bytes(120000, '\0');
+        in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        std::ofstream(cut, std::ios::binary).write(bytes.data(), in.gcount());
+    }
+    const std::string exe = std::string("'") + RBPF_BIN_DIR + "/rbpf' map '" + cut + "'";
+    const std::string out = dir.file("out"), strict_out = dir.file("strict");
+    const auto run = [](const std::string& cmd) {
+        const int status = std::system(cmd.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    };
+    const std::string err = dir.file("err");
+    EXPECT_EQ(run(exe + " --filter basic --particles 2 --quiet --out '" + out + "' 2>'" + err +
+                  "' >/dev/null"),
+              5);
+    const std::string text = rbpf::test::readFile(err);
+    EXPECT_NE(text.find("intel-cut.clf.gz: truncated gzip data"), std::string::npos) << text;
+    const auto report = nlohmann::json::parse(rbpf::test::readFile(out + "/report.json"));
+    const std::size_t steps = report["totals"]["steps"].get<std::size_t>();
+    std::printf(
+        "intel cut at 120000 of %zu bytes: %zu of 910 scans mapped\n",
+        static_cast<std::size_t>(std::filesystem::file_size(rbpf::test::radish("intel.clf.gz"))),
+        steps);
+    EXPECT_GT(steps, 100u);
+    EXPECT_LT(steps, 910u);
+    EXPECT_EQ(lines(out + "/trajectory.txt"), steps);
+    EXPECT_EQ(report["stop_reason"].get<std::string>().rfind("input ended early: ", 0), 0u);
+    EXPECT_EQ(run(exe + " --filter basic --particles 2 --quiet --strict --out '" + strict_out +
+                  "' 2>/dev/null >/dev/null"),
+              2);
+    EXPECT_FALSE(std::filesystem::exists(strict_out + "/map.png"));
 }

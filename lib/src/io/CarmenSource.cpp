@@ -52,7 +52,17 @@ CarmenSource::CarmenSource(const std::string& path, const SourceOptions& options
     bool odom_times_increase = true;
     double last_odom_t = 0.0;
     bool any_message = false;
-    while (in_.readLine(line)) {
+    // A file cut short (or corrupt) part-way is read up to there: the second pass meets the same
+    // error after the scans before it, and the reader's caller decides (run::Session keeps them).
+    const auto readLine = [&]() {
+        try {
+            return in_.readLine(line);
+        } catch (const IoError&) {
+            if (!any_message) throw;  // nothing readable at all: an error at once
+            return false;
+        }
+    };
+    while (readLine()) {
         std::size_t s = line.find_first_not_of(" \t");
         if (s == std::string::npos || line[s] == '#') continue;
         const std::size_t e = line.find_first_of(" \t", s);

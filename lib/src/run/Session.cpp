@@ -33,14 +33,22 @@ std::unique_ptr<Session> Session::openLog(const std::string& path, const MapConf
         std::make_unique<io::SummarizingSource>(io::openSource(path, config.source), path);
     auto cache = std::make_shared<StepCache>(std::move(summarizing));
     std::unique_ptr<io::LogSummary> summary;
+    std::string input_error;
     if (options.read_ahead) {
-        cache->readAll();
+        try {
+            cache->readAll();
+        } catch (const IoError& e) {
+            // As step() does: the Steps read before a cut or a corrupt record are kept.
+            if (cache->cached() == 0 || config.source.limits.strict) throw;
+            input_error = e.what();
+        }
         summary = std::make_unique<io::LogSummary>(
             static_cast<const io::SummarizingSource&>(cache->source()).summary());
     }
     std::unique_ptr<Session> s(
         new Session(std::move(cache), path, config, std::move(registry), options));
     s->summary_ = std::move(summary);
+    s->input_error_ = input_error;
     return s;
 }
 
@@ -118,7 +126,18 @@ std::optional<filter::StepStats> Session::step() {
         at_end_ = true;
         return std::nullopt;
     }
-    std::optional<filter::StepStats> stats = runner_->step();
+    std::optional<filter::StepStats> stats;
+    try {
+        stats = runner_->step();
+    } catch (const IoError& e) {
+        // A log cut short or corrupt part-way (a source error; the engine's are RuntimeErrors):
+        // what was read before it is kept and the run ends there, unless source.strict. A device
+        // source and a run that read nothing yet fail as before.
+        if (processed() == 0 || config_.source.limits.strict || extension_) throw;
+        input_error_ = e.what();
+        at_end_ = true;
+        return std::nullopt;
+    }
     if (!stats) {
         at_end_ = true;
         return std::nullopt;
@@ -225,6 +244,7 @@ std::string Session::stopReason() const {
         std::string r = extension_->stopReason();
         if (!r.empty()) return r;
     }
+    if (!input_error_.empty()) return "input ended early: " + input_error_;
     return "source ended";
 }
 

@@ -9,7 +9,13 @@ StepCache::StepCache(std::unique_ptr<io::Source> source) : source_(std::move(sou
 
 void StepCache::readUpTo(std::size_t index) {
     while (steps_.size() <= index && !ended_) {
-        std::optional<io::Step> s = source_->next();
+        std::optional<io::Step> s;
+        try {
+            s = source_->next();
+        } catch (...) {
+            ended_ = true;  // the source is not read again past an error: the Steps before it stay
+            throw;
+        }
         if (!s) {
             ended_ = true;
             break;

@@ -127,7 +127,12 @@ class Session {
     /// delivers what it holds first.
     void requestStop(const std::string& reason = {});
     bool stopRequested() const;
-    /// Why the run ended: the requested reason, else the extension's, else "source ended".
+    /// The error that ended a log early (cut short, a corrupt record), with its file and line;
+    /// empty when the log was read to its end. The Steps before it are mapped (not with
+    /// config.source.limits.strict: then the error is thrown as before).
+    const std::string& inputError() const { return input_error_; }
+    /// Why the run ended: the requested reason, else the extension's, else "input ended early:
+    /// <inputError()>", else "source ended".
     std::string stopReason() const;
     /// Seconds since the session was created.
     double elapsedSeconds() const;
@@ -156,6 +161,7 @@ class Session {
     CachedSource* cursor_ = nullptr;  ///< owned by runner_ (with checkpoints)
     std::map<std::size_t, std::shared_ptr<const filter::EngineState>> checkpoints_;
     std::size_t first_runs_ = 0;  ///< Steps processed for the first time (not replays)
+    std::string input_error_;
     bool at_end_ = false;
 
     bool playing_ = false;
