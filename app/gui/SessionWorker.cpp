@@ -72,6 +72,11 @@ void SessionWorker::openLog(const QString& path, const SessionConfig& config) {
         warnings->shown = true;
         for (const auto& w : warnings->held) emit inputWarning(QString::fromStdString(w));
         warnings->held.clear();
+        // A log cut short: the Steps before the cut are shown, and the cut is said.
+        if (!session_->inputError().empty())
+            emit inputWarning(QString::fromStdString(
+                session_->inputError() + "; the log ends there: the " +
+                std::to_string(summary.scans) + " scans before it are shown"));
         emitFrame(true);
     } catch (const std::exception& e) {
         fail(e);

@@ -36,6 +36,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowTest.SelectedParticleShowsItsMatchRegionAndGaussian
               MainWindowTest.ParticlesAreClickableAtEveryZoom
               MainWindowTest.ScanInspectorMarksNoReturnAndInvalidBeams
+              MainWindowTest.ALogCutShortOpensWithWhatWasReadable
               LiveWindowTest.SimulatedRobotDrivenByKeysAndPadStopsOnRelease
               LiveWindowTest.TourFromTheMenuEndsTheSessionAndSavesTheMap
               LiveWindowTest.ClosingTheWindowMidSessionSavesEverything

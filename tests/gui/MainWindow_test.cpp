@@ -754,3 +754,25 @@ TEST_F(MainWindowTest, ScanInspectorMarksNoReturnAndInvalidBeams) {
     test::screenshot(window_.get(), "main_window_scan_inspector");
     test::screenshot(plots, "plot_panel_scan_inspector");
 }
+
+// A log cut short (a gzip copy that did not finish) opens with the scans before the cut, and the
+// Log summary says where it ends.
+TEST_F(MainWindowTest, ALogCutShortOpensWithWhatWasReadable) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString cut = dir.filePath("intel-cut.clf.gz");
+    {
+        QFile in(test::dataset("intel.clf.gz"));
+        ASSERT_TRUE(in.open(QIODevice::ReadOnly));
+        QFile out(cut);
+        ASSERT_TRUE(out.open(QIODevice::WriteOnly));
+        out.write(in.read(120000));
+    }
+    open(cut);
+    ASSERT_TRUE(test::waitFor([&] {
+        return window_->summaryText().contains("truncated gzip data");
+    })) << window_->summaryText().toStdString();
+    EXPECT_TRUE(window_->summaryText().contains("scans before it are shown"));
+    stepTo(3);
+    EXPECT_EQ(window_->processedSteps(), 3u);
+}
