@@ -2,6 +2,8 @@
 # The tools live in <prefix>/libexec, beside bin/, in the build tree as in the install tree.
 add_executable(rbpf main.cpp)
 rbpf_target_defaults(rbpf)
+# Only the generated version header: the front door links nothing of the project.
+target_include_directories(rbpf PRIVATE "${CMAKE_BINARY_DIR}/generated/include")
 install(TARGETS rbpf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_library(rbpf_cli_common STATIC Args.cpp ProgressLine.cpp ToolMain.cpp)

@@ -2,6 +2,8 @@
 // tool that runs it, so that `rbpf --help` loads nothing and `rbpf map` does not load the live
 // stack: rbpf-tools (map, eval, convert, info, filters, sim, bench) and rbpf-live (live), both in
 // <prefix>/libexec beside <prefix>/bin (the build tree has the same layout).
+#include <rbpf/plugin/Version.h>
+
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -36,8 +38,12 @@ constexpr const char* kUsage =
     "                                    every dataset x filter x N x seed as rbpf map runs;\n"
     "                                    results.csv, report.md (95 % intervals), plots\n"
     "\n"
+    "  --version                         the version of rbpf and rbpf-studio\n"
+    "\n"
     "exit codes: 0 success, 1 bad usage or config, 2 unreadable or invalid input, 3 runtime "
-    "failure\n";
+    "failure,\n"
+    "4 rbpf map interrupted (outputs written), 5 rbpf map on a log cut short (what was read is\n"
+    "mapped)\n";
 
 /// <this executable's folder>/../libexec/<tool>; empty when /proc/self/exe cannot be read.
 std::string toolPath(const char* tool) {
@@ -58,6 +64,10 @@ int main(int argc, char** argv) {
         return argc < 2 ? 1 : 0;
     }
     const std::string command = argv[1];
+    if (command == "--version" || command == "version") {
+        std::printf("rbpf %s (RBPF Studio)\n", RBPF_STUDIO_VERSION);
+        return 0;
+    }
     const char* tool = nullptr;
     for (const char* c : {"map", "eval", "convert", "info", "filters", "sim", "bench"})
         if (command == c) tool = "rbpf-tools";

@@ -1,23 +1,35 @@
-// rbpf-studio: the desktop application. Usage: rbpf-studio [LOG] [--run-steps N]
-// [--screenshot FILE]; with --screenshot it maps N steps (default 0), saves the window as FILE
-// and exits (0; 2 when the log cannot be opened, with the message on stderr).
+// rbpf-studio: the desktop application. Usage: rbpf-studio [LOG] [--config C.yaml]
+// [--run-steps N] [--screenshot FILE] [--version]; with --screenshot it maps N steps (default 0),
+// saves the window as FILE and exits (0; 2 when the log cannot be opened, with the message on
+// stderr).
 #include "FilterPanel.h"
 #include "MainWindow.h"
+
+#include <rbpf/plugin/Version.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
 
 #include <cstdio>
+#include <cstring>
 
 int main(int argc, char** argv) {
+    // Answered before Qt opens the display, so that it works on a machine without one.
+    for (int i = 1; i < argc; ++i)
+        if (!std::strcmp(argv[i], "--version") || !std::strcmp(argv[i], "-v")) {
+            std::printf("rbpf-studio %s\n", RBPF_STUDIO_VERSION);
+            return 0;
+        }
     QApplication app(argc, argv);
     QApplication::setOrganizationName("rbpf-studio");
     QApplication::setApplicationName("rbpf-studio");
+    QApplication::setApplicationVersion(RBPF_STUDIO_VERSION);
     QCommandLineParser parser;
     parser.setApplicationDescription(
         "RBPF Studio: 2D laser grid mapping with Rao-Blackwellized particle filters");
     parser.addHelpOption();
+    parser.addVersionOption();
     parser.addPositionalArgument("log", "An MRPT rawlog or CARMEN log to open");
     QCommandLineOption plugin_path("plugin-path", "An extra folder of filter plugins", "dir");
     QCommandLineOption run_steps("run-steps", "Play until N steps are mapped, then pause", "N");

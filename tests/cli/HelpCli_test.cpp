@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <string>
 
 using rbpf::test::rbpfExe;
@@ -46,6 +48,14 @@ TEST(HelpCli, EachCommandLoadsOnlyWhatItNeeds) {
     EXPECT_EQ(tools.find("librbpf-live"), std::string::npos) << tools;
     const std::string live = libraries(libexec + "rbpf-live");
     EXPECT_NE(live.find("libmrpt-hwdrivers"), std::string::npos) << live;
+}
+
+TEST(HelpCli, VersionIsPrinted) {
+    const auto r = runCommand(rbpfExe() + " --version");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(std::regex_search(
+        r.output, std::regex("^rbpf [0-9]+\\.[0-9]+\\.[0-9]+ \\(RBPF Studio\\)\n$")))
+        << r.output;
 }
 
 TEST(HelpCli, UnknownCommandIsAUsageError) {

@@ -6,6 +6,7 @@
 #include <QImage>
 #include <QProcess>
 #include <QProcessEnvironment>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -53,6 +54,25 @@ TEST(StudioCommandLine, OpensTheLogGivenOnTheCommandLine) {
     ASSERT_FALSE(image.isNull());
     EXPECT_GT(image.width(), 400);
     EXPECT_GT(image.height(), 300);
+}
+
+TEST(StudioCommandLine, VersionIsPrinted) {
+    QTemporaryDir dir;
+    const StudioRun r = studio({"--version"}, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << r.err.toStdString();
+    // Also with no display at all (a packaging script, a server).
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove("DISPLAY");
+    env.remove("QT_QPA_PLATFORM");
+    p.setProcessEnvironment(env);
+    p.start(RBPF_STUDIO_EXE, {"--version"});
+    ASSERT_TRUE(p.waitForFinished(20000));
+    EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    EXPECT_EQ(QString::fromUtf8(p.readAllStandardOutput()).trimmed(), r.out.trimmed());
+    EXPECT_TRUE(
+        r.out.trimmed().contains(QRegularExpression("^rbpf-studio [0-9]+\\.[0-9]+\\.[0-9]+$")))
+        << r.out.toStdString();
 }
 
 TEST(StudioCommandLine, BadLogAndBadOptionsExitNonZero) {
