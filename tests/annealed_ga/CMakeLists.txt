@@ -6,7 +6,8 @@ rbpf_add_test(annealed_ga_tests
   MoveSweep_test.cpp
   AnnealedGaEngine_test.cpp
   ParticleCount_test.cpp
-  TwoHypotheses_test.cpp)
+  TwoHypotheses_test.cpp
+  DegenerateInput_test.cpp)
 target_link_libraries(annealed_ga_tests PRIVATE rbpf_annealed_ga)
 
 rbpf_add_test(annealed_ga_plugin_tests PluginEndToEnd_test.cpp)

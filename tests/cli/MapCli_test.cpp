@@ -21,13 +21,7 @@ namespace {
 
 const std::string kRadish = std::string(RBPF_DATASETS_DIR) + "/radish/";
 
-std::size_t countDataLines(const fs::path& p) {
-    std::ifstream in(p);
-    std::size_t n = 0;
-    for (std::string line; std::getline(in, line);)
-        if (!line.empty() && line[0] != '#') ++n;
-    return n;
-}
+using rbpf::test::countDataLines;
 
 struct EvalFigures {
     double ate = 1e9, local = 1e9, loop = 1e9;

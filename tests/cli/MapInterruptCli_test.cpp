@@ -49,14 +49,6 @@ int reap(pid_t pid) {
     return -1;
 }
 
-std::size_t lines(const std::string& path) {
-    std::ifstream in(path);
-    std::size_t n = 0;
-    for (std::string line; std::getline(in, line);)
-        if (!line.empty() && line[0] != '#') ++n;
-    return n;
-}
-
 }  // namespace
 
 TEST(MapInterruptCli, SigtermWritesWhatWasMappedAndSaysSo) {
@@ -82,8 +74,8 @@ TEST(MapInterruptCli, SigtermWritesWhatWasMappedAndSaysSo) {
                 steps);
     EXPECT_GT(steps, 5u);
     EXPECT_LT(steps, 910u);
-    EXPECT_EQ(lines(out + "/trajectory-online.txt"), steps);
-    EXPECT_EQ(lines(out + "/odometry.txt"), steps);
+    EXPECT_EQ(rbpf::test::countDataLines(out + "/trajectory-online.txt"), steps);
+    EXPECT_EQ(rbpf::test::countDataLines(out + "/odometry.txt"), steps);
 }
 
 TEST(MapInterruptCli, ASecondSignalStopsAtOnce) {
@@ -131,7 +123,7 @@ TEST(MapCutLogCli, ALogCutShortMapsWhatWasReadable) {
         steps);
     EXPECT_GT(steps, 100u);
     EXPECT_LT(steps, 910u);
-    EXPECT_EQ(lines(out + "/trajectory.txt"), steps);
+    EXPECT_EQ(rbpf::test::countDataLines(out + "/trajectory.txt"), steps);
     EXPECT_EQ(report["stop_reason"].get<std::string>().rfind("input ended early: ", 0), 0u);
     EXPECT_EQ(run(exe + " --filter basic --particles 2 --quiet --strict --out '" + strict_out +
                   "' 2>/dev/null >/dev/null"),

@@ -226,6 +226,67 @@ TEST(BasicEngine, EmptyScanOnlyMovesParticles) {
     EXPECT_EQ(e->snapshot()->best_path.size(), 2u);
 }
 
+// 10^4 steps back and forth along the corridor (2000 weight updates): the log-weights never
+// underflow to a distribution of NaNs, N_eff stays in [1, N], the robot stays in the corridor.
+TEST(BasicEngine, TenThousandStepsKeepAFiniteDistributionAndTheRobotInTheCorridor) {
+    const Recording one_way = simulate();  // 90 steps of 0.1 m
+    auto e = makeBasicEngine(config(2, 4));
+    std::size_t updates = 0;
+    for (std::size_t k = 0; k < 10000; ++k) {
+        // There and back: the odometry and scans of the recording, played forwards then backwards.
+        const std::size_t lap = k / one_way.steps.size(), at = k % one_way.steps.size();
+        rbpf::io::Step step = one_way.steps[lap % 2 == 0 ? at : one_way.steps.size() - 1 - at];
+        step.index = k;
+        step.timestamp = step.scan.timestamp = 100.0 + 0.2 * static_cast<double>(k);
+        const StepStats s = e->process(step);
+        if (k == 0 || (s.flags & StepStats::kSkipped)) continue;  // step 0 only starts the map
+        ++updates;
+        ASSERT_TRUE(std::isfinite(s.n_eff)) << "step " << k;
+        ASSERT_GE(s.n_eff, 1.0 - 1e-9) << "step " << k;
+        ASSERT_LE(s.n_eff, 4.0 + 1e-9) << "step " << k;
+    }
+    EXPECT_GT(updates, 1000u);
+    const auto snap = e->snapshot();
+    double sum = 0.0;
+    for (const auto& p : snap->particles) {
+        ASSERT_TRUE(std::isfinite(p.weight));
+        ASSERT_TRUE(std::isfinite(p.pose.x) && std::isfinite(p.pose.y));
+        sum += p.weight;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+    const Pose2 end = snap->best_path.back().pose;
+    EXPECT_GT(end.x, -0.5);
+    EXPECT_LT(end.x, 12.5);
+    EXPECT_LT(std::fabs(end.y), 2.0);
+}
+
+// A log whose first records carry no odometry (a driver that starts late): those steps are
+// flagged, the filter holds still on them and carries on once odometry arrives.
+TEST(BasicEngine, FirstStepsWithoutOdometryAreFlaggedAndHarmless) {
+    Recording run = simulate();
+    for (std::size_t k = 0; k < 3; ++k) {
+        run.steps[k].has_odometry = false;
+        run.steps[k].odometry = Pose2{};
+    }
+    auto e = makeBasicEngine(config(3, 5));
+    for (std::size_t k = 0; k < run.steps.size(); ++k) {
+        const StepStats s = e->process(run.steps[k]);
+        EXPECT_EQ((s.flags & StepStats::kNoOdometry) != 0, k < 3) << "step " << k;
+        ASSERT_TRUE(std::isfinite(s.best_pose.x) && std::isfinite(s.best_pose.theta)) << k;
+    }
+    const auto snap = e->snapshot();
+    EXPECT_EQ(snap->best_path.size(), run.steps.size());
+    // From the first step with odometry on, the path travels as the robot did, no worse than
+    // the odometry (5 % long, drifting) does.
+    const auto error = [&](const Pose2& from, const Pose2& to) {
+        const Pose2 moved = to.ominus(from), truly = run.truth.back().ominus(run.truth[3]);
+        return std::hypot(moved.x - truly.x, moved.y - truly.y);
+    };
+    const double filter_error = error(snap->best_path[3].pose, snap->best_path.back().pose);
+    const double odometry_error = error(run.steps[3].odometry, run.steps.back().odometry);
+    EXPECT_LE(filter_error, odometry_error + 0.05) << "odometry " << odometry_error;
+}
+
 TEST(BasicEngine, RestoredStateReplaysToTheSamePath) {
     const Recording run = simulate();
     auto e = makeBasicEngine(config(4, 12));

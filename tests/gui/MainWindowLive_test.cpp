@@ -80,6 +80,15 @@ QMessageBox* visibleErrorBox(QWidget* w) {
     return nullptr;
 }
 
+// A hardware config whose devices are not there (the connection times out after 0.5 s).
+QString writeUnreachableRobot(const QTemporaryDir& dir) {
+    const QString config = dir.filePath("hw.yaml");
+    std::ofstream out(config.toStdString());
+    out << "connect_timeout_s: 0.5\nkobuki: {port: /nonexistent/kobuki}\n"
+           "lidar: {driver: hokuyo, port: /nonexistent/ttyACM0}\n";
+    return config;
+}
+
 double distance(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 }  // namespace
@@ -257,12 +266,7 @@ TEST_F(LiveWindowTest, ClosingTheWindowWhileDrivingSavesEverything) {
 
 TEST_F(LiveWindowTest, DevicesThatDoNotAnswerGiveADialog) {
     QTemporaryDir dir;
-    const QString config = dir.filePath("hw.yaml");
-    {
-        std::ofstream out(config.toStdString());
-        out << "connect_timeout_s: 0.5\nkobuki: {port: /nonexistent/kobuki}\n"
-               "lidar: {driver: hokuyo, port: /nonexistent/ttyACM0}\n";
-    }
+    const QString config = writeUnreachableRobot(dir);
     window_->connectRobot(config);
     ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) != nullptr; }, 20000));
     EXPECT_TRUE(
@@ -298,12 +302,7 @@ TEST_F(LiveWindowTest, AFailedLiveStartKeepsTheLogShown) {
     const QString summary = window_->summaryText();
     const QImage map_before = window_->lastFrame()->map_image;
     QTemporaryDir dir;
-    const QString config = dir.filePath("hw.yaml");
-    {
-        std::ofstream out(config.toStdString());
-        out << "connect_timeout_s: 0.5\nkobuki: {port: /nonexistent/kobuki}\n"
-               "lidar: {driver: hokuyo, port: /nonexistent/ttyACM0}\n";
-    }
+    const QString config = writeUnreachableRobot(dir);
     window_->connectRobot(config);
     ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) != nullptr; }, 20000));
     visibleErrorBox(window_.get())->close();

@@ -17,4 +17,13 @@ inline std::string readFile(const std::filesystem::path& path) {
     return text.str();
 }
 
+/// The lines of `path` that are neither empty nor comments (#): rows of a trajectory file.
+inline std::size_t countDataLines(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::size_t n = 0;
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] != '#') ++n;
+    return n;
+}
+
 }  // namespace rbpf::test
