@@ -6,10 +6,12 @@
 #include <rbpf/bench/BenchSpec.h>
 #include <rbpf/core/Errors.h>
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -120,6 +122,23 @@ int runBench(const std::vector<std::string>& argv) {
     bench::resolveDatasets(spec, options.out_dir, options.datasets_dir);
     bench::BenchContext context = bench::collectContext(spec, options);
 
+    // SIGINT or SIGTERM: no new run starts, the running ones write what they mapped, and the
+    // report is written for the runs that finished (exit 4); a second signal ends the bench.
+    sigset_t stop_signals, before;
+    sigemptyset(&stop_signals);
+    sigaddset(&stop_signals, SIGINT);
+    sigaddset(&stop_signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop_signals, &before);
+    int signal = 0;
+    options.interrupted = [&] {
+        const timespec now{0, 0};
+        if (signal == 0 && sigtimedwait(&stop_signals, nullptr, &now) > 0) {
+            signal = 1;
+            pthread_sigmask(SIG_SETMASK, &before, nullptr);
+        }
+        return signal != 0;
+    };
+
     const bool quiet = args.flag("quiet");
     BenchProgress progress(!quiet);
     const auto start = std::chrono::steady_clock::now();
@@ -139,8 +158,18 @@ int runBench(const std::vector<std::string>& argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     bench::writeBenchOutputs(spec, context, results, options.out_dir);
 
-    std::size_t failed = 0;
-    for (const auto& r : results) failed += !r.ok;
+    pthread_sigmask(SIG_SETMASK, &before, nullptr);
+    std::size_t failed = 0, finished = 0;
+    for (const auto& r : results) {
+        failed += !r.ok;
+        finished += r.ok;
+    }
+    if (signal) {
+        std::fprintf(stderr,
+                     "rbpf bench: interrupted: %zu of %zu runs finished; wrote %s/report.md\n",
+                     finished, results.size(), options.out_dir.c_str());
+        return 4;
+    }
     if (!quiet)
         std::fprintf(stderr, "rbpf bench: %zu runs, %zu failed, %.0f s; wrote %s/report.md\n",
                      results.size(), failed, context.wall_seconds, options.out_dir.c_str());

@@ -8,3 +8,5 @@ target_include_directories(bench_report_json_test PRIVATE "${CMAKE_SOURCE_DIR}/l
 rbpf_add_test(bench_shipped_specs_test ShippedSpecs_test.cpp)
 target_compile_definitions(bench_shipped_specs_test PRIVATE
   RBPF_BENCH_SPEC_DIR="${CMAKE_SOURCE_DIR}/bench")
+rbpf_add_test(bench_interrupt_cli_test BenchInterruptCli_test.cpp)
+add_dependencies(bench_interrupt_cli_test rbpf)

@@ -53,6 +53,9 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& out_file,
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
+    // The run inherits the bench's signal mask: with SIGINT and SIGTERM blocked (an interrupted
+    // bench), a signal sent while the run is still starting waits for `rbpf map` to take it
+    // between steps instead of killing it before it could write anything.
     pid_t pid = -1;
     const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
@@ -297,7 +300,15 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
     std::vector<std::pair<pid_t, Job>> running;
     const std::size_t jobs = std::max<std::size_t>(1, options.jobs);
     if (progress) progress(done, total, 0);
+    bool stopping = false;
     while (!pending.empty() || !running.empty()) {
+        if (!stopping && options.interrupted && options.interrupted()) {
+            stopping = true;
+            for (const Job& job : pending)
+                results[job.index].error = "not run: the bench was interrupted";
+            pending.clear();
+            for (const auto& [pid, job] : running) ::kill(pid, SIGTERM);
+        }
         while (!pending.empty() && running.size() < jobs) {
             Job job = std::move(pending.front());
             pending.pop_front();
@@ -324,6 +335,9 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
             r.error.clear();
             if (r.exit_code == 0) {
                 scoreRun(r, *running[i].second.dataset);
+            } else if (r.exit_code == 4 && stopping) {
+                r.ok = false;
+                r.error = "interrupted with the bench (the scans it mapped are in its folder)";
             } else {
                 r.ok = false;
                 r.error = fileTail((fs::path(r.dir) / "stderr.txt").string());

@@ -21,6 +21,10 @@ struct BenchOptions {
     /// Run nothing: score the run folders already in OUT (a missing report.json is "not
     /// finished"), e.g. to redo the tables and plots after an interrupted bench.
     bool rescore_only = false;
+    /// Polled between runs: true stops the bench: no new run is started, the running ones are
+    /// sent SIGTERM (`rbpf map` then writes what it mapped and exits 4; such a run is reported
+    /// as interrupted, not scored), and runBenchmark returns what finished.
+    std::function<bool()> interrupted;
 };
 
 /// One run's outcome and metrics (NaN where not measured). A failed run keeps its exit code
