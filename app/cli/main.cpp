@@ -42,8 +42,8 @@ constexpr const char* kUsage =
     "\n"
     "exit codes: 0 success, 1 bad usage or config, 2 unreadable or invalid input, 3 runtime "
     "failure,\n"
-    "4 rbpf map interrupted (outputs written), 5 rbpf map on a log cut short (what was read is\n"
-    "mapped)\n";
+    "4 rbpf map or bench interrupted (outputs written), 5 rbpf map on a log cut short (what was\n"
+    "read is mapped)\n";
 
 /// <this executable's folder>/../libexec/<tool>; empty when /proc/self/exe cannot be read.
 std::string toolPath(const char* tool) {
