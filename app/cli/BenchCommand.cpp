@@ -1,12 +1,12 @@
 #include "Args.h"
 #include "Commands.h"
+#include "StopSignals.h"
 
 #include <rbpf/bench/BenchReport.h>
 #include <rbpf/bench/BenchRunner.h>
 #include <rbpf/bench/BenchSpec.h>
 #include <rbpf/core/Errors.h>
 
-#include <pthread.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -124,20 +124,8 @@ int runBench(const std::vector<std::string>& argv) {
 
     // SIGINT or SIGTERM: no new run starts, the running ones write what they mapped, and the
     // report is written for the runs that finished (exit 4); a second signal ends the bench.
-    sigset_t stop_signals, before;
-    sigemptyset(&stop_signals);
-    sigaddset(&stop_signals, SIGINT);
-    sigaddset(&stop_signals, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &stop_signals, &before);
-    int signal = 0;
-    options.interrupted = [&] {
-        const timespec now{0, 0};
-        if (signal == 0 && sigtimedwait(&stop_signals, nullptr, &now) > 0) {
-            signal = 1;
-            pthread_sigmask(SIG_SETMASK, &before, nullptr);
-        }
-        return signal != 0;
-    };
+    StopSignals stop;
+    options.interrupted = [&stop] { return stop.taken() != 0; };
 
     const bool quiet = args.flag("quiet");
     BenchProgress progress(!quiet);
@@ -158,13 +146,14 @@ int runBench(const std::vector<std::string>& argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     bench::writeBenchOutputs(spec, context, results, options.out_dir);
 
-    pthread_sigmask(SIG_SETMASK, &before, nullptr);
+    const bool interrupted = stop.received() != 0;
+    stop.release();
     std::size_t failed = 0, finished = 0;
     for (const auto& r : results) {
         failed += !r.ok;
         finished += r.ok;
     }
-    if (signal) {
+    if (interrupted) {
         std::fprintf(stderr,
                      "rbpf bench: interrupted: %zu of %zu runs finished; wrote %s/report.md\n",
                      finished, results.size(), options.out_dir.c_str());

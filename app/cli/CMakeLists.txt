@@ -6,7 +6,7 @@ rbpf_target_defaults(rbpf)
 target_include_directories(rbpf PRIVATE "${CMAKE_BINARY_DIR}/generated/include")
 install(TARGETS rbpf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_library(rbpf_cli_common STATIC Args.cpp ProgressLine.cpp ToolMain.cpp)
+add_library(rbpf_cli_common STATIC Args.cpp ProgressLine.cpp StopSignals.cpp ToolMain.cpp)
 rbpf_target_defaults(rbpf_cli_common)
 target_link_libraries(rbpf_cli_common PUBLIC rbpf::core)
 

@@ -1,13 +1,12 @@
 #include "Args.h"
 #include "Commands.h"
 #include "ProgressLine.h"
+#include "StopSignals.h"
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/plugin/FilterRegistry.h>
 #include <rbpf/run/MapConfig.h>
 #include <rbpf/run/Session.h>
-
-#include <pthread.h>
 
 #include <csignal>
 #include <cstdio>
@@ -27,10 +26,8 @@ constexpr const char* kMapUsage =
     "  signal stops at once). A log cut short or corrupt part-way: the scans before the error\n"
     "  are mapped, exit 5 (--strict: exit 2, nothing written)\n";
 
-// SIGINT or SIGTERM: the step in hand is finished and the outputs of what was mapped are
-// written (exit 4); a second signal of either kind ends the process at once. Both are blocked
-// while the run goes (in every thread: the engine's workers inherit the mask) and taken between
-// steps with sigtimedwait, so neither can land in a worker thread or in the middle of a step.
+// SIGINT or SIGTERM (StopSignals, taken between steps): the step in hand is finished and the
+// outputs of what was mapped are written (exit 4); a second signal ends the process at once.
 constexpr int kExitInterrupted = 4;
 /// The log was cut short or corrupt part-way: what was read before it is mapped.
 constexpr int kExitInputCut = 5;
@@ -82,22 +79,15 @@ int runMap(const std::vector<std::string>& argv) {
     const std::string input = args.positional().front();
     const bool quiet = args.flag("quiet");
 
-    sigset_t stop_signals, before;
-    sigemptyset(&stop_signals);
-    sigaddset(&stop_signals, SIGINT);
-    sigaddset(&stop_signals, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &stop_signals, &before);
+    StopSignals stop;
     const auto session = run::Session::openLog(input, config, registry);
     ProgressLine progress(!quiet);
     int signal = 0;
-    const timespec now{0, 0};
     while (const auto stats = session->step()) {
         progress.update(session->processed(), session->progress(), stats->n_eff, stats->particles);
-        if ((signal = sigtimedwait(&stop_signals, nullptr, &now)) > 0) break;
+        if ((signal = stop.taken()) != 0) break;
     }
-    if (signal < 0) signal = 0;
-    // From here a signal takes its default action: it ends the process at once.
-    pthread_sigmask(SIG_SETMASK, &before, nullptr);
+    stop.release();  // from here a signal takes its default action: it ends the process at once
     progress.finish();
     if (signal)
         session->requestStop(signal == SIGINT ? "interrupted (SIGINT)" : "interrupted (SIGTERM)");

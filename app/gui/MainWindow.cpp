@@ -45,6 +45,13 @@
 namespace rbpf::gui {
 
 namespace {
+
+/// `path` without a log's extensions: aces.clf.gz -> aces, run.rawlog -> run.
+QString withoutLogExtensions(QString path) {
+    for (const char* ext : {".gz", ".clf", ".log", ".rawlog"})
+        if (path.endsWith(ext)) path.chop(static_cast<int>(qstrlen(ext)));
+    return path;
+}
 constexpr int kMaxRecent = 8;
 constexpr qint64 kScoreIntervalMs = 500;
 
@@ -234,9 +241,7 @@ QString MainWindow::exportFolder() const {
 
 QString MainWindow::askSavePath(const QString& title, const QString& filter, const QString& what) {
     // The log's name (without its extensions) and the step shown, then what is saved.
-    QString base = QFileInfo(log_path_).fileName();
-    for (const char* ext : {".gz", ".clf", ".log", ".rawlog"})
-        if (base.endsWith(ext)) base.chop(static_cast<int>(qstrlen(ext)));
+    const QString base = withoutLogExtensions(QFileInfo(log_path_).fileName());
     QString name =
         base.isEmpty() ? what : QString("%1-step-%2-%3").arg(base).arg(processedSteps()).arg(what);
     // Qt's own dialog, not the platform's: the same on every desktop, and tests can drive it.
@@ -334,9 +339,7 @@ void MainWindow::onLogOpened(const QString& path, const QString& summary, quint6
     addRecent(path);
     if (options_.use_settings) QSettings().setValue("lastDir", QFileInfo(path).path());
     // Ground truth next to the log (the radish layout: NAME.clf.gz, NAME.ref.txt, NAME.relations).
-    QString base = path;
-    for (const char* ext : {".gz", ".clf", ".log", ".rawlog"})
-        if (base.endsWith(ext)) base.chop(static_cast<int>(qstrlen(ext)));
+    const QString base = withoutLogExtensions(path);
     if (QFileInfo(base + ".ref.txt").isFile()) loadReference(base + ".ref.txt");
     if (QFileInfo(base + ".relations").isFile()) loadRelations(base + ".relations");
 }

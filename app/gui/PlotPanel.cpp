@@ -288,16 +288,9 @@ QVector<QPointF> PlotPanel::diagnosticPoints(int k) const {
 }
 
 void PlotPanel::updateDiagnosticChoices() {
-    const int known = diagnostic_names_.size();
-    for (const auto& s : stats_)
-        for (const auto& d : s.diagnostics) {
-            const QString name = QString::fromStdString(d.name);
-            if (diagnostic_names_.contains(name)) continue;
-            diagnostic_names_.append(name);
-            diagnostic_is_mean_.push_back(d.kind == filter::Diagnostic::Kind::Mean);
-        }
     for (DiagnosticPlot& d : diagnostic_) d.choice->setEnabled(!diagnostic_names_.isEmpty());
-    if (diagnostic_names_.size() == known) return;
+    if (diagnostic_names_.size() == choices_listed_) return;
+    choices_listed_ = diagnostic_names_.size();
     // Each plot starts on one of the filter's per-step values (Means first), a different one
     // for each plot; a choice the user made stays.
     std::vector<int> order;
@@ -365,6 +358,7 @@ void PlotPanel::reset() {
     stats_.clear();
     diagnostic_names_.clear();
     diagnostic_is_mean_.clear();
+    choices_listed_ = 0;
     for (DiagnosticPlot& d : diagnostic_) {
         d.choice->blockSignals(true);
         d.choice->clear();
@@ -390,6 +384,14 @@ void PlotPanel::setThreshold(double threshold) { threshold_ = threshold; }
 void PlotPanel::addFrame(const Frame& frame, bool force) {
     stats_.resize(std::min(stats_.size(), frame.first_index));
     stats_.insert(stats_.end(), frame.new_stats.begin(), frame.new_stats.end());
+    // The names the filter reports, from the new steps only (a run never loses one).
+    for (const auto& st : frame.new_stats)
+        for (const auto& d : st.diagnostics) {
+            const QString name = QString::fromStdString(d.name);
+            if (diagnostic_names_.contains(name)) continue;
+            diagnostic_names_.append(name);
+            diagnostic_is_mean_.push_back(d.kind == filter::Diagnostic::Kind::Mean);
+        }
     if (!force && since_redraw_.elapsed() < kRedrawMs) return;
     redraw(frame);
     since_redraw_.restart();

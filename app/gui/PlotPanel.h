@@ -118,6 +118,7 @@ class PlotPanel : public QWidget {
     DiagnosticPlot diagnostic_[2];
     QStringList diagnostic_names_;
     std::vector<bool> diagnostic_is_mean_;
+    int choices_listed_ = 0;  ///< names the choosers list
     QtCharts::QScatterSeries* resampling_marks_ = nullptr;
     QtCharts::QLineSeries* heading_series_ = nullptr;
     QtCharts::QValueAxis* heading_axis_ = nullptr;

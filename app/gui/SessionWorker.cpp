@@ -32,6 +32,12 @@ SessionWorker::SessionWorker(std::shared_ptr<const plugin::FilterRegistry> regis
 
 SessionWorker::~SessionWorker() = default;
 
+void SessionWorker::beginRun(quint64 id) {
+    session_id_ = id;
+    emitted_upto_ = 0;  // the next frame carries every step's stats
+    checkpoint_count_ = session_->checkpoints();
+}
+
 void SessionWorker::fail(const std::exception& e) {
     stopRunning();
     emit error(QString::fromStdString(e.what()));
@@ -63,9 +69,7 @@ void SessionWorker::openLog(const QString& path, const SessionConfig& config) {
         stopRunning();
         session_ = std::move(session);
         session_->setSpeed(speed_);
-        session_id_ = config.session;
-        emitted_upto_ = 0;
-        checkpoint_count_ = session_->checkpoints();
+        beginRun(config.session);
         const io::LogSummary& summary = *session_->summary();
         emit logOpened(path, QString::fromStdString(io::formatText(summary)),
                        static_cast<quint64>(summary.scans), session_->steps(), config.session);
@@ -90,9 +94,7 @@ void SessionWorker::openCache(std::shared_ptr<run::StepCache> cache, const Sessi
         options.checkpoint_every = checkpoint_every_;
         session_ = run::Session::overSteps(std::move(cache), config.map, registry_, options);
         session_->setSpeed(speed_);
-        session_id_ = config.session;
-        emitted_upto_ = 0;
-        checkpoint_count_ = session_->checkpoints();
+        beginRun(config.session);
         emitFrame(true);
     } catch (const std::exception& e) {
         session_.reset();
@@ -105,9 +107,7 @@ void SessionWorker::restart(const SessionConfig& config) {
     if (!session_) return;
     try {
         session_->restart(config.map);
-        session_id_ = config.session;
-        emitted_upto_ = 0;
-        checkpoint_count_ = session_->checkpoints();
+        beginRun(config.session);
         emitFrame(true);
     } catch (const std::exception& e) {
         fail(e);
@@ -246,9 +246,7 @@ void SessionWorker::openLive(std::shared_ptr<const live::LiveConfig> live, const
         std::shared_ptr<live::LiveSession> devices =
             static_cast<live::LiveRun*>(run->extension())->liveSession();
         session_ = std::move(run);
-        session_id_ = session;
-        emitted_upto_ = 0;
-        checkpoint_count_ = session_->checkpoints();
+        beginRun(session);
         live_dir_ = out_dir;
         live_ = devices;
         emit liveStarted(devices);

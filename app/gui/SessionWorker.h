@@ -103,6 +103,8 @@ class SessionWorker : public QObject {
 
    private:
     void tick();
+    /// session_ is a new run (or restarted) with frames tagged `id`.
+    void beginRun(quint64 id);
     void emitFrame(bool force);
     void stopRunning();
     void startTimer(double delay_s);

@@ -103,11 +103,7 @@ LiveRun::LiveRun(std::shared_ptr<LiveSession> session, LiveRunOptions options)
     watcher_ = std::thread([this] { watch(); });
 }
 
-LiveRun::~LiveRun() {
-    done_ = true;
-    if (watcher_.joinable()) watcher_.join();
-    session_->shutdown();
-}
+LiveRun::~LiveRun() { sourceEnded(); }
 
 void LiveRun::watch() {
     // Ends the session (Ctrl-C, duration, end of the tour) and pulls the cables for drop_at.
@@ -158,6 +154,7 @@ void LiveRun::onStep(const run::RunRecord& record, const filter::StepStats& stat
 }
 
 void LiveRun::sourceEnded() {
+    // The watcher stops, then the devices (both idempotent: the destructor calls this too).
     done_ = true;
     if (watcher_.joinable()) watcher_.join();
     session_->shutdown();

@@ -63,7 +63,7 @@ std::unique_ptr<Session> Session::overSteps(std::shared_ptr<StepCache> steps,
         new Session(std::move(steps), input, config, std::move(registry), options));
 }
 
-Session::Session(std::unique_ptr<io::Source> source, std::string input, const MapConfig& config,
+Session::Session(std::string input, const MapConfig& config,
                  std::shared_ptr<const plugin::FilterRegistry> registry,
                  const SessionOptions& options, std::unique_ptr<SessionExtension> extension)
     : config_(config),
@@ -73,6 +73,12 @@ Session::Session(std::unique_ptr<io::Source> source, std::string input, const Ma
       extension_(std::move(extension)),
       created_(std::chrono::steady_clock::now()) {
     params_ = resolve(config_, *registry_);
+}
+
+Session::Session(std::unique_ptr<io::Source> source, std::string input, const MapConfig& config,
+                 std::shared_ptr<const plugin::FilterRegistry> registry,
+                 const SessionOptions& options, std::unique_ptr<SessionExtension> extension)
+    : Session(std::move(input), config, std::move(registry), options, std::move(extension)) {
     if (options_.checkpoint_every > 0) {
         cache_ = std::make_shared<StepCache>(std::move(source));
         createRunnerOverCache();
@@ -84,13 +90,8 @@ Session::Session(std::unique_ptr<io::Source> source, std::string input, const Ma
 Session::Session(std::shared_ptr<StepCache> cache, std::string input, const MapConfig& config,
                  std::shared_ptr<const plugin::FilterRegistry> registry,
                  const SessionOptions& options)
-    : config_(config),
-      input_(std::move(input)),
-      registry_(std::move(registry)),
-      options_(options),
-      cache_(std::move(cache)),
-      created_(std::chrono::steady_clock::now()) {
-    params_ = resolve(config_, *registry_);
+    : Session(std::move(input), config, std::move(registry), options, nullptr) {
+    cache_ = std::move(cache);
     createRunnerOverCache();
 }
 

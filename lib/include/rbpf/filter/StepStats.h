@@ -55,28 +55,27 @@ struct StepStats {
 
     /// Sets diagnostic `name` to `value` (adds it when absent).
     void set(const std::string& name, double value, Diagnostic::Kind kind) {
-        for (auto& d : diagnostics)
-            if (d.name == name) {
-                d.value = value;
-                d.kind = kind;
-                return;
-            }
-        diagnostics.push_back({name, value, kind});
+        Diagnostic& d = entry(name, kind);
+        d.value = value;
+        d.kind = kind;
     }
     /// Adds `n` to the Count `name` (0 when absent).
     void count(const std::string& name, double n) {
-        for (auto& d : diagnostics)
-            if (d.name == name) {
-                d.value += n;
-                return;
-            }
-        diagnostics.push_back({name, n, Diagnostic::Kind::Count});
+        entry(name, Diagnostic::Kind::Count).value += n;
     }
     /// The value of diagnostic `name`; NaN when this step does not report it.
     double diagnostic(const std::string& name) const {
         for (const auto& d : diagnostics)
             if (d.name == name) return d.value;
         return kNaN;
+    }
+
+   private:
+    /// Diagnostic `name`, added at 0 with `kind` when absent.
+    Diagnostic& entry(const std::string& name, Diagnostic::Kind kind) {
+        for (auto& d : diagnostics)
+            if (d.name == name) return d;
+        return diagnostics.emplace_back(Diagnostic{name, 0.0, kind});
     }
 };
 

@@ -143,6 +143,10 @@ class Session {
     void finish(const std::string& dir);
 
    private:
+    /// What every constructor does first: the configuration, its parameters resolved.
+    Session(std::string input, const MapConfig& config,
+            std::shared_ptr<const plugin::FilterRegistry> registry, const SessionOptions& options,
+            std::unique_ptr<SessionExtension> extension);
     Session(std::shared_ptr<StepCache> cache, std::string input, const MapConfig& config,
             std::shared_ptr<const plugin::FilterRegistry> registry, const SessionOptions& options);
     void createRunner(std::unique_ptr<io::Source> source);
