@@ -4,6 +4,12 @@ project(rbpf_studio VERSION 0.1.0 LANGUAGES CXX)
 option(RBPF_WERROR "Treat compiler warnings as errors" OFF)
 option(RBPF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RBPF_BUILD_GUI "Build the rbpf-studio desktop application (Qt5)" ON)
+# The fuzz build (docs/RELIABILITY.md): clang, everything instrumented for libFuzzer with
+# AddressSanitizer and UndefinedBehaviorSanitizer; builds the fuzz-* executables, no tests.
+option(RBPF_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+# The sanitizer build (tests/sanitizers/run.sh): every target with AddressSanitizer (leaks
+# included) and UndefinedBehaviorSanitizer, any UB report fatal.
+option(RBPF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +30,24 @@ set(RBPF_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${RBPF_PLUGIN_SUBDIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 include(cmake/RbpfTargetDefaults.cmake)
+if(RBPF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RBPF_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(RBPF_BUILD_TESTS OFF)
+  set(RBPF_BUILD_GUI OFF)
+  string(APPEND CMAKE_CXX_FLAGS " -fsanitize=fuzzer-no-link,address,undefined"
+                                " -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
+  string(APPEND CMAKE_SHARED_LINKER_FLAGS " -fsanitize=address,undefined")
+  string(APPEND CMAKE_MODULE_LINKER_FLAGS " -fsanitize=address,undefined")
+  string(APPEND CMAKE_EXE_LINKER_FLAGS " -fsanitize=address,undefined")
+elseif(RBPF_SANITIZE)
+  string(APPEND CMAKE_CXX_FLAGS " -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+                                " -fno-omit-frame-pointer")
+  string(APPEND CMAKE_SHARED_LINKER_FLAGS " -fsanitize=address,undefined")
+  string(APPEND CMAKE_MODULE_LINKER_FLAGS " -fsanitize=address,undefined")
+  string(APPEND CMAKE_EXE_LINKER_FLAGS " -fsanitize=address,undefined")
+endif()
 
 find_package(mrpt-maps REQUIRED)
 find_package(mrpt-obs REQUIRED)
@@ -59,6 +83,10 @@ if(RBPF_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(RBPF_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 add_subdirectory(packaging)

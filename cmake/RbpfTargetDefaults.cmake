@@ -2,8 +2,10 @@
 function(rbpf_target_defaults target)
   target_compile_features(${target} PUBLIC cxx_std_17)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
-                                             -Wnon-virtual-dtor -Wno-psabi)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wnon-virtual-dtor)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wshadow=local -Wno-psabi)
+    endif()
     if(RBPF_WERROR)
       target_compile_options(${target} PRIVATE -Werror)
     endif()
@@ -39,6 +41,7 @@ function(rbpf_add_test target)
   target_include_directories(${target} PRIVATE "${CMAKE_SOURCE_DIR}/tests/support")
   target_compile_definitions(${target} PRIVATE
     RBPF_DATASETS_DIR="${RBPF_DATASETS_DIR}"
+    RBPF_HAVE_LARGE_LOGS=${RBPF_HAVE_LARGE_LOGS}
     RBPF_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
     RBPF_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
     RBPF_PLUGIN_DIR="${RBPF_PLUGIN_OUTPUT_DIR}")

@@ -4,6 +4,7 @@
 #include "StopSignals.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/plugin/FilterRegistry.h>
 #include <rbpf/run/MapConfig.h>
 #include <rbpf/run/Session.h>
@@ -21,7 +22,9 @@ namespace {
 constexpr const char* kMapUsage =
     "usage: rbpf map INPUT --out DIR [--filter F] [--particles N] [--seed S] [--config C.yaml]\n"
     "                [--set key=value]... [--plugin-path DIR]... [--strict] [--quiet]\n"
-    "                [--print-config]\n"
+    "                [--reference REF.txt] [--print-config]\n"
+    "  --reference REF.txt: a reference trajectory (`t x y theta` lines) drawn in\n"
+    "  map-figure.png, aligned to the estimate as `rbpf eval` aligns it\n"
     "  SIGINT or SIGTERM: the outputs of the scans mapped so far are written, exit 4 (a second\n"
     "  signal stops at once). A log cut short or corrupt part-way: the scans before the error\n"
     "  are mapped, exit 5 (--strict: exit 2, nothing written)\n";
@@ -45,6 +48,7 @@ run::MapConfig buildConfig(const Args& args) {
         config.seed = static_cast<std::uint64_t>(*s);
     }
     if (args.flag("strict")) config.source.limits.strict = true;
+    if (const auto r = args.value("reference")) config.reference = *r;
     for (const auto& kv : args.values("set")) config.applySet(kv);
     config.source.warn = [](const std::string& message) {
         std::fprintf(stderr, "rbpf map: warning: %s\n", message.c_str());
@@ -55,8 +59,9 @@ run::MapConfig buildConfig(const Args& args) {
 }  // namespace
 
 int runMap(const std::vector<std::string>& argv) {
-    const Args args(argv, {"out", "filter", "particles", "seed", "config", "set", "plugin-path"},
-                    {"quiet", "print-config", "help", "strict"});
+    const Args args(
+        argv, {"out", "filter", "particles", "seed", "config", "set", "plugin-path", "reference"},
+        {"quiet", "print-config", "help", "strict"});
     if (args.flag("help")) {
         std::fputs(kMapUsage, stdout);
         return 0;
@@ -77,6 +82,8 @@ int runMap(const std::vector<std::string>& argv) {
     const auto out = args.value("out");
     if (!out) throw ConfigError(std::string("missing --out DIR\n") + kMapUsage);
     const std::string input = args.positional().front();
+    // A reference that cannot be read is an error now, not after the run.
+    if (!config.reference.empty()) (void)eval::readTrajectory(config.reference);
     const bool quiet = args.flag("quiet");
 
     StopSignals stop;

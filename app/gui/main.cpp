@@ -9,6 +9,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QTimer>
 
 #include <cstdio>
@@ -21,10 +22,6 @@ int main(int argc, char** argv) {
             std::printf("rbpf-studio %s\n", RBPF_STUDIO_VERSION);
             return 0;
         }
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName("rbpf-studio");
-    QApplication::setApplicationName("rbpf-studio");
-    QApplication::setApplicationVersion(RBPF_STUDIO_VERSION);
     QCommandLineParser parser;
     parser.setApplicationDescription(
         "RBPF Studio: 2D laser grid mapping with Rao-Blackwellized particle filters");
@@ -44,6 +41,18 @@ int main(int argc, char** argv) {
     parser.addOption(plugin_path);
     parser.addOption(run_steps);
     parser.addOption(screenshot);
+    // --help, like --version, works without a display: Qt prints it and exits.
+    for (int i = 1; i < argc; ++i)
+        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+            QCoreApplication help(argc, argv);
+            QCoreApplication::setApplicationName("rbpf-studio");
+            QCoreApplication::setApplicationVersion(RBPF_STUDIO_VERSION);
+            parser.process(help);
+        }
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("rbpf-studio");
+    QApplication::setApplicationName("rbpf-studio");
+    QApplication::setApplicationVersion(RBPF_STUDIO_VERSION);
     parser.process(app);
 
     bool ok = true;

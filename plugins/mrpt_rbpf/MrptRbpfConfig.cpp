@@ -93,6 +93,7 @@ void loadFromParams(const ParamSet& ps,
     lf.LF_maxRange = static_cast<float>(ps.getDouble("lf_max_range"));
     lf.LF_decimation = static_cast<std::uint32_t>(ps.getInt("lf_decimation"));
     lf.LF_maxCorrsDistance = static_cast<float>(ps.getDouble("lf_max_corr_dist"));
+    lf.enableLikelihoodCache = ps.getBool("lf_cache");
     if (!(lf.LF_zHit + lf.LF_zRandom > 0.0f))
         throw ConfigError("parameters 'lf_z_hit' and 'lf_z_random' must not both be 0");
     options.mapsInitializers.push_back(grid);
@@ -167,6 +168,9 @@ std::vector<ParamSpec> mrptRbpfParams() {
         integer("lf_decimation", lf.decimation, 1, 1000, "likelihood field: use every n-th beam"),
         real("lf_max_corr_dist", lf.max_corr_dist, 0.0, 5.0,
              "likelihood field: nearest-obstacle search radius (m)"),
+        flag("lf_cache", false,
+             "MRPT's per-cell likelihood cache: 8 bytes per cell in every particle's grid "
+             "(beside the grid's 1), copied at every resampling"),
         real("icp_min_quality", 0.7, 0.0, 1.0,
              "pfOptimalProposal: ICP goodness below which odometry is used instead"),
         choice("motion_model", "gaussian", {"gaussian", "thrun"},

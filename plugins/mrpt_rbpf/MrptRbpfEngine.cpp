@@ -224,9 +224,12 @@ std::shared_ptr<const filter::Snapshot> MrptRbpfEngine::snapshot() const {
 
 double MrptRbpfEngine::gridBytes(std::size_t i) const {
     const auto grid = gridOf(i);
-    return grid ? static_cast<double>(grid->getSizeX()) * grid->getSizeY() *
-                      sizeof(mrpt::maps::COccupancyGridMap2D::cellType)
-                : 0.0;
+    if (!grid) return 0.0;
+    // With lf_cache, MRPT keeps a double per cell beside the cell (filled as scans are scored):
+    // counted whole, so the figure bounds what the grids can take.
+    const double per_cell = sizeof(mrpt::maps::COccupancyGridMap2D::cellType) +
+                            (grid->likelihoodOptions.enableLikelihoodCache ? sizeof(double) : 0);
+    return static_cast<double>(grid->getSizeX()) * grid->getSizeY() * per_cell;
 }
 
 std::size_t MrptRbpfEngine::largestGrid() const {

@@ -127,6 +127,21 @@ TEST(BaselinesCli, MrptRbpfMapsAcesSanelyAndQuietly) {
     EXPECT_LT(f.local, 1.0);
     // The map covers the building (aces is about 60 m x 60 m at 5 cm), not a point.
     EXPECT_GT(fs::file_size(run.out / "map.pgm"), 400u * 400u);
+    // The memory report.json counts is where the memory goes: the run takes at most twice
+    // the grids it reports plus what the libraries take alone (about 120 MB). With MRPT's
+    // likelihood cache on (a double per cell per particle, uncounted) it took 4 times that.
+    std::ifstream in(run.out / "report.json");
+    const std::string report((std::istreambuf_iterator<char>(in)), {});
+    std::smatch rss, grids;
+    ASSERT_TRUE(
+        std::regex_search(report, rss, std::regex("\"peak_rss_bytes\"\\s*:\\s*([0-9.e+]+)")));
+    ASSERT_TRUE(
+        std::regex_search(report, grids, std::regex("\"map_bytes_total\"\\s*:\\s*([0-9.e+]+)")));
+    const double rss_mb = std::stod(rss[1]) / 1048576.0, grids_mb = std::stod(grids[1]) / 1048576.0;
+    std::printf("peak RSS %.0f MB, grids %.0f MB\n", rss_mb, grids_mb);
+#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer's shadow memory and quarantine come on top
+    EXPECT_LE(rss_mb, 2.0 * grids_mb + 200.0);
+#endif
     // --quiet: no MRPT log lines on the console.
     for (const char* tag :
          {"[CMetricMapBuilderRBPF", "[PF_implementation", "[CParticleFilter", "WARN", "DEBUG"})

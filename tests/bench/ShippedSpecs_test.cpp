@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "Datasets.h"
+
 #include <filesystem>
 #include <string>
 
@@ -11,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(ShippedSpecs, EveryBenchSpecLoadsAndFindsItsDatasets) {
+LARGE_LOG_TEST(ShippedSpecs, EveryBenchSpecLoadsAndFindsItsDatasets) {
     std::size_t specs = 0;
     for (const auto& entry : fs::directory_iterator(RBPF_BENCH_SPEC_DIR)) {
         if (entry.path().extension() != ".yaml") continue;

@@ -82,9 +82,18 @@ std::string withField(std::size_t line_no, std::size_t index, const std::string&
 
 std::string outDir(const std::string& name) { return scratch().file(name); }
 
+// A 4 GB address-space limit turns an unbounded allocation into a quick failure. Not under
+// AddressSanitizer, which reserves terabytes of address space at start; the peak RSS each test
+// checks bounds the run there.
+#ifdef __SANITIZE_ADDRESS__
+constexpr char kAddressLimit[] = "";
+#else
+constexpr char kAddressLimit[] = "ulimit -v 4000000; ";
+#endif
+
 rbpf::test::CommandResult map(const std::string& log, const std::string& out,
                               const std::string& extra = "") {
-    return runCommand("ulimit -v 4000000; " + rbpfExe() + " map " + shellQuote(log) +
+    return runCommand(kAddressLimit + rbpfExe() + " map " + shellQuote(log) +
                       " --quiet --filter basic --particles 2 --seed 1 --out " + shellQuote(out) +
                       " " + extra);
 }

@@ -61,7 +61,7 @@ TEST(MapCli, BasicOnAcesWritesEveryOutputAndBeatsOdometry) {
     const fs::path& out = dir.dir();
     mapAces(out, "--filter basic --particles 30 --seed 7");
     for (const char* f : {"map.png", "map.pgm", "map.yaml", "map.bt", "map.gridmap",
-                          "map.simplemap", "trajectory.txt", "trajectory.tum",
+                          "map-figure.png", "map.simplemap", "trajectory.txt", "trajectory.tum",
                           "trajectory-online.txt", "odometry.txt", "report.json"})
         EXPECT_TRUE(fs::exists(out / f) && fs::file_size(out / f) > 0) << f;
 

@@ -63,9 +63,9 @@ TEST(MapInterruptCli, SigtermWritesWhatWasMappedAndSaysSo) {
     ASSERT_TRUE(WIFEXITED(status)) << "status " << status << ": " << err;
     EXPECT_EQ(WEXITSTATUS(status), 4) << err;
     EXPECT_NE(err.find("interrupted (SIGTERM) after"), std::string::npos) << err;
-    for (const char* f :
-         {"map.png", "map.pgm", "map.yaml", "map.gridmap", "map.simplemap", "trajectory.txt",
-          "trajectory.tum", "trajectory-online.txt", "odometry.txt", "report.json"})
+    for (const char* f : {"map.png", "map.pgm", "map.yaml", "map.gridmap", "map.simplemap",
+                          "map-figure.png", "trajectory.txt", "trajectory.tum",
+                          "trajectory-online.txt", "odometry.txt", "report.json"})
         EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
     const auto report = nlohmann::json::parse(rbpf::test::readFile(out + "/report.json"));
     EXPECT_EQ(report["stop_reason"], "interrupted (SIGTERM)");

@@ -22,24 +22,74 @@ TEST(MrptMessage, KeepsTheMessageLineOfAnMrptExceptionAndTheFirstLineOfOthers) {
     EXPECT_EQ(mrptMessage("one line"), "one line");
 }
 
+// Text YAML does not allow, and what MRPT's yaml class cannot hold, each in one line naming the
+// file and, where there is one, the line.
 TEST(ReadYamlFile, InvalidYamlNamesTheFileInOneLine) {
     test::TempDir dir;
-    const std::string path = dir.write("bad.yaml", "simulated: true\nteleop:\n");
-    try {
-        readYamlFile(path, "config file");
-        FAIL() << "accepted";
-    } catch (const ConfigError& e) {
-        const std::string what = e.what();
-        EXPECT_EQ(what.rfind(path + ": not valid YAML: ", 0), 0u) << what;
-        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-        EXPECT_EQ(what.find("MRPT exception"), std::string::npos) << what;
+    const struct {
+        std::string text;
+        const char* expected;
+    } cases[] = {
+        {std::string("a: 1\nname: x\0y\n", 15),
+         ":2: not valid YAML: control character 0x00 (column 8)"},
+        {"a: 1\nb: 2\nname: \xff\xfe\n", ":3: not valid YAML: not UTF-8 text"},
+        {"a: \xc0\xaf\n", ":1: not valid YAML: not UTF-8 text"},  // an overlong '/'
+        {"filter:\n  ? [a, b]\n  : 1\n", ": not valid YAML: /filter: a key must be a scalar"},
+        {"a: *nowhere\n", ":1: not valid YAML: invalid alias (column 5)"},
+    };
+    for (const auto& c : cases) {
+        const std::string path = dir.write("bad.yaml", c.text);
+        try {
+            readYamlFile(path, "config file");
+            ADD_FAILURE() << "accepted: " << c.text;
+        } catch (const ConfigError& e) {
+            EXPECT_EQ(std::string(e.what()), path + c.expected);
+        }
     }
     try {
-        readYamlFile(dir.write("data.yaml", "a: 1\nb:\n"), "data", true);
+        readYamlFile(dir.write("data.yaml", "a: 1\nb: \x01\n"), "data", true);
         FAIL() << "accepted";
     } catch (const IoError& e) {
         EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
     }
+}
+
+// Aliases of aliases ("billion laughs"): 12 short lines that expand to 10^12 values, which
+// resolving would try to build in memory. Refused, counted without expanding.
+TEST(ReadYamlFile, AliasesExpandingBeyondAnyConfigAreRefused) {
+    test::TempDir dir;
+    std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int i = 1; i < 12; ++i) {
+        text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+        for (int k = 0; k < 10; ++k) text += (k ? ", *a" : "*a") + std::to_string(i - 1);
+        text += "]\n";
+    }
+    const std::string path = dir.write("laughs.yaml", text);
+    try {
+        readYamlFile(path, "config file");
+        FAIL() << "accepted";
+    } catch (const ConfigError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  path +
+                      ": not valid YAML for a configuration: its aliases expand to more than "
+                      "100000 values");
+    }
+}
+
+// Valid YAML MRPT's own reader fails on (with an assertion, leaking its parser): anchors and
+// aliases, merge keys, a key with no value. All read as YAML means them.
+TEST(ReadYamlFile, AnchorsAliasesMergeKeysAndEmptyValuesRead) {
+    test::TempDir dir;
+    const auto doc = readYamlFile(dir.write("anchors.yaml",
+                                            "common: &common {resolution: 0.1, beta: 0.6}\n"
+                                            "filter:\n  params:\n    <<: *common\n    beta: 0.7\n"
+                                            "other: *common\nempty:\nquoted: \"~\"\n"),
+                                  "config file");
+    EXPECT_EQ(doc["filter"]["params"]["resolution"].as<double>(), 0.1);
+    EXPECT_EQ(doc["filter"]["params"]["beta"].as<double>(), 0.7);
+    EXPECT_EQ(doc["other"]["beta"].as<std::string>(), "0.6");
+    EXPECT_TRUE(doc["empty"].isNullNode());
+    EXPECT_EQ(doc["quoted"].as<std::string>(), "~");
 }
 
 // MRPT's reader alone stops at a syntax error and returns what it read before it, and libfyaml

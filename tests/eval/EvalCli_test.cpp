@@ -1,3 +1,4 @@
+#include "Datasets.h"
 #include "ReadFile.h"
 #include "RunCommand.h"
 #include "TempDir.h"
@@ -109,7 +110,7 @@ TEST(EvalCli, NoCommonTimestampsExitsTwo) {
 
 // freiburg-campus stamps every scan 0 (and infinite-corridor nearly every one 4294970000):
 // the ATE pairs scans by order and says so; its relations cannot name poses, an error.
-TEST(EvalCli, LogWithOneTimestampForAllScans) {
+LARGE_LOG_TEST(EvalCli, LogWithOneTimestampForAllScans) {
     TempDir dir;
     const std::string ref = shellQuote(kRadish + "freiburg-campus.ref.txt");
     CliRun r = rbpfEval("--estimate " + ref + " --reference " + ref);

@@ -7,8 +7,10 @@ add_executable(gui_tests MainWindow_test.cpp MainWindowFiles_test.cpp MainWindow
 rbpf_target_defaults(gui_tests)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(gui_tests PRIVATE rbpf_studio_gui Qt5::Test GTest::gtest_main)
+target_include_directories(gui_tests PRIVATE "${CMAKE_SOURCE_DIR}/tests/support")
 target_compile_definitions(gui_tests PRIVATE
   RBPF_DATASETS_DIR="${RBPF_DATASETS_DIR}"
+  RBPF_HAVE_LARGE_LOGS=${RBPF_HAVE_LARGE_LOGS}
   RBPF_PLUGIN_DIR="${RBPF_PLUGIN_OUTPUT_DIR}"
   RBPF_GUI_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots"
   RBPF_STUDIO_EXE="$<TARGET_FILE:rbpf-studio>")
@@ -56,6 +58,9 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowFilesTest.MapImageShowsTheExportedGrid
               ParamFormTest.* StudioCommandLine.* MainWindowShortcutsTest.*
               MainWindowStaleStateTest.*)
+  if(group IN_LIST RBPF_LARGE_LOG_TESTS)
+    continue()  # left out without the larger logs (tests/CMakeLists.txt)
+  endif()
   add_test(NAME gui.${group} COMMAND ${gui_launcher} $<TARGET_FILE:gui_tests> --gtest_filter=${group})
   set_tests_properties(gui.${group} PROPERTIES
     ENVIRONMENT "RBPF_PLUGIN_PATH=;QT_QPA_PLATFORM=${gui_platform}" TIMEOUT 300)

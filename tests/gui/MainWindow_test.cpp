@@ -3,6 +3,7 @@
 #include "MainWindow.h"
 #include "FilterPanel.h"
 #include "GuiTestSupport.h"
+#include "LargeLogs.h"
 #include "MapView.h"
 #include "PlotPanel.h"
 #include "ScorePanel.h"
@@ -546,7 +547,7 @@ TEST_F(MainWindowTest, InputWarningsAreShownInTheWindow) {
         << window_->summaryText().toStdString();
 }
 
-TEST_F(MainWindowTest, LargestLogKeepsTheWindowResponsive) {
+LARGE_LOG_TEST_F(MainWindowTest, LargestLogKeepsTheWindowResponsive) {
     // freiburg-079 is the largest bundled log: summarising, reading and running it happen on
     // the worker thread while a 20 ms timer on the GUI thread must keep firing.
     int ticks = 0;
@@ -584,7 +585,7 @@ TEST_F(MainWindowTest, RealTimePacingFollowsTheSpeed) {
     EXPECT_GE(logged, 0.5 * 5.0 * 3.0);
 }
 
-TEST_F(MainWindowTest, RealTimePacingPlaysOnWhereTheLogsClockJumps) {
+LARGE_LOG_TEST_F(MainWindowTest, RealTimePacingPlaysOnWhereTheLogsClockJumps) {
     // infinite-corridor's clock steps back at scan 1, then jumps from -0.913 to 4294970000 s
     // (and stays there): paced by the raw times, scan 2 would wait the 10 s cap, and every scan
     // after it as well.

@@ -39,6 +39,22 @@ StudioRun studio(const QStringList& args, const QString& config_home) {
     return r;
 }
 
+// Runs rbpf-studio with no display at all (a packaging script, a server).
+StudioRun studioWithoutDisplay(const QStringList& args) {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove("DISPLAY");
+    env.remove("QT_QPA_PLATFORM");
+    p.setProcessEnvironment(env);
+    p.start(RBPF_STUDIO_EXE, args);
+    StudioRun r;
+    if (!p.waitForFinished(20000)) return r;
+    r.exit_code = p.exitCode();
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
 }  // namespace
 
 TEST(StudioCommandLine, OpensTheLogGivenOnTheCommandLine) {
@@ -60,19 +76,21 @@ TEST(StudioCommandLine, VersionIsPrinted) {
     QTemporaryDir dir;
     const StudioRun r = studio({"--version"}, dir.path());
     EXPECT_EQ(r.exit_code, 0) << r.err.toStdString();
-    // Also with no display at all (a packaging script, a server).
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.remove("DISPLAY");
-    env.remove("QT_QPA_PLATFORM");
-    p.setProcessEnvironment(env);
-    p.start(RBPF_STUDIO_EXE, {"--version"});
-    ASSERT_TRUE(p.waitForFinished(20000));
-    EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
-    EXPECT_EQ(QString::fromUtf8(p.readAllStandardOutput()).trimmed(), r.out.trimmed());
+    // Also with no display at all.
+    const StudioRun bare = studioWithoutDisplay({"--version"});
+    EXPECT_EQ(bare.exit_code, 0) << bare.err.toStdString();
+    EXPECT_EQ(bare.out.trimmed(), r.out.trimmed());
     EXPECT_TRUE(
         r.out.trimmed().contains(QRegularExpression("^rbpf-studio [0-9]+\\.[0-9]+\\.[0-9]+$")))
         << r.out.toStdString();
+}
+
+// --help too works with no display (the man page and a packaging check read it).
+TEST(StudioCommandLine, HelpIsPrintedWithoutADisplay) {
+    const StudioRun r = studioWithoutDisplay({"--help"});
+    EXPECT_EQ(r.exit_code, 0) << r.err.toStdString();
+    for (const char* option : {"--config", "--plugin-path", "--run-steps", "--screenshot"})
+        EXPECT_TRUE(r.out.contains(option)) << option << " in " << r.out.toStdString();
 }
 
 TEST(StudioCommandLine, BadLogAndBadOptionsExitNonZero) {

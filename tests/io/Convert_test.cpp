@@ -64,7 +64,7 @@ TEST(Convert, CarmenToSensoryFramesToObservationsKeepsScansAndOdometry) {
 
 // infinite-corridor's clock starts at -0.446 s: MRPT's own Clock::toDouble would read those
 // first scans back at about 1.8e12 s.
-TEST(Convert, TimesBefore1970SurviveARawlog) {
+LARGE_LOG_TEST(Convert, TimesBefore1970SurviveARawlog) {
     test::TempDir dir;
     const std::string in = test::datasets() + "/radish/infinite-corridor.clf.gz";
     const std::string obs = dir.file("corridor-obs.rawlog");
@@ -77,7 +77,7 @@ TEST(Convert, TimesBefore1970SurviveARawlog) {
 
 // The scans unchanged and each one's odometry its pose in the reference: paired by time on
 // intel, by scan order on freiburg-campus (every scan stamped 0).
-TEST(Convert, OdometryFromAReferenceIsThatReference) {
+LARGE_LOG_TEST(Convert, OdometryFromAReferenceIsThatReference) {
     test::TempDir dir;
     for (const std::string name : {"intel", "freiburg-campus"}) {
         SCOPED_TRACE(name);
@@ -179,7 +179,7 @@ TEST(LogSummary, DescribesAces) {
 }
 
 // Logs whose scans share timestamps, and one whose timestamps step back, say so.
-TEST(LogSummary, CountsScanTimesThatRepeatOrStepBack) {
+LARGE_LOG_TEST(LogSummary, CountsScanTimesThatRepeatOrStepBack) {
     const LogSummary campus = summarizeLog(test::datasets() + "/radish/freiburg-campus.clf.gz");
     EXPECT_EQ(campus.scans, 2008u);
     EXPECT_EQ(campus.time_repeats, 2007u);

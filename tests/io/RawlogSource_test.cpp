@@ -15,10 +15,14 @@
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CRawlog.h>
 #include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPosePDFGaussian.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace rbpf::io {
@@ -303,6 +307,107 @@ TEST(RawlogSource, ReadsMrptSampleSensoryFrameLog) {
         }
     }
     EXPECT_NEAR(path_length, 76.3, 1.0);  // one loop of the building
+}
+
+// Corrupt records found by the rawlog fuzz target (docs/RELIABILITY.md), each made here from a
+// valid log with one field changed.
+
+std::string readBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void writeBytes(const std::string& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string ioErrorOf(const std::string& path) {
+    try {
+        test::readSteps(path);
+    } catch (const IoError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// MRPT allocates a string at the length the file gives before reading it: a length of 2 GB
+// in a 300-byte file is refused before any memory is taken, naming the record.
+TEST(RawlogSource, ALengthLargerThanTheFileCouldHoldIsAnErrorNamingTheRecord) {
+    test::TempDir dir;
+    const std::string path = dir.file("long-label.rawlog");
+    {
+        mrpt::io::CFileOutputStream out(path);
+        writeObservationsLog(out);
+    }
+    std::string bytes = readBytes(path);
+    const std::string label = std::string("\x05\0\0\0", 4) + "LIDAR";
+    const std::size_t at = bytes.find(label);
+    ASSERT_NE(at, std::string::npos);
+    bytes.replace(at, 4, std::string("\xf0\xff\xff\x7f", 4));  // 2^31 - 16
+    writeBytes(path, bytes);
+    const std::string error = ioErrorOf(path);
+#ifdef __SANITIZE_ADDRESS__
+    // AddressSanitizer's operator new comes before rbpf-core's bound (core/AllocationLimit.h):
+    // MRPT then allocates the string and fails reading it.
+    EXPECT_NE(error.find(path + ": record 2: "), std::string::npos) << error;
+#else
+    EXPECT_EQ(error,
+              path + ": record 2: corrupt: it gives a length larger than the file could hold");
+#endif
+}
+
+// An odometry action estimated otherwise than by odometry carries its pose change as an
+// object, which MRPT 2.5.8 copies without checking what it read: anything but a pose PDF
+// crashed it. Refused instead, naming the record and what was there.
+TEST(RawlogSource, AnOdometryActionWhosePoseChangeIsNoPosePdfIsAnErrorNamingTheRecord) {
+    test::TempDir dir;
+    const std::string path = dir.file("action.rawlog");
+    {
+        mrpt::obs::CActionRobotMovement2D move;
+        move.estimationMethod = mrpt::obs::CActionRobotMovement2D::emScan2DMatching;
+        move.poseChange = std::make_shared<mrpt::poses::CPosePDFGaussian>();
+        move.timestamp = mrpt::Clock::fromDouble(51.0);
+        mrpt::obs::CActionCollection acts;
+        acts.insert(move);
+        mrpt::io::CFileOutputStream out(path);
+        auto a = mrpt::serialization::archiveFrom(out);
+        a << frame(50.0) << acts << frame(51.0);
+    }
+    EXPECT_EQ(ioErrorOf(path), "");  // as written: read
+    std::string bytes = readBytes(path);
+    const std::string pdf = "mrpt::poses::CPosePDFGaussian";
+    const std::size_t at = bytes.find(pdf);
+    ASSERT_NE(at, std::string::npos);
+    bytes.replace(at, pdf.size(), "mrpt::poses::CPose2DInterpSeq");  // same length, not a PDF
+    writeBytes(path, bytes);
+    EXPECT_EQ(ioErrorOf(path),
+              path +
+                  ": record 2: corrupt odometry action (mrpt::obs::CActionRobotMovement2D "
+                  "version 7): its pose change is a mrpt::poses::CPose2DInterpSeq, not a pose "
+                  "PDF");
+}
+
+// A scan's beam geometry from a corrupt record: an aperture that is no angle, a sensor pose
+// that is not finite. Each would make every beam angle infinite.
+TEST(RawlogSource, AScanWhoseGeometryIsNotFiniteIsAnErrorNamingTheRecord) {
+    test::TempDir dir;
+    const std::string path = dir.file("geometry.rawlog");
+    for (const bool bad_pose : {false, true}) {
+        {
+            mrpt::io::CFileOutputStream out(path);
+            auto a = mrpt::serialization::archiveFrom(out);
+            a << odometry(1000.0, 0, 0, 0);
+            auto scan = clockwiseScan(1000.25);
+            if (bad_pose)
+                scan->sensorPose = mrpt::poses::CPose3D(std::nan(""), 0, 0, 0, 0, 0);
+            else
+                scan->aperture = std::numeric_limits<float>::infinity();
+            a << *scan;
+        }
+        const std::string error = ioErrorOf(path);
+        EXPECT_EQ(error.rfind(path + ": record 2: ", 0), 0u) << error;
+        EXPECT_NE(error.find(bad_pose ? "sensor pose" : "aperture"), std::string::npos) << error;
+    }
 }
 
 }  // namespace

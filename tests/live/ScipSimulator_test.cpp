@@ -72,6 +72,23 @@ TEST(ScipProtocol, ChecksumsAndEncodingsMatchTheSpecExamples) {
               std::string::npos);
 }
 
+// The command handling the server runs per line, without a link: what MRPT's driver sends
+// while opening and streaming, and commands the URG rejects.
+TEST(ScipSimulator, RepliesToCommandsAsTheSensorDoes) {
+    ScipSimulator sensor({});
+    EXPECT_EQ(sensor.reply("BM"), scip::reply("BM", "00"));
+    EXPECT_EQ(sensor.reply("BM"), scip::reply("BM", "02"));  // the laser was already on
+    EXPECT_EQ(sensor.reply("MD0044072501000"), scip::reply("MD0044072501000", "00"));
+    EXPECT_EQ(sensor.reply("MD0000072501000"), scip::reply("MD0000072501000", "04"));  // < AMIN
+    EXPECT_EQ(sensor.reply("MD004407250100"), scip::reply("MD004407250100", "04"));    // short
+    EXPECT_EQ(sensor.reply("MD0044072505000"), scip::reply("MD0044072505000", "03"));  // cluster
+    EXPECT_EQ(sensor.reply("QT"), scip::reply("QT", "00"));
+    EXPECT_EQ(sensor.reply("XX"), scip::reply("XX", "0E"));
+    EXPECT_EQ(sensor.reply(""), scip::reply("", "0E"));
+    EXPECT_EQ(sensor.stats().commands, 9u);
+    EXPECT_EQ(sensor.stats().unknown, 2u);
+}
+
 TEST(ScipSimulator, MrptHokuyoDriverReadsScansMatchingTheWorld) {
     const auto world = room();
     ScipSimulator simulator(roomOptions(world));

@@ -1,6 +1,9 @@
 #pragma once
 
-// Where the tests find the real logs: ../shared/datasets beside the clone (RBPF_DATASETS_DIR).
+// Where the tests find the real logs: RBPF_DATASETS_DIR, ../shared/datasets beside the clone or,
+// in a clone alone, the project's datasets/ (intel, aces and freiburg-101 only).
+
+#include "LargeLogs.h"
 
 #include <string>
 

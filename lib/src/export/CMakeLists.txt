@@ -3,5 +3,6 @@ target_sources(rbpf_core PRIVATE
   ParamJson.cpp
   TrajectoryWriter.cpp
   MapImage.cpp
+  MapFigure.cpp
   OctomapExport.cpp
 )

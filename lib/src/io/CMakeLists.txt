@@ -4,6 +4,7 @@ target_sources(rbpf_core PRIVATE
   GzStream.cpp
   LogFormat.cpp
   LogSummary.cpp
+  MrptObjectGuard.cpp
   MrptTime.cpp
   InputGuard.cpp
   OdometryInterpolator.cpp

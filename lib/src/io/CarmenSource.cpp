@@ -63,9 +63,11 @@ CarmenSource::CarmenSource(const std::string& path, const SourceOptions& options
         }
     };
     while (readLine()) {
-        std::size_t s = line.find_first_not_of(" \t");
+        // The whitespace split() skips (isspace in the C locale), so both passes see one type.
+        static const char* const kSpace = " \t\n\v\f\r";
+        std::size_t s = line.find_first_not_of(kSpace);
         if (s == std::string::npos || line[s] == '#') continue;
-        const std::size_t e = line.find_first_of(" \t", s);
+        const std::size_t e = line.find_first_of(kSpace, s);
         const std::string type = line.substr(s, e == std::string::npos ? e : e - s);
         any_message = any_message || isCarmenMessage(type);
         if (isLaser(type)) ++total_scans_;
@@ -195,6 +197,12 @@ void CarmenSource::parseLine(const std::vector<std::string>& tok) {
         need(tok, base + 14);
         Scan scan;
         const double start = number(tok, 2), fov = number(tok, 3), res = number(tok, 4);
+        // A fan's angles lie within a turn either way (a corrupt 1e300 would make them infinite).
+        constexpr double kTurn = 2.0 * M_PI;
+        if (!(std::abs(start) <= kTurn && std::abs(fov) <= kTurn && std::abs(res) <= kTurn))
+            throw IoError::at(path_, line_no_,
+                              "ROBOTLASER1: start angle, field of view or resolution beyond a "
+                              "full turn");
         scan.angle_min = static_cast<float>(start);
         scan.angle_increment =
             static_cast<float>(res > 0.0 ? res : (n > 1 ? fov / static_cast<double>(n - 1) : 1.0));

@@ -39,7 +39,7 @@ class RawlogSource : public FileSource {
     enum class OdometryKind { None, Observations, Actions };
     bool readRecord();  // false at end of file
     void handle(const mrpt::serialization::CSerializable::Ptr& obj);
-    void handleObservation(const mrpt::obs::CObservation& obs);
+    void handleObservation(mrpt::obs::CObservation& obs);
     void handleActions(const mrpt::obs::CActionCollection& acts);
 
     std::string path_;

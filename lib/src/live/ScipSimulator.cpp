@@ -144,6 +144,10 @@ void ScipSimulator::stop() {
     }
 }
 
+std::string ScipSimulator::reply(const std::string& command_line) {
+    return impl_->handle(command_line);
+}
+
 std::uint16_t ScipSimulator::port() const { return impl_->bound_port; }
 std::string ScipSimulator::devicePath() const { return impl_->opt.serial_link; }
 

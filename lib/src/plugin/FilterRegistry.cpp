@@ -45,7 +45,8 @@ filter::EngineConfig checkedConfig(const FilterInfo& info, const filter::EngineC
             throw ConfigError("filter '" + info.name + "': parameter 'filter.params." + spec.name +
                               "' has the wrong type");
     }
-    for (const auto& [name, value] : values) {
+    for (const auto& entry : values) {
+        const std::string& name = entry.first;
         const bool declared = std::any_of(info.params.begin(), info.params.end(),
                                           [&](const ParamSpec& s) { return s.name == name; });
         if (!declared)

@@ -25,6 +25,7 @@ double& limitsField(io::InputLimits& limits, const std::string& key) {
 /// Sets one scalar key path. `where` prefixes messages (a file name, or "--set").
 void setKey(MapConfig& c, const std::string& key, const std::string& value) {
     static const std::string kParams = "filter.params.";
+    if (!config::isUtf8(value)) throw ConfigError(key + ": is not UTF-8 text");
     if (key == "filter.name" || key == "filter") {
         if (value.empty()) throw ConfigError(key + ": is empty");
         c.filter = value;
@@ -45,14 +46,17 @@ void setKey(MapConfig& c, const std::string& key, const std::string& value) {
         c.source.limits.strict = config::toBool(value, key);
     } else if (key == "output.octomap") {
         c.write_octomap = config::toBool(value, key);
+    } else if (key == "output.reference") {
+        c.reference = value;
     } else if (key == "output.octomap_height") {
         c.octomap_height = config::toReal(value, key);
         if (!(c.octomap_height > 0)) throw ConfigError(key + ": must be > 0");
     } else {
-        config::unknownKey(key, {"filter.name", "filter.particles", "filter.seed",
-                                 "filter.params.<name>", "source.min_range", "source.max_speed",
-                                 "source.max_turn_rate", "source.max_time_gap", "source.max_range",
-                                 "source.strict", "output.octomap", "output.octomap_height"});
+        config::unknownKey(
+            key, {"filter.name", "filter.particles", "filter.seed", "filter.params.<name>",
+                  "source.min_range", "source.max_speed", "source.max_turn_rate",
+                  "source.max_time_gap", "source.max_range", "source.strict", "output.octomap",
+                  "output.octomap_height", "output.reference"});
     }
 }
 
@@ -108,12 +112,13 @@ std::string MapConfig::toYaml(const ParamSet& resolved) const {
     std::ostringstream o;
     o.precision(10);
     o << "filter:\n"
-      << "  name: " << filter << "\n"
+      << "  name: " << config::yamlScalar(filter) << "\n"
       << "  particles: " << particles << "\n"
       << "  seed: " << seed << "\n"
       << "  params:\n";
     for (const auto& [name, value] : resolved.values())
-        o << "    " << name << ": " << toText(value) << "\n";
+        o << "    " << config::yamlScalar(name) << ": " << config::yamlScalar(toText(value))
+          << "\n";
     o << "source:\n"
       << "  min_range: " << source.min_range << "\n"
       << "  max_speed: " << source.limits.max_speed << "\n"
@@ -124,6 +129,7 @@ std::string MapConfig::toYaml(const ParamSet& resolved) const {
       << "output:\n"
       << "  octomap: " << (write_octomap ? "true" : "false") << "\n"
       << "  octomap_height: " << octomap_height << "\n";
+    if (!reference.empty()) o << "  reference: " << config::yamlScalar(reference) << "\n";
     return o.str();
 }
 

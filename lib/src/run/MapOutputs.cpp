@@ -1,10 +1,14 @@
 #include <rbpf/core/Errors.h>
+#include <rbpf/eval/Ate.h>
+#include <rbpf/eval/TrajectoryIO.h>
+#include <rbpf/export/MapFigure.h>
 #include <rbpf/export/MapImage.h>
 #include <rbpf/export/MrptMapFiles.h>
 #include <rbpf/export/OctomapExport.h>
 #include <rbpf/export/TrajectoryWriter.h>
 #include <rbpf/run/MapOutputs.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -19,8 +23,34 @@ void writeTextFile(const std::string& path, const std::string& text) {
     if (!out) throw IoError(path + ": cannot write file");
 }
 
+namespace {
+
+/// map-figure.png: the map, the best path and, when given, the reference aligned to it by the
+/// SE(2) fit `rbpf eval` scores with.
+void writeFigure(const std::string& path, const filter::Snapshot& final_state,
+                 const MapConfig& config, const std::string& input) {
+    exporter::MapFigureInput figure;
+    figure.grid = final_state.map.get();
+    figure.title = fs::path(input).filename().string();
+    for (const auto& p : final_state.best_path) figure.trajectory.push_back(p.pose);
+    if (!config.reference.empty()) {
+        const auto reference = eval::readTrajectory(config.reference);
+        const auto ate = eval::computeAte(final_state.best_path, reference);
+        if (ate.matched >= 2) {
+            const Pose2 to_map = ate.alignment.inverse();
+            for (const auto& p : reference) figure.reference.push_back(to_map.oplus(p.pose));
+            char label[96];
+            std::snprintf(label, sizeof label, "reference (aligned, ATE %.3f m)", ate.rmse);
+            figure.reference_label = label;
+        }
+    }
+    exporter::writeMapFigure(figure, path);
+}
+
+}  // namespace
+
 void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state,
-                     const RunRecord& record, const MapConfig& config) {
+                     const RunRecord& record, const MapConfig& config, const std::string& input) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir))
@@ -36,6 +66,7 @@ void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state
         exporter::writeOctomap(*final_state.map, file("map.bt"), octo);
     }
     exporter::writeGridmap(*final_state.map, file("map.gridmap"));
+    writeFigure(file("map-figure.png"), final_state, config, input);
     // The final path pairs with the scans when it has one pose per step (every filter's does).
     if (final_state.best_path.size() == record.observations.size())
         exporter::writeSimplemap(final_state.best_path, record.observations, file("map.simplemap"));

@@ -264,7 +264,7 @@ void Session::finish(const std::string& dir) {
     const double wall = elapsedSeconds();
     if (processed() == 0) throw IoError(input_ + ": no laser scans to map");
     const auto final_state = runner_->engine().snapshot();
-    writeMapOutputs(dir, *final_state, runner_->record(), config_);
+    writeMapOutputs(dir, *final_state, runner_->record(), config_, input_);
 
     ReportInputs report;
     report.input = input_;

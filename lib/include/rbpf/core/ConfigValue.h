@@ -29,6 +29,13 @@ bool toBool(const std::string& text, const std::string& where);
 std::string toChoice(const std::string& text, const std::string& where,
                      const std::vector<std::string>& choices);
 
+/// `text` as one YAML scalar that reads back as the same text: plain when it can be, otherwise
+/// double-quoted with escapes (a filter name or a parameter's text written by --print-config).
+std::string yamlScalar(const std::string& text);
+/// Whether `text` is well-formed UTF-8 (YAML's encoding: a value that is not cannot be written
+/// to a config and read back).
+bool isUtf8(const std::string& text);
+
 /// "<where>: unknown key (known: a, b, c)".
 [[noreturn]] void unknownKey(const std::string& where, const std::vector<std::string>& known);
 

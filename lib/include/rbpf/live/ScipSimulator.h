@@ -58,6 +58,10 @@ class ScipSimulator {
     /// Throws IoError when it cannot bind or create the pty, ConfigError for a relative
     /// serial_link.
     void start();
+    /// The reply to one host command line (without its LF), exactly as the server sends it, with
+    /// the same effect on the sensor's state (laser on, streaming): the command handling of the
+    /// link without a link, for tests and the SCIP fuzz target. Not for use while start()ed.
+    std::string reply(const std::string& command_line);
     void stop();  ///< serial: also closes the pty and removes the link
     /// The bound port (valid after start(); 0 on a serial link).
     std::uint16_t port() const;

@@ -26,6 +26,9 @@ struct MapConfig {
     io::SourceOptions source;
     bool write_octomap = true;    ///< also write map.bt
     double octomap_height = 1.0;  ///< metres of wall extrusion in map.bt
+    /// A reference trajectory (`t x y theta` lines) drawn in map-figure.png, aligned to the
+    /// estimate as `rbpf eval` aligns it; empty: none.
+    std::string reference;
     /// Filter parameters as given: (name, text, key path it came from).
     struct ParamText {
         std::string name, text, key_path;

@@ -10,10 +10,12 @@ namespace rbpf::run {
 
 /// Writes the `rbpf map` output folder (created if missing): map.png, map.pgm + map.yaml,
 /// map.bt (when config.write_octomap), map.gridmap and map.simplemap (MRPT's own files),
+/// map-figure.png (titled with `input`'s file name, with config.reference when given),
 /// trajectory.txt, trajectory.tum, trajectory-online.txt, odometry.txt. report.json is written
-/// separately (buildReportJson). Throws IoError naming the file that cannot be written.
+/// separately (buildReportJson). Throws IoError naming the file that cannot be written or the
+/// reference that cannot be read.
 void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state,
-                     const RunRecord& record, const MapConfig& config);
+                     const RunRecord& record, const MapConfig& config, const std::string& input);
 
 /// Writes `text` to `path`, throwing IoError naming it on failure.
 void writeTextFile(const std::string& path, const std::string& text);

@@ -1,0 +1,187 @@
+#include "MrptObjectGuard.h"
+
+#include <rbpf/core/Errors.h>
+
+#include <algorithm>
+
+namespace rbpf::io::detail {
+
+namespace {
+
+// MRPT finds a class by its full name or, failing that, by the part after the last "::"
+// (internal_class_registry.cpp, for old datasets): so "mrpt::obc::CActionRobotMovement2D" reads
+// as the action too. Classes are recognised here the same way.
+const std::string kAction = "CActionRobotMovement2D";
+constexpr std::size_t kMaxName = 0x7F;  // a header's length byte holds 7 bits
+
+std::string stripNamespace(const std::string& name) {
+    const std::size_t at = name.rfind("::");
+    return at == std::string::npos ? name : name.substr(at + 2);
+}
+
+// The pose PDFs MRPT 2.5.8 can read into an action's pose change.
+bool isPosePdfClass(const std::string& name) {
+    static const char* const kPdfs[] = {"CPosePDFGaussian", "CPosePDFGaussianInf",
+                                        "CPosePDFParticles", "CPosePDFSOG", "CPosePDFGrid"};
+    const std::string bare = stripNamespace(name);
+    return std::find(std::begin(kPdfs), std::end(kPdfs), bare) != std::end(kPdfs);
+}
+
+}  // namespace
+
+void MrptObjectGuard::refuse(const std::string& what) {
+    const IoError error =
+        IoError::at(in_.path(), 0, "record " + std::to_string(record_) + ": " + what);
+    refusal_ = error.what();
+    throw error;
+}
+
+// A container's header inside another record (a sensory frame among the actions of a
+// collection, or within an observation) reads as an element MRPT then uses as the wrong class.
+void MrptObjectGuard::checkContainers() {
+    if (top_.empty() && !tail_.empty() && erased_ == 0) {
+        const auto marker = static_cast<unsigned char>(tail_[0]);
+        const std::size_t length = marker & 0x7F;
+        if ((marker & 0x80) && tail_.size() >= 1 + length)
+            top_ = stripNamespace(tail_.substr(1, length));
+    }
+    if (top_ == "CRawlog") return;  // the legacy layout: every record inside one container
+    for (const std::string container : {"CSensoryFrame", "CActionCollection"}) {
+        for (std::size_t found = tail_.find(container); found != std::string::npos;
+             found = tail_.find(container, found + 1)) {
+            const std::size_t name_end = found + container.size();
+            for (std::size_t p = found; p > 0 && name_end - p <= kMaxName; --p) {
+                const auto marker = static_cast<unsigned char>(tail_[p - 1]);
+                if (marker != (0x80 | (name_end - p)) ||
+                    stripNamespace(tail_.substr(p, name_end - p)) != container)
+                    continue;
+                if (erased_ + p - 1 > 0)  // not the record's own header
+                    refuse("corrupt: a " + container + " inside " +
+                           (top_.empty() ? std::string("another object") : "a " + top_));
+                // The record's own: after its version byte and element count (uint32), the
+                // first element must be of the container's kind.
+                // CSensoryFrame versions 0 and 1 keep an ID (and version 0 a time) before it.
+                if (name_end >= tail_.size()) break;  // not read yet: looked at again
+                const auto version = static_cast<unsigned char>(tail_[name_end]);
+                const std::size_t before_count = container == "CSensoryFrame" ? (version == 0   ? 12
+                                                                                 : version == 1 ? 4
+                                                                                                : 0)
+                                                                              : 0;
+                const std::size_t count_at = name_end + 1 + before_count, element_at = count_at + 4;
+                if (element_at >= tail_.size()) break;
+                std::uint32_t count = 0;
+                for (int k = 3; k >= 0; --k)
+                    count = (count << 8) | static_cast<unsigned char>(
+                                               tail_[count_at + static_cast<std::size_t>(k)]);
+                if (count == 0) break;
+                // Each element takes at least 3 bytes (length, name, version): MRPT sizes its
+                // element list at the count before reading one.
+                if (count > can_hold_ / 3)
+                    refuse("corrupt: a " + container + " of " + std::to_string(count) +
+                           " elements, more than the file could hold");
+                const auto element_marker = static_cast<unsigned char>(tail_[element_at]);
+                const std::size_t length = element_marker & 0x7F;
+                if (!(element_marker & 0x80))
+                    refuse("corrupt: a " + container + " element that is not an object");
+                if (element_at + 1 + length > tail_.size()) break;
+                const std::string element = stripNamespace(tail_.substr(element_at + 1, length));
+                const bool fits = container == "CSensoryFrame"
+                                      ? element.rfind("CObservation", 0) == 0
+                                      : element.rfind("CActionRobotMovement", 0) == 0;
+                if (!fits)
+                    refuse("corrupt: a " + element + " as the first element of a " + container);
+                break;
+            }
+        }
+    }
+}
+
+size_t MrptObjectGuard::Read(void* buffer, size_t count) {
+    const size_t n = in_.Read(buffer, count);
+    inspect(static_cast<const char*>(buffer), n);
+    return n;
+}
+
+size_t MrptObjectGuard::Write(const void*, size_t) {
+    throw IoError::at(in_.path(), 0, "stream is read-only");
+}
+
+uint64_t MrptObjectGuard::Seek(int64_t offset, TSeekOrigin origin) {
+    tail_.clear();
+    return in_.Seek(offset, origin);
+}
+
+// CActionRobotMovement2D (every version MRPT reads, 0 to 7) keeps its pose change as a pose PDF
+// read as an object: in versions 0 and 1 first, in 2 to 7 after the estimation method (int32)
+// when that is not odometry (0). MRPT then copies it through a pointer it never checks, so any
+// other object there, or none, crashes it. The check: the object header at that place must
+// name a pose PDF.
+void MrptObjectGuard::inspect(const char* data, std::size_t n) {
+    tail_.append(data, n);
+    checkContainers();
+    // Without a header in progress, fewer bytes than a whole one are kept (so none is looked at
+    // twice): the longest name, its length byte and the version.
+    std::size_t keep_from = tail_.size() > kMaxName + 2 ? tail_.size() - kMaxName - 2 : 0;
+    std::size_t done = 0;  // bytes before this are decided
+    for (std::size_t found = tail_.find(kAction); found != std::string::npos;
+         found = tail_.find(kAction, found + 1)) {
+        // The header: a length byte, then a name that ends here and is the class name alone or
+        // ends in "::" before it.
+        const std::size_t name_end = found + kAction.size();
+        std::size_t start = std::string::npos;
+        for (std::size_t p = found + 1; p-- > 0 && name_end - p <= kMaxName;) {
+            if (p == 0) break;
+            const auto marker = static_cast<unsigned char>(tail_[p - 1]);
+            if (marker == (0x80 | (name_end - p)) &&
+                stripNamespace(tail_.substr(p, name_end - p)) == kAction) {
+                start = p - 1;
+                break;
+            }
+        }
+        if (start == std::string::npos || start < done) continue;  // not an object header
+        auto pending = [&] { keep_from = std::min(keep_from, start); };
+        const std::size_t version_at = name_end;
+        if (version_at >= tail_.size()) {
+            pending();
+            break;
+        }
+        const auto version = static_cast<std::uint8_t>(tail_[version_at]);
+        std::size_t pdf_at = version_at + 1;
+        if (version >= 2) {
+            if (pdf_at + 4 > tail_.size()) {
+                pending();
+                break;
+            }
+            std::uint32_t method = 0;
+            for (int k = 3; k >= 0; --k)
+                method = (method << 8) |
+                         static_cast<unsigned char>(tail_[pdf_at + static_cast<std::size_t>(k)]);
+            if (method == 0) {  // odometry: MRPT rebuilds the PDF itself
+                done = pdf_at;
+                continue;
+            }
+            pdf_at += 4;
+        }
+        if (pdf_at >= tail_.size()) {
+            pending();
+            break;
+        }
+        const auto marker = static_cast<unsigned char>(tail_[pdf_at]);
+        const std::size_t name_length = marker & 0x7F;
+        if ((marker & 0x80) && pdf_at + 1 + name_length > tail_.size()) {
+            pending();
+            break;
+        }
+        const std::string pdf = (marker & 0x80) ? tail_.substr(pdf_at + 1, name_length) : "";
+        if (!isPosePdfClass(pdf))
+            refuse("corrupt odometry action (" + tail_.substr(start + 1, name_end - start - 1) +
+                   " version " + std::to_string(version) + "): its pose change is " +
+                   (pdf.empty() ? std::string("not an object") : "a " + pdf) + ", not a pose PDF");
+        done = pdf_at + 1 + name_length;
+    }
+    keep_from = std::max(keep_from, std::min(done, tail_.size()));
+    tail_.erase(0, keep_from);
+    erased_ += keep_from;
+}
+
+}  // namespace rbpf::io::detail

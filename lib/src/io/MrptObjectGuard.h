@@ -1,0 +1,49 @@
+#pragma once
+// The stream MRPT deserializes a rawlog record from: the file's bytes as they are, checked on
+// the way for objects MRPT 2.5.8 cannot read safely from a corrupt file. MRPT writes an object
+// as 0x80 | (length of its class name), the name, one version byte, then its fields. Reading
+// an odometry action, MRPT dereferences an object a corrupt file can leave empty or of another
+// class, which crashes the program instead of throwing (found by the rawlog fuzz target,
+// docs/RELIABILITY.md). It also dereferences, unchecked, an element of a sensory frame or an
+// action collection that is not an observation or an action: so a sensory frame or an action
+// collection anywhere but as a record of its own (or inside a CRawlog) is refused too. When such
+// a header passes, Read throws IoError naming the record, before MRPT reads on; MRPT wraps it in
+// its own exception, so refusal() keeps the message.
+#include "GzStream.h"
+
+#include <mrpt/io/CStream.h>
+
+#include <cstdint>
+#include <string>
+
+namespace rbpf::io::detail {
+
+class MrptObjectGuard : public mrpt::io::CStream {
+   public:
+    /// `record` (1-based) names the record in messages; `can_hold` is what the file can
+    /// decompress to (bytes), the bound of any count a record gives.
+    MrptObjectGuard(GzInputStream& in, std::size_t record, std::uint64_t can_hold)
+        : in_(in), record_(record), can_hold_(can_hold) {}
+    size_t Read(void* buffer, size_t count) override;
+    size_t Write(const void*, size_t) override;
+    uint64_t Seek(int64_t offset, TSeekOrigin origin = sFromBeginning) override;
+    uint64_t getTotalBytesCount() const override { return in_.getTotalBytesCount(); }
+    uint64_t getPosition() const override { return in_.getPosition(); }
+    std::string getStreamDescription() const override { return in_.getStreamDescription(); }
+    /// The message of the IoError Read threw, or "".
+    const std::string& refusal() const { return refusal_; }
+
+   private:
+    void inspect(const char* data, std::size_t n);
+    void checkContainers();
+    [[noreturn]] void refuse(const std::string& what);
+    GzInputStream& in_;
+    std::size_t record_;
+    std::uint64_t can_hold_;
+    std::string tail_;        ///< the last bytes read, for a header split across reads
+    std::size_t erased_ = 0;  ///< bytes of the record before tail_
+    std::string top_;         ///< the record's class (namespace stripped), once read
+    std::string refusal_;
+};
+
+}  // namespace rbpf::io::detail
