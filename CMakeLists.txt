@@ -67,6 +67,13 @@ if(RBPF_BUILD_GUI)
   find_package(Qt5 REQUIRED COMPONENTS Widgets Charts Test)
 endif()
 
+if(RBPF_SANITIZE)
+  # Every target created from here on links the bounded operator new (lib/src/core/CMakeLists.txt).
+  add_library(rbpf_bounded_allocation OBJECT lib/src/core/BoundedAllocation.cpp)
+  target_include_directories(rbpf_bounded_allocation PRIVATE lib/include)
+  set_target_properties(rbpf_bounded_allocation PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  link_libraries(rbpf_bounded_allocation)
+endif()
 add_subdirectory(lib)
 add_subdirectory(plugins)
 add_subdirectory(app)

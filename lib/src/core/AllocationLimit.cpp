@@ -28,3 +28,11 @@ std::size_t AllocationLimit::refused() const { return t_refused; }
 void AllocationLimit::noteRefused(std::size_t size) { t_refused = size; }
 
 }  // namespace rbpf
+
+// The allocation functions' view (BoundedAllocation.cpp), by C names they can reference weakly:
+// an executable that links them but not rbpf-core (the sanitizer build links them into every
+// target) then has no bound.
+extern "C" std::size_t rbpf_allocation_limit() { return rbpf::AllocationLimit::current(); }
+extern "C" void rbpf_allocation_refused(std::size_t size) {
+    rbpf::AllocationLimit::noteRefused(size);
+}

@@ -10,17 +10,20 @@
 // The nothrow forms stay the library's; they call these. Its own file so the fuzz targets can
 // link it into their executables, where AddressSanitizer's operator new would otherwise come
 // first.
-#include <rbpf/core/AllocationLimit.h>
-
+#include <cstddef>
 #include <cstdlib>
 #include <new>
+
+// In rbpf-core (AllocationLimit.cpp); weak, so a program without rbpf-core has no bound.
+extern "C" std::size_t rbpf_allocation_limit() __attribute__((weak));
+extern "C" void rbpf_allocation_refused(std::size_t size) __attribute__((weak));
 
 namespace {
 
 void checkLimit(std::size_t size) {
-    const std::size_t limit = rbpf::AllocationLimit::current();
+    const std::size_t limit = rbpf_allocation_limit ? rbpf_allocation_limit() : 0;
     if (limit != 0 && size > limit) {
-        rbpf::AllocationLimit::noteRefused(size);
+        if (rbpf_allocation_refused) rbpf_allocation_refused(size);
         throw std::bad_alloc();
     }
 }

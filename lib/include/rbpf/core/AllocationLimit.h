@@ -7,9 +7,9 @@
 // throws std::bad_alloc at once, before any memory is taken.
 //
 // It works through rbpf-core's replacement of the global operator new (BoundedAllocation.cpp),
-// which every program linking rbpf-core uses. Under AddressSanitizer the sanitizer's own
-// operator new comes first and the bound is not enforced (the fuzz build links the
-// replacement into each fuzz target instead, tests/fuzz/CMakeLists.txt).
+// which every program linking rbpf-core uses. Under AddressSanitizer the sanitizer's runtime
+// comes first, so the sanitizer and fuzz builds link the replacement into every executable
+// instead (CMakeLists.txt, tests/fuzz/CMakeLists.txt).
 #include <cstddef>
 
 namespace rbpf {
