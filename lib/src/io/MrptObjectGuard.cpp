@@ -27,6 +27,26 @@ bool isPosePdfClass(const std::string& name) {
     return std::find(std::begin(kPdfs), std::end(kPdfs), bare) != std::end(kPdfs);
 }
 
+/// Where the object header holding `name` (found at `found` in `bytes`) starts: the length
+/// byte before a class name that ends with `name` and is it alone or ends in "::" before it;
+/// npos when the bytes there are no header.
+std::size_t headerStart(const std::string& bytes, std::size_t found, const std::string& name) {
+    const std::size_t name_end = found + name.size();
+    for (std::size_t p = found; p > 0 && name_end - p <= kMaxName; --p)
+        if (static_cast<unsigned char>(bytes[p - 1]) == (0x80 | (name_end - p)) &&
+            stripNamespace(bytes.substr(p, name_end - p)) == name)
+            return p - 1;
+    return std::string::npos;
+}
+
+/// The little-endian uint32 at `at` (MRPT writes its counts and enums so on x86).
+std::uint32_t uint32At(const std::string& bytes, std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k)
+        v = (v << 8) | static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(k)]);
+    return v;
+}
+
 }  // namespace
 
 void MrptObjectGuard::refuse(const std::string& what) {
@@ -50,50 +70,45 @@ void MrptObjectGuard::checkContainers() {
         for (std::size_t found = tail_.find(container); found != std::string::npos;
              found = tail_.find(container, found + 1)) {
             const std::size_t name_end = found + container.size();
-            for (std::size_t p = found; p > 0 && name_end - p <= kMaxName; --p) {
-                const auto marker = static_cast<unsigned char>(tail_[p - 1]);
-                if (marker != (0x80 | (name_end - p)) ||
-                    stripNamespace(tail_.substr(p, name_end - p)) != container)
-                    continue;
-                if (erased_ + p - 1 > 0)  // not the record's own header
-                    refuse("corrupt: a " + container + " inside " +
-                           (top_.empty() ? std::string("another object") : "a " + top_));
-                // The record's own: after its version byte and element count (uint32), the
-                // first element must be of the container's kind.
-                // CSensoryFrame versions 0 and 1 keep an ID (and version 0 a time) before it.
-                if (name_end >= tail_.size()) break;  // not read yet: looked at again
-                const auto version = static_cast<unsigned char>(tail_[name_end]);
-                const std::size_t before_count = container == "CSensoryFrame" ? (version == 0   ? 12
-                                                                                 : version == 1 ? 4
-                                                                                                : 0)
-                                                                              : 0;
-                const std::size_t count_at = name_end + 1 + before_count, element_at = count_at + 4;
-                if (element_at >= tail_.size()) break;
-                std::uint32_t count = 0;
-                for (int k = 3; k >= 0; --k)
-                    count = (count << 8) | static_cast<unsigned char>(
-                                               tail_[count_at + static_cast<std::size_t>(k)]);
-                if (count == 0) break;
-                // Each element takes at least 3 bytes (length, name, version): MRPT sizes its
-                // element list at the count before reading one.
-                if (count > can_hold_ / 3)
-                    refuse("corrupt: a " + container + " of " + std::to_string(count) +
-                           " elements, more than the file could hold");
-                const auto element_marker = static_cast<unsigned char>(tail_[element_at]);
-                const std::size_t length = element_marker & 0x7F;
-                if (!(element_marker & 0x80))
-                    refuse("corrupt: a " + container + " element that is not an object");
-                if (element_at + 1 + length > tail_.size()) break;
-                const std::string element = stripNamespace(tail_.substr(element_at + 1, length));
-                const bool fits = container == "CSensoryFrame"
-                                      ? element.rfind("CObservation", 0) == 0
-                                      : element.rfind("CActionRobotMovement", 0) == 0;
-                if (!fits)
-                    refuse("corrupt: a " + element + " as the first element of a " + container);
-                break;
-            }
+            const std::size_t start = headerStart(tail_, found, container);
+            if (start == std::string::npos) continue;
+            if (erased_ + start > 0)  // not the record's own header
+                refuse("corrupt: a " + container + " inside " +
+                       (top_.empty() ? std::string("another object") : "a " + top_));
+            checkFirstElement(container, name_end);
         }
     }
+}
+
+// The record's own container header, ending at `name_end`: after its version byte and element
+// count (uint32), the first element must be of the container's kind. CSensoryFrame versions 0
+// and 1 keep an ID (and version 0 a time) before the count. Bytes not read yet are looked at on
+// a later read.
+void MrptObjectGuard::checkFirstElement(const std::string& container, std::size_t name_end) {
+    if (name_end >= tail_.size()) return;
+    const auto version = static_cast<unsigned char>(tail_[name_end]);
+    const std::size_t before_count = container == "CSensoryFrame" ? (version == 0   ? 12
+                                                                     : version == 1 ? 4
+                                                                                    : 0)
+                                                                  : 0;
+    const std::size_t count_at = name_end + 1 + before_count, element_at = count_at + 4;
+    if (element_at >= tail_.size()) return;
+    const std::uint32_t count = uint32At(tail_, count_at);
+    if (count == 0) return;
+    // Each element takes at least 3 bytes (length, name, version): MRPT sizes its
+    // element list at the count before reading one.
+    if (count > can_hold_ / 3)
+        refuse("corrupt: a " + container + " of " + std::to_string(count) +
+               " elements, more than the file could hold");
+    const auto element_marker = static_cast<unsigned char>(tail_[element_at]);
+    const std::size_t length = element_marker & 0x7F;
+    if (!(element_marker & 0x80))
+        refuse("corrupt: a " + container + " element that is not an object");
+    if (element_at + 1 + length > tail_.size()) return;
+    const std::string element = stripNamespace(tail_.substr(element_at + 1, length));
+    const bool fits = container == "CSensoryFrame" ? element.rfind("CObservation", 0) == 0
+                                                   : element.rfind("CActionRobotMovement", 0) == 0;
+    if (!fits) refuse("corrupt: a " + element + " as the first element of a " + container);
 }
 
 size_t MrptObjectGuard::Read(void* buffer, size_t count) {
@@ -125,19 +140,8 @@ void MrptObjectGuard::inspect(const char* data, std::size_t n) {
     std::size_t done = 0;  // bytes before this are decided
     for (std::size_t found = tail_.find(kAction); found != std::string::npos;
          found = tail_.find(kAction, found + 1)) {
-        // The header: a length byte, then a name that ends here and is the class name alone or
-        // ends in "::" before it.
         const std::size_t name_end = found + kAction.size();
-        std::size_t start = std::string::npos;
-        for (std::size_t p = found + 1; p-- > 0 && name_end - p <= kMaxName;) {
-            if (p == 0) break;
-            const auto marker = static_cast<unsigned char>(tail_[p - 1]);
-            if (marker == (0x80 | (name_end - p)) &&
-                stripNamespace(tail_.substr(p, name_end - p)) == kAction) {
-                start = p - 1;
-                break;
-            }
-        }
+        const std::size_t start = headerStart(tail_, found, kAction);
         if (start == std::string::npos || start < done) continue;  // not an object header
         auto pending = [&] { keep_from = std::min(keep_from, start); };
         const std::size_t version_at = name_end;
@@ -152,11 +156,7 @@ void MrptObjectGuard::inspect(const char* data, std::size_t n) {
                 pending();
                 break;
             }
-            std::uint32_t method = 0;
-            for (int k = 3; k >= 0; --k)
-                method = (method << 8) |
-                         static_cast<unsigned char>(tail_[pdf_at + static_cast<std::size_t>(k)]);
-            if (method == 0) {  // odometry: MRPT rebuilds the PDF itself
+            if (uint32At(tail_, pdf_at) == 0) {  // odometry: MRPT rebuilds the PDF itself
                 done = pdf_at;
                 continue;
             }

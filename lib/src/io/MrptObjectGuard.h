@@ -36,6 +36,7 @@ class MrptObjectGuard : public mrpt::io::CStream {
    private:
     void inspect(const char* data, std::size_t n);
     void checkContainers();
+    void checkFirstElement(const std::string& container, std::size_t name_end);
     [[noreturn]] void refuse(const std::string& what);
     GzInputStream& in_;
     std::size_t record_;

@@ -10,25 +10,12 @@
 #include <rbpf/live/LiveConfig.h>
 #include <rbpf/run/MapConfig.h>
 
-#include <unistd.h>
-
-#include <cstdlib>
-#include <fstream>
+#include <cstdio>
 #include <string>
 
 namespace rbpf::fuzz {
 
 namespace {
-
-std::string writeText(const std::string& text, const char* name) {
-    const char* dir = std::getenv("TMPDIR");
-    const std::string path =
-        std::string(dir && *dir ? dir : "/tmp") + "/rbpf-fuzz-" + std::to_string(::getpid()) + name;
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    require(static_cast<bool>(out), "the input file could be written");
-    return path;
-}
 
 /// Resolves `config` against the common filter parameters; when it resolves, its YAML form
 /// must read back to the same parameters.
@@ -43,7 +30,8 @@ void resolveAndReread(const run::MapConfig& config) {
     }
     run::MapConfig again;
     try {
-        again.applyYamlFile(writeText(config.toYaml(resolved), "-again.yaml"));
+        const std::string printed = config.toYaml(resolved);
+        again.applyYamlFile(writeInputFile(printed.data(), printed.size(), "-again.yaml"));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", e.what());
         require(false, "a resolved configuration's YAML reads back");
@@ -55,8 +43,7 @@ void resolveAndReread(const run::MapConfig& config) {
 }  // namespace
 
 int yamlConfig(const std::uint8_t* data, std::size_t size) {
-    const std::string path =
-        writeText(std::string(reinterpret_cast<const char*>(data), size), ".yaml");
+    const std::string path = writeInputFile(data, size, ".yaml");
     try {
         run::MapConfig config;
         config.filter = "basic";

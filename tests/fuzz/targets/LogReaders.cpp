@@ -21,18 +21,17 @@ void require(bool ok, const char* what) {
     std::abort();
 }
 
-namespace {
-
-/// One file per process and extension, rewritten for every input (fuzzing is single-threaded).
-std::string writeInput(const std::uint8_t* data, std::size_t size, const char* extension) {
+std::string writeInputFile(const void* data, std::size_t size, const char* suffix) {
     const char* dir = std::getenv("TMPDIR");
     const std::string path = std::string(dir && *dir ? dir : "/tmp") + "/rbpf-fuzz-" +
-                             std::to_string(::getpid()) + extension;
+                             std::to_string(::getpid()) + suffix;
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+    out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
     require(static_cast<bool>(out), "the input file could be written");
     return path;
 }
+
+namespace {
 
 /// What every Step a source returns must satisfy (io/Source.h, io/Scan.h).
 void checkStep(const io::Step& step, std::size_t expected_index) {
@@ -60,7 +59,7 @@ void checkStep(const io::Step& step, std::size_t expected_index) {
 }
 
 int readLog(const std::uint8_t* data, std::size_t size, const char* extension) {
-    const std::string path = writeInput(data, size, extension);
+    const std::string path = writeInputFile(data, size, extension);
     io::SourceOptions options;
     options.warn = [](const std::string&) {};
     try {

@@ -7,6 +7,7 @@
 // (FuzzCorpus_test) call the same functions.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace rbpf::fuzz {
 
@@ -20,6 +21,10 @@ int sickCola(const std::uint8_t* data, std::size_t size);
 int sickLms2xx(const std::uint8_t* data, std::size_t size);
 int yamlConfig(const std::uint8_t* data, std::size_t size);
 int setAssignments(const std::uint8_t* data, std::size_t size);
+
+/// Writes `size` bytes to one file per process and `suffix` (rewritten for every input; fuzzing
+/// is single-threaded) and returns its path.
+std::string writeInputFile(const void* data, std::size_t size, const char* suffix);
 
 /// Aborts with `what` when `ok` is false: an invariant the code promises, checked on every input.
 void require(bool ok, const char* what);
