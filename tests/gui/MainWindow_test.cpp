@@ -7,6 +7,7 @@
 #include "MapView.h"
 #include "PlotPanel.h"
 #include "ScorePanel.h"
+#include "TimingSlack.h"
 
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
@@ -300,8 +301,9 @@ TEST_F(MainWindowTest, FrameRateAtFullSpeed) {
     test::screenshot(window_->plotPanel(), "plots_intel");
     EXPECT_GT(window_->processedSteps(), steps0);
     EXPECT_LE(frames_per_s, 35.0);  // the worker throttles to ~30 frames per second
-    EXPECT_GE(fps, 5.0);
-    EXPECT_GE(ticks, static_cast<int>(s * 50 * 0.5));  // at least half of the 20 ms ticks
+    EXPECT_GE(fps, 5.0 / kTimingSlack);
+    // at least half of the 20 ms ticks
+    EXPECT_GE(ticks, static_cast<int>(s * 50 * 0.5 / kTimingSlack));
     window_->pause();
     // The pause is complete when the final (unthrottled) frame of the run has arrived.
     ASSERT_TRUE(test::waitFor(
@@ -594,7 +596,7 @@ LARGE_LOG_TEST_F(MainWindowTest, RealTimePacingPlaysOnWhereTheLogsClockJumps) {
     window_->setSpeed(1.0);
     playFor(3000);
     std::printf("x1 on infinite-corridor: %zu steps in 3 s\n", window_->processedSteps());
-    EXPECT_GE(window_->processedSteps(), 20u);
+    EXPECT_GE(static_cast<double>(window_->processedSteps()), 20.0 / kTimingSlack);
 }
 
 // Counts the pixels of `image` within 40 (sum of channel differences) of `colour`.

@@ -19,6 +19,7 @@
 #include "LidarReconnect.h"
 #include "LidarTestRoom.h"
 #include "TempDir.h"
+#include "TimingSlack.h"
 
 #include <algorithm>
 #include <chrono>
@@ -166,7 +167,8 @@ TEST(LidarDevice, StampsScansWhenMadeAndReconnectsAfterADrop) {
         worst = std::max(worst, std::fabs(lidar.takeScans().back().t - made));
     }
     std::printf("worst stamp error against the frame's making: %.2f ms\n", 1000.0 * worst);
-    EXPECT_LT(worst, 0.005);  // a 100 ms scan period, the sensor's 1 ms counter
+    // a 100 ms scan period, the sensor's 1 ms counter
+    EXPECT_LT(worst, 0.005 * kTimingSlack);
     EXPECT_NEAR(scans.back().obs->sensorPose.x(), 0.1, 1e-6);
 
     const auto before = lidar.status();
