@@ -156,6 +156,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     : QMainWindow(parent), options_(options) {
     qRegisterMetaType<rbpf::gui::FramePtr>();
     qRegisterMetaType<rbpf::gui::SessionConfig>();
+    qRegisterMetaType<rbpf::run::MapConfig>();
     qRegisterMetaType<std::shared_ptr<rbpf::run::StepCache>>();
     setWindowTitle(tr("RBPF Studio"));
     setAcceptDrops(true);
@@ -190,6 +191,11 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     connect(worker_, &SessionWorker::frameReady, this, &MainWindow::onFrame);
     connect(worker_, &SessionWorker::logOpened, this, &MainWindow::onLogOpened);
     connect(worker_, &SessionWorker::inputWarning, this, &MainWindow::onInputWarning);
+    connect(worker_, &SessionWorker::sessionOpened, this, &MainWindow::onSessionOpened);
+    connect(worker_, &SessionWorker::sessionSaved, this, [this](const QString& path, quint64 n) {
+        statusBar()->showMessage(tr("Session saved at step %1: %2").arg(n).arg(path), 10000);
+        emit sessionSaved(path, n);
+    });
     connect(worker_, &SessionWorker::error, this, &MainWindow::showError);
     connect(worker_, &SessionWorker::playingChanged, this, [this](bool p) {
         playing_ = p;
@@ -316,6 +322,35 @@ void MainWindow::openLog(const QString& path) {
     statusBar()->showMessage(tr("Reading %1 ...").arg(path));
     QMetaObject::invokeMethod(
         worker_, [w = worker_, path, config] { w->openLog(path, config); }, Qt::QueuedConnection);
+}
+
+void MainWindow::openSession(const QString& path) {
+    if (!QFileInfo(path).isFile()) {
+        showError(tr("%1: no such file").arg(path));
+        return;
+    }
+    const quint64 session = ++next_session_;
+    statusBar()->showMessage(tr("Opening session %1 ...").arg(path));
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, path, session] { w->openSession(path, session); },
+        Qt::QueuedConnection);
+}
+
+void MainWindow::saveSession(const QString& path) {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, path] { w->saveSession(path); }, Qt::QueuedConnection);
+}
+
+void MainWindow::onSessionOpened(const QString& path, const run::MapConfig& config, quint64 steps) {
+    try {
+        filter_panel_->showConfig(config);
+    } catch (const std::exception& e) {
+        showError(QString::fromStdString(e.what()));
+    }
+    filter_panel_->markApplied();
+    statusBar()->showMessage(
+        tr("Session %1: %2 at step %3").arg(path, QFileInfo(log_path_).fileName()).arg(steps),
+        10000);
 }
 
 void MainWindow::onLogOpened(const QString& path, const QString& summary, quint64 scans,

@@ -66,6 +66,12 @@ class MainWindow : public QMainWindow {
     /// Opens `path` (asynchronously; errors appear in a dialog). Also loads `<base>.ref.txt`
     /// and `<base>.relations` next to it when they exist.
     void openLog(const QString& path);
+    /// File > Open session: the session file's log, at the step it was saved, with its filter
+    /// settings in the filter panel (asynchronously; errors in a dialog).
+    void openSession(const QString& path);
+    /// File > Save session: the run as it stands, to `path` (asynchronously; errors in a
+    /// dialog, done: sessionSaved()).
+    void saveSession(const QString& path);
     void play();
     void pause();
     void togglePlay();
@@ -123,6 +129,7 @@ class MainWindow : public QMainWindow {
     void frameShown();
     void errorShown(const QString& message);
     void liveFinished(const QString& dir, const QString& message);
+    void sessionSaved(const QString& path, quint64 steps);
 
    protected:
     void dragEnterEvent(class QDragEnterEvent* event) override;
@@ -155,6 +162,7 @@ class MainWindow : public QMainWindow {
     void onCompareFrame(const FramePtr& frame);
     void onLogOpened(const QString& path, const QString& summary, quint64 scans,
                      std::shared_ptr<run::StepCache> cache, quint64 session);
+    void onSessionOpened(const QString& path, const run::MapConfig& config, quint64 steps);
     void onParticleClicked(int index);
     /// An input warning of the open log: counted in the status bar, listed in the Log summary.
     void onInputWarning(const QString& message);

@@ -143,6 +143,22 @@ void MainWindow::buildActions() {
     recent_menu_ = file->addMenu(tr("Open &recent"));
     recent_menu_->setObjectName("recentMenu");
     file->addSeparator();
+    file->addAction(tr("Open session..."), this, [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open session"), exportFolder(),
+                                         tr("Sessions (*.rbpf-session);;All files (*)"), nullptr,
+                                         QFileDialog::DontUseNativeDialog);
+        if (!path.isEmpty()) openSession(path);
+    });
+    file->addAction(
+        tr("&Save session..."), this,
+        [this] {
+            const QString p = askSavePath(tr("Save session"), tr("Sessions (*.rbpf-session)"),
+                                          "run.rbpf-session");
+            if (!p.isEmpty()) saveSession(p);
+        },
+        QKeySequence::Save);
+    file->addSeparator();
     file->addAction(tr("Load reference trajectory..."), this, [this] {
         const QString p = QFileDialog::getOpenFileName(
             this, tr("Reference trajectory"), QFileInfo(log_path_).path(),

@@ -5,6 +5,7 @@
 #include <rbpf/live/LiveConfig.h>
 #include <rbpf/live/LiveRun.h>
 #include <rbpf/live/LiveSession.h>
+#include <rbpf/run/SessionFile.h>
 
 #include <algorithm>
 #include <cmath>
@@ -45,45 +46,94 @@ void SessionWorker::fail(const std::exception& e) {
     if (live_ && !live_finishing_) finishLive(std::string("error: ") + e.what());
 }
 
+/// Input warnings found while a log is read ahead are held until the log is shown (logOpened),
+/// and sent at once after that.
+struct SessionWorker::HeldWarnings {
+    bool shown = false;
+    std::vector<std::string> held;
+};
+
+std::function<void(const std::string&)> SessionWorker::warnInto(
+    std::shared_ptr<HeldWarnings> warnings) {
+    // The worker outlives every cache it reads.
+    return [this, warnings](const std::string& w) {
+        if (warnings->shown)
+            emit inputWarning(QString::fromStdString(w));
+        else
+            warnings->held.push_back(w);
+    };
+}
+
+run::SessionOptions SessionWorker::logOptions() const {
+    run::SessionOptions options;
+    options.checkpoint_every = checkpoint_every_;
+    options.read_ahead = true;
+    return options;
+}
+
+void SessionWorker::showLog(std::unique_ptr<run::Session> session, quint64 id,
+                            HeldWarnings& warnings) {
+    stopRunning();
+    session_ = std::move(session);
+    session_->setSpeed(speed_);
+    beginRun(id);
+    const io::LogSummary& summary = *session_->summary();
+    emit logOpened(QString::fromStdString(session_->input()),
+                   QString::fromStdString(io::formatText(summary)),
+                   static_cast<quint64>(summary.scans), session_->steps(), id);
+    warnings.shown = true;
+    for (const auto& w : warnings.held) emit inputWarning(QString::fromStdString(w));
+    warnings.held.clear();
+    // A log cut short: the Steps before the cut are shown, and the cut is said.
+    if (!session_->inputError().empty())
+        emit inputWarning(
+            QString::fromStdString(session_->inputError() + "; the log ends there: the " +
+                                   std::to_string(summary.scans) + " scans before it are shown"));
+}
+
 void SessionWorker::openLog(const QString& path, const SessionConfig& config) {
     if (live_) finishLive("another log was opened");
     try {
         run::MapConfig map = config.map;
-        // Its input warnings go to the window (the worker outlives every cache it reads): those
-        // found while the log is read ahead once it is shown (logOpened), any later at once.
-        struct Warnings {
-            bool shown = false;
-            std::vector<std::string> held;
-        };
-        auto warnings = std::make_shared<Warnings>();
-        map.source.warn = [this, warnings](const std::string& w) {
-            if (warnings->shown)
-                emit inputWarning(QString::fromStdString(w));
-            else
-                warnings->held.push_back(w);
-        };
-        run::SessionOptions options;
-        options.checkpoint_every = checkpoint_every_;
-        options.read_ahead = true;
-        auto session = run::Session::openLog(path.toStdString(), map, registry_, options);
-        stopRunning();
-        session_ = std::move(session);
-        session_->setSpeed(speed_);
-        beginRun(config.session);
-        const io::LogSummary& summary = *session_->summary();
-        emit logOpened(path, QString::fromStdString(io::formatText(summary)),
-                       static_cast<quint64>(summary.scans), session_->steps(), config.session);
-        warnings->shown = true;
-        for (const auto& w : warnings->held) emit inputWarning(QString::fromStdString(w));
-        warnings->held.clear();
-        // A log cut short: the Steps before the cut are shown, and the cut is said.
-        if (!session_->inputError().empty())
-            emit inputWarning(QString::fromStdString(
-                session_->inputError() + "; the log ends there: the " +
-                std::to_string(summary.scans) + " scans before it are shown"));
+        auto warnings = std::make_shared<HeldWarnings>();
+        map.source.warn = warnInto(warnings);
+        showLog(run::Session::openLog(path.toStdString(), map, registry_, logOptions()),
+                config.session, *warnings);
         emitFrame(true);
     } catch (const std::exception& e) {
         fail(e);
+    }
+}
+
+void SessionWorker::openSession(const QString& file, quint64 session) {
+    if (live_) finishLive("a session was opened");
+    try {
+        const std::string path = file.toStdString();
+        const run::SessionFile saved = run::readSessionFile(path);
+        auto warnings = std::make_shared<HeldWarnings>();
+        run::ResumeOptions how;
+        how.warn = warnInto(warnings);
+        auto resumed = run::Session::resume(saved, path, registry_, logOptions(), how);
+        const run::MapConfig config = resumed->config();
+        showLog(std::move(resumed), session, *warnings);
+        emit sessionOpened(file, config, static_cast<quint64>(session_->processed()));
+        emitFrame(true);
+    } catch (const std::exception& e) {
+        fail(e);
+    }
+}
+
+void SessionWorker::saveSession(const QString& file) {
+    if (!session_) {
+        emit error(tr("No log is open: there is no session to save."));
+        return;
+    }
+    try {
+        session_->save(file.toStdString());
+        emit sessionSaved(file, static_cast<quint64>(session_->processed()));
+    } catch (const std::exception& e) {
+        emit error(
+            tr("%1: the session was not saved: %2").arg(file, QString::fromStdString(e.what())));
     }
 }
 

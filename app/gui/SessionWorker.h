@@ -20,6 +20,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -62,6 +63,13 @@ class SessionWorker : public QObject {
     /// Reads `path` (once, for its Steps and its summary) as `rbpf map` does, then creates the
     /// engine. Errors: error() signal.
     void openLog(const QString& path, const rbpf::gui::SessionConfig& config);
+    /// Opens a session file (File > Open session): its log is read as openLog() reads one and
+    /// the run goes on from the step it holds (run::Session::resume), then sessionOpened().
+    /// Errors: error() signal; what was shown stays.
+    void openSession(const QString& file, quint64 session);
+    /// Writes the run as it stands to a session file (run::Session::save), then sessionSaved();
+    /// a filter that cannot save, a live run or a file that cannot be written: error().
+    void saveSession(const QString& file);
     /// Opens an already-read log again: shares `cache` (used by the compare session).
     void openCache(std::shared_ptr<rbpf::run::StepCache> cache,
                    const rbpf::gui::SessionConfig& config);
@@ -93,6 +101,10 @@ class SessionWorker : public QObject {
     void logOpened(const QString& path, const QString& summary, quint64 scans,
                    std::shared_ptr<rbpf::run::StepCache> cache, quint64 session);
     void frameReady(const rbpf::gui::FramePtr& frame);
+    /// A session file was opened: its run's configuration (for the filter panel) and the steps
+    /// it holds. Comes after logOpened().
+    void sessionOpened(const QString& file, const rbpf::run::MapConfig& config, quint64 steps);
+    void sessionSaved(const QString& file, quint64 steps);
     void playingChanged(bool playing);
     void error(const QString& message);
     /// An input warning of the log being read ("file:line: ..."), from whichever thread reads it.
@@ -102,6 +114,12 @@ class SessionWorker : public QObject {
     void liveFinished(const QString& dir, const QString& message);
 
    private:
+    struct HeldWarnings;
+    std::function<void(const std::string&)> warnInto(std::shared_ptr<HeldWarnings> warnings);
+    run::SessionOptions logOptions() const;
+    /// Makes `session` (a log read ahead) the run shown, with frames tagged `id`: logOpened(),
+    /// then the warnings held while it was read.
+    void showLog(std::unique_ptr<run::Session> session, quint64 id, HeldWarnings& warnings);
     void tick();
     /// session_ is a new run (or restarted) with frames tagged `id`.
     void beginRun(quint64 id);
@@ -137,5 +155,6 @@ class SessionWorker : public QObject {
 }  // namespace rbpf::gui
 
 Q_DECLARE_METATYPE(rbpf::gui::SessionConfig)
+Q_DECLARE_METATYPE(rbpf::run::MapConfig)
 Q_DECLARE_METATYPE(std::shared_ptr<rbpf::run::StepCache>)
 Q_DECLARE_METATYPE(std::shared_ptr<rbpf::live::LiveSession>)

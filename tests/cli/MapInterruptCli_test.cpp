@@ -4,6 +4,7 @@
 // mapped, exit 5.
 #include "Datasets.h"
 #include "ReadFile.h"
+#include "RunCommand.h"
 #include "TempDir.h"
 
 #include <gtest/gtest.h>
@@ -22,16 +23,24 @@
 
 namespace {
 
-// Starts `rbpf map` on intel at 30 particles into `out` (stderr to `log`); returns its pid.
-pid_t startMap(const std::string& out, const std::string& log) {
+// Starts `rbpf map` on intel at `particles` particles into `out` (stderr to `log`), with
+// --checkpoint `checkpoint` when given; returns its pid.
+pid_t startMap(const std::string& out, const std::string& log, const char* particles = "30",
+               const std::string& checkpoint = {}) {
     const std::string exe = std::string(RBPF_BIN_DIR) + "/rbpf";
     const std::string input = rbpf::test::radish("intel.clf.gz");
     const pid_t pid = ::fork();
     if (pid == 0) {
         std::freopen(log.c_str(), "w", stderr);
         std::freopen("/dev/null", "w", stdout);
-        ::execl(exe.c_str(), exe.c_str(), "map", input.c_str(), "--out", out.c_str(), "--particles",
-                "30", "--set", "output.octomap=false", static_cast<char*>(nullptr));
+        if (checkpoint.empty())
+            ::execl(exe.c_str(), exe.c_str(), "map", input.c_str(), "--out", out.c_str(),
+                    "--particles", particles, "--set", "output.octomap=false",
+                    static_cast<char*>(nullptr));
+        else
+            ::execl(exe.c_str(), exe.c_str(), "map", input.c_str(), "--out", out.c_str(),
+                    "--particles", particles, "--set", "output.octomap=false", "--checkpoint",
+                    checkpoint.c_str(), "--checkpoint-every", "100", static_cast<char*>(nullptr));
         ::_exit(127);
     }
     return pid;
@@ -90,6 +99,65 @@ TEST(MapInterruptCli, ASecondSignalStopsAtOnce) {
     ASSERT_TRUE(WIFSIGNALED(status))
         << "status " << status << ": " << rbpf::test::readFile(dir.file("stderr"));
     EXPECT_TRUE(WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGINT) << WTERMSIG(status);
+}
+
+// With --checkpoint, the interrupted run's session file resumes it (`--resume`) to the very
+// trajectory of the run nobody stopped; the resumed run's options cannot ask for another run.
+TEST(MapInterruptCli, ACheckpointedRunStoppedBySigtermResumesToTheUninterruptedTrajectory) {
+    rbpf::test::TempDir dir;
+    const std::string intel = rbpf::test::radish("intel.clf.gz");
+    const auto full = rbpf::test::runRbpf("map " + rbpf::test::shellQuote(intel) +
+                                          " --particles 8 --quiet --set output.octomap=false" +
+                                          " --out " + rbpf::test::shellQuote(dir.file("full")));
+    ASSERT_EQ(full.exit_code, 0) << full.err;
+
+    const std::string session = dir.file("intel.rbpfs"), part = dir.file("part");
+    const pid_t pid = startMap(part, dir.file("stderr"), "8", session);
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    ::kill(pid, SIGTERM);
+    const int status = reap(pid);
+    const std::string err = rbpf::test::readFile(dir.file("stderr"));
+    ASSERT_TRUE(WIFEXITED(status)) << "status " << status << ": " << err;
+    ASSERT_EQ(WEXITSTATUS(status), 4) << err;
+    const auto stopped = nlohmann::json::parse(rbpf::test::readFile(part + "/report.json"));
+    const std::size_t at = stopped["totals"]["steps"].get<std::size_t>();
+    ASSERT_LT(at, 910u) << "the run ended before the signal";
+
+    const auto resumed =
+        rbpf::test::runRbpf("map --resume " + rbpf::test::shellQuote(session) + " --out " +
+                            rbpf::test::shellQuote(dir.file("resumed")));
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    EXPECT_NE(resumed.err.find("resuming " + session + " at scan " + std::to_string(at) + " of "),
+              std::string::npos)
+        << resumed.err;
+    const std::string a = rbpf::test::readFile(dir.file("full") + "/trajectory.txt");
+    const std::string b = rbpf::test::readFile(dir.file("resumed") + "/trajectory.txt");
+    EXPECT_EQ(rbpf::test::countDataLines(dir.file("resumed") + "/trajectory.txt"), 910u);
+    EXPECT_TRUE(a == b) << "trajectory.txt of the resumed run differs from the uninterrupted one";
+    const auto report =
+        nlohmann::json::parse(rbpf::test::readFile(dir.file("resumed") + "/report.json"));
+    EXPECT_EQ(report["resumed"]["at_step"].get<std::size_t>(), at);
+    EXPECT_EQ(report["totals"]["steps"].get<std::size_t>(), 910u);
+    std::printf("intel, 8 particles: SIGTERM at scan %zu, resumed to 910: trajectory.txt %s\n", at,
+                a == b ? "identical" : "DIFFERENT");
+
+    const auto other =
+        rbpf::test::runRbpf("map --resume " + rbpf::test::shellQuote(session) +
+                            " --filter basic --out " + rbpf::test::shellQuote(dir.file("other")));
+    EXPECT_EQ(other.exit_code, 1);  // wrong arguments
+    EXPECT_NE(other.err.find("option --filter basic: " + session +
+                             " holds a run of annealed-ga, 8 particles, seed 1"),
+              std::string::npos)
+        << other.err;
+    const auto set =
+        rbpf::test::runRbpf("map --resume " + rbpf::test::shellQuote(session) +
+                            " --set srr=0.5 --out " + rbpf::test::shellQuote(dir.file("other")));
+    EXPECT_EQ(set.exit_code, 1);
+    EXPECT_NE(set.err.find("option --set: a resumed run keeps the configuration it was saved with"),
+              std::string::npos)
+        << set.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("other")));
 }
 
 // A gzip log cut short (a copy that did not finish): the scans before the cut are mapped and

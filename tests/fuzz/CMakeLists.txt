@@ -5,7 +5,8 @@
 set(rbpf_fuzz_target_sources
   targets/LogReaders.cpp
   targets/DeviceCodecs.cpp
-  targets/Configs.cpp)
+  targets/Configs.cpp
+  targets/SessionFiles.cpp)
 # name:function, one per corpus folder.
 set(rbpf_fuzz_targets
   carmen-reader:carmenReader
@@ -15,7 +16,8 @@ set(rbpf_fuzz_targets
   sick-cola:sickCola
   sick-lms2xx:sickLms2xx
   yaml-config:yamlConfig
-  set-assignments:setAssignments)
+  set-assignments:setAssignments
+  session-file:sessionFile)
 
 if(RBPF_FUZZ)
   add_library(rbpf_fuzz_targets STATIC ${rbpf_fuzz_target_sources})

@@ -28,6 +28,7 @@ const Corpus kCorpora[] = {
     {"kobuki-packets", rbpf::fuzz::kobukiPackets}, {"scip-commands", rbpf::fuzz::scipCommands},
     {"sick-cola", rbpf::fuzz::sickCola},           {"sick-lms2xx", rbpf::fuzz::sickLms2xx},
     {"yaml-config", rbpf::fuzz::yamlConfig},       {"set-assignments", rbpf::fuzz::setAssignments},
+    {"session-file", rbpf::fuzz::sessionFile},
 };
 
 void PrintTo(const Corpus& corpus, std::ostream* os) { *os << corpus.name; }

@@ -1,9 +1,12 @@
 // fuzz-seeds DIR: writes the starting inputs of the device and configuration targets into
 // DIR/<target>/, made with the project's own encoders so they are well-formed frames for the
 // fuzzer to mutate. The log readers' seeds are cut from real logs (run-campaign.sh).
+#include <rbpf/core/BinaryStream.h>
+#include <rbpf/filter/BasicFilter.h>
 #include <rbpf/live/ColaProtocol.h>
 #include <rbpf/live/KobukiProtocol.h>
 #include <rbpf/live/Lms2xxProtocol.h>
+#include <rbpf/run/SessionFile.h>
 
 #include <filesystem>
 #include <fstream>
@@ -15,6 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace rbpf::live;
+namespace filter = rbpf::filter;
+namespace io = rbpf::io;
+namespace run = rbpf::run;
+using rbpf::BinaryWriter;
 
 void write(const fs::path& dir, const std::string& name, const std::string& bytes) {
     fs::create_directories(dir);
@@ -127,5 +134,40 @@ int main(int argc, char** argv) {
     write(root / "set-assignments", "many",
           "linear_update=0.5\nangular_update=0.25\n"
           "max_map_extent=500\ntemper_cess=0.5\n");
+
+    // A session file (uncompressed: zlib reads such bytes as they are) of a one-particle run
+    // of two short scans, and the same compressed.
+    {
+        filter::EngineConfig config;
+        config.particles = 1;
+        auto engine = filter::makeBasicEngine(config);
+        run::SessionFile session;
+        session.rbpf_version = "seed";
+        session.filter = "basic";
+        session.particles = 1;
+        session.seed = config.seed;
+        session.config_yaml = "filter:\n  name: basic\n  particles: 1\n";
+        session.input = "/logs/tiny.log";
+        for (int i = 0; i < 2; ++i) {
+            io::Step step;
+            step.index = static_cast<std::size_t>(i);
+            step.timestamp = i;
+            step.odometry = {0.2 * i, 0.0, 0.1 * i};
+            step.has_odometry = true;
+            step.scan.angle_min = -0.2f;
+            step.scan.angle_increment = 0.2f;
+            step.scan.max_range = 5.0f;
+            step.scan.ranges = {0.5f, 0.6f, 0.5f};
+            step.scan.valid = {1, 1, 0};
+            session.steps.push_back(engine->process(step));
+        }
+        BinaryWriter state;
+        engine->writeState(state);
+        session.engine_state = state.take();
+        write(root / "session-file", "one-particle", run::sessionFileBytes(session));
+        run::writeSessionFile((root / "session-file" / "one-particle-gz").string(), session);
+        session.steps.clear();
+        write(root / "session-file", "no-steps", run::sessionFileBytes(session));
+    }
     return 0;
 }

@@ -15,7 +15,7 @@ shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(carmen-reader rawlog-reader kobuki-packets scip-commands sick-cola sick-lms2xx
-           yaml-config set-assignments)
+           yaml-config set-assignments session-file)
 fi
 build=${RBPF_FUZZ_BUILD:-$src/build-fuzz}
 datasets=${RBPF_DATASETS_DIR:-$src/../shared/datasets}
@@ -56,7 +56,9 @@ for t in "${targets[@]}"; do
   found=$work/found/$t
   mkdir -p "$kept" "$found" "$regressions"
   echo "== $t: $runs inputs"
-  if ! "$build/bin/fuzz-$t" -runs="$runs" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+  max_len=4096
+  [ "$t" = session-file ] && max_len=16384  # map tiles are 2 KB each
+  if ! "$build/bin/fuzz-$t" -runs="$runs" -timeout=10 -rss_limit_mb=2048 -max_len=$max_len \
        -print_final_stats=1 -artifact_prefix="$work/artifacts/$t-" \
        "$found" "$kept" "$regressions" "$work/seeds/$t" > "$work/$t.log" 2>&1; then
     echo "   FAILED: $(grep -m1 -E 'ERROR|SUMMARY|invariant' "$work/$t.log" || true)"
@@ -70,7 +72,7 @@ for t in "${targets[@]}"; do
   merged=$work/merged/$t
   rm -rf "$merged"
   mkdir -p "$merged"
-  "$build/bin/fuzz-$t" -merge=1 -max_len=4096 "$merged" "$kept" "$found" "$work/seeds/$t" \
+  "$build/bin/fuzz-$t" -merge=1 -max_len=$max_len "$merged" "$kept" "$found" "$work/seeds/$t" \
     > "$work/$t-merge.log" 2>&1
   rm -f "$kept"/*
   cp "$merged"/* "$kept/"

@@ -39,6 +39,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowTest.ParticlesAreClickableAtEveryZoom
               MainWindowTest.ScanInspectorMarksNoReturnAndInvalidBeams
               MainWindowTest.ALogCutShortOpensWithWhatWasReadable
+              MainWindowTest.ASavedSessionOpensAgainAndGoesOnAsTheRunItWasSavedFrom
               LiveWindowTest.SimulatedRobotDrivenByKeysAndPadStopsOnRelease
               LiveWindowTest.TourFromTheMenuEndsTheSessionAndSavesTheMap
               LiveWindowTest.ClosingTheWindowMidSessionSavesEverything

@@ -16,10 +16,12 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QLabel>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -778,4 +780,96 @@ TEST_F(MainWindowTest, ALogCutShortOpensWithWhatWasReadable) {
     EXPECT_TRUE(window_->summaryText().contains("scans before it are shown"));
     stepTo(3);
     EXPECT_EQ(window_->processedSteps(), 3u);
+}
+
+// File > Save session, then File > Open session after another log and another filter were
+// chosen: the saved log comes back at the saved step with its filter settings in the panel, and
+// goes on exactly as the run it was saved from. A filter that cannot save and a file that is no
+// session give dialogs, and leave the log shown as it was.
+TEST_F(MainWindowTest, ASavedSessionOpensAgainAndGoesOnAsTheRunItWasSavedFrom) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString file = dir.filePath("aces.rbpf-session");
+    open(test::dataset("aces.clf.gz"));
+    ASSERT_TRUE(window_->filterPanel()->selectFilter("basic"));
+    window_->filterPanel()->setParticles(10);
+    window_->filterPanel()->setSeed(5);
+    window_->restartSession();
+    ASSERT_TRUE(
+        test::waitFor([&] { return window_->lastFrame() && window_->processedSteps() == 0; }));
+    stepTo(60);
+    QSignalSpy saved(window_.get(), &MainWindow::sessionSaved);
+    window_->saveSession(file);
+    ASSERT_TRUE(test::waitFor([&] { return saved.count() == 1; })) << "no sessionSaved";
+    EXPECT_EQ(saved.front().at(1).toULongLong(), 60u);
+    stepTo(100);
+    const auto expected = window_->lastFrame()->snapshot->best_path;
+
+    // Another log, another filter, then the session.
+    window_->openLog(test::dataset("intel.clf.gz"));
+    ASSERT_TRUE(test::waitFor(
+        [&] {
+            return window_->currentLog().endsWith("intel.clf.gz") && window_->lastFrame() &&
+                   window_->processedSteps() == 0;
+        },
+        60000));
+    ASSERT_TRUE(window_->filterPanel()->selectFilter("annealed-ga"));
+    window_->filterPanel()->setParticles(3);
+    window_->openSession(file);
+    ASSERT_TRUE(test::waitFor(
+        [&] {
+            return window_->currentLog().endsWith("aces.clf.gz") && window_->processedSteps() == 60;
+        },
+        60000))
+        << "the session did not open at step 60";
+    EXPECT_FALSE(visibleErrorBox(window_.get()));
+    const auto panel = window_->filterPanel()->config();
+    EXPECT_EQ(panel.filter, "basic");
+    EXPECT_EQ(panel.particles, 10u);
+    EXPECT_EQ(panel.seed, 5u);
+    EXPECT_FALSE(window_->filterPanel()->pending());
+    test::screenshot(window_.get(), "main_window_session_opened_at_60");
+    stepTo(100);
+    const auto resumed = window_->lastFrame()->snapshot->best_path;
+    ASSERT_EQ(resumed.size(), expected.size());
+    for (std::size_t i = 0; i < resumed.size(); ++i) {
+        ASSERT_EQ(resumed[i].pose.x, expected[i].pose.x) << "pose " << i;
+        ASSERT_EQ(resumed[i].pose.y, expected[i].pose.y) << "pose " << i;
+        ASSERT_EQ(resumed[i].pose.theta, expected[i].pose.theta) << "pose " << i;
+    }
+    // Back before the saved step and forward again: the same run.
+    window_->seekTo(30);
+    ASSERT_TRUE(test::waitFor([&] { return window_->processedSteps() == 30; }));
+    stepTo(100);
+    EXPECT_EQ(window_->lastFrame()->snapshot->best_path.back().pose.x, expected.back().pose.x);
+
+    // A file that is no session: a dialog naming it; the log stays.
+    const QString bogus = dir.filePath("notes.rbpf-session");
+    {
+        QFile f(bogus);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("not a session\n");
+    }
+    window_->openSession(bogus);
+    ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) != nullptr; }));
+    EXPECT_TRUE(visibleErrorBox(window_.get())->text().contains(bogus + ": not an rbpf session"))
+        << visibleErrorBox(window_.get())->text().toStdString();
+    visibleErrorBox(window_.get())->close();
+    EXPECT_TRUE(window_->currentLog().endsWith("aces.clf.gz"));
+    EXPECT_EQ(window_->processedSteps(), 100u);
+
+    // mrpt-rbpf keeps its state in MRPT's own objects: it says so, and writes nothing.
+    ASSERT_TRUE(window_->filterPanel()->selectFilter("mrpt-rbpf"));
+    window_->filterPanel()->setParticles(2);
+    window_->restartSession();
+    ASSERT_TRUE(
+        test::waitFor([&] { return window_->lastFrame() && window_->processedSteps() == 0; }));
+    stepTo(2);
+    const QString none = dir.filePath("mrpt.rbpf-session");
+    window_->saveSession(none);
+    ASSERT_TRUE(test::waitFor([&] { return visibleErrorBox(window_.get()) != nullptr; }));
+    EXPECT_TRUE(visibleErrorBox(window_.get())->text().contains("cannot save its state"))
+        << visibleErrorBox(window_.get())->text().toStdString();
+    EXPECT_FALSE(QFileInfo::exists(none));
+    test::screenshot(window_.get(), "main_window_session_cannot_save");
 }

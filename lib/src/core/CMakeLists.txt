@@ -1,5 +1,6 @@
 target_sources(rbpf_core PRIVATE
   AllocationLimit.cpp
+  BinaryStream.cpp
   ConfigValue.cpp
   NumberText.cpp
   Params.cpp

@@ -209,9 +209,14 @@ mrpt::containers::yaml readYamlFile(const std::string& path, const std::string& 
     if (!in) throw IoError(path + ": cannot open " + what);
     std::stringstream text;
     text << in.rdbuf();
-    Parsed parsed = parse(text.str());
+    return parseYamlText(text.str(), path, is_data);
+}
+
+mrpt::containers::yaml parseYamlText(const std::string& text, const std::string& name,
+                                     bool is_data) {
+    Parsed parsed = parse(text);
     if (parsed.error) {
-        const std::string message = path + *parsed.error;
+        const std::string message = name + *parsed.error;
         if (is_data) throw IoError(message);
         throw ConfigError(message);
     }

@@ -4,6 +4,7 @@ target_sources(rbpf_core PRIVATE
   LikelihoodField.cpp
   MotionModel.cpp
   Particle.cpp
+  ParticleSetCodec.cpp
   Random.cpp
   RbpfEngine.cpp
   RbpfParams.cpp

@@ -1,4 +1,6 @@
+#include <rbpf/core/BinaryStream.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/filter/ParticleSetCodec.h>
 #include <rbpf/filter/RbpfEngine.h>
 #include <rbpf/filter/Weights.h>
 
@@ -353,6 +355,109 @@ void RbpfEngine::restoreState(const EngineState& state) {
     partial_ = s->partial;
     trigger_ = s->trigger;
     odometry_path_ = s->odometry_path;
+}
+
+namespace {
+
+constexpr std::uint32_t kStateTag = 0x45504252;  // "RBPE"
+constexpr std::uint32_t kStateVersion = 1;
+
+void writePose(BinaryWriter& out, const Pose2& p) {
+    out.f64(p.x);
+    out.f64(p.y);
+    out.f64(p.theta);
+}
+
+Pose2 readPose(BinaryReader& in) {
+    Pose2 p;
+    p.x = in.f64();
+    p.y = in.f64();
+    p.theta = in.f64();
+    // Within 1000 km of the origin (as the particle set's poses, ParticleSetCodec.cpp).
+    if (!(std::fabs(p.x) <= 1e6) || !(std::fabs(p.y) <= 1e6) || !std::isfinite(p.theta))
+        in.fail("a pose beyond any map or not finite");
+    return p;
+}
+
+}  // namespace
+
+void RbpfEngine::writeState(BinaryWriter& out) const {
+    out.u32(kStateTag);
+    out.u32(kStateVersion);
+    out.u64(n_);
+    out.u64(seed_);
+    out.boolean(started_);
+    out.u64(steps_);
+    out.u64(updates_);
+    out.u64(best_);
+    out.f64(last_timestamp_);
+    writePose(out, last_odometry_);
+    writePose(out, update_odometry_);
+    writePose(out, partial_);
+    out.f64(trigger_.travelled());
+    out.f64(trigger_.turned());
+    out.u64(odometry_path_.size());
+    for (const auto& p : odometry_path_) {
+        out.f64(p.t);
+        writePose(out, p.pose);
+    }
+    writeParticles(out, particles_);
+}
+
+void RbpfEngine::readState(BinaryReader& in) {
+    if (in.u32() != kStateTag) in.fail("no state of this filter here");
+    if (const std::uint32_t v = in.u32(); v != kStateVersion)
+        in.fail("filter state version " + std::to_string(v) + ", this rbpf reads version " +
+                std::to_string(kStateVersion));
+    if (const std::uint64_t n = in.u64(); n != n_)
+        in.fail("a state of " + std::to_string(n) + " particles for a filter of " +
+                std::to_string(n_));
+    if (const std::uint64_t seed = in.u64(); seed != seed_)
+        in.fail("a state of seed " + std::to_string(seed) + " for a filter of seed " +
+                std::to_string(seed_));
+    const bool started = in.boolean();
+    const std::size_t steps = in.u64(), updates = in.u64(), best = in.u64();
+    if (best >= n_) in.fail("a best particle beyond the particles");
+    const double last_timestamp = in.f64();
+    if (!std::isfinite(last_timestamp)) in.fail("a time that is not finite");
+    const Pose2 last_odometry = readPose(in), update_odometry = readPose(in),
+                partial = readPose(in);
+    const double travelled = in.f64(), turned = in.f64();
+    if (!(travelled >= 0.0) || !(turned >= 0.0) || !std::isfinite(travelled + turned))
+        in.fail("motion since the last update that is not a distance");
+    std::vector<TimedPose> odometry_path(in.count(4 * 8));
+    for (auto& p : odometry_path) {
+        p.t = in.f64();
+        p.pose = readPose(in);
+    }
+    std::vector<Particle> particles = readParticles(in);
+    if (particles.size() != n_) in.fail("the particle set does not hold the filter's particles");
+    for (const Particle& p : particles) {
+        if (p.map.resolution() != params_.resolution || p.map.maxExtent() != params_.max_map_extent)
+            in.fail("a map of resolution " + std::to_string(p.map.resolution()) +
+                    " m for a filter "
+                    "of " +
+                    std::to_string(params_.resolution) + " m");
+        // The index grows with two tiles of slack on each side (TiledGrid::reserveTiles).
+        const auto layout = p.map.layout();
+        const double span = map::TiledGrid::kTileSize * params_.resolution *
+                            static_cast<double>(std::max(layout.ntx, layout.nty));
+        if (params_.max_map_extent > 0.0 &&
+            span > params_.max_map_extent + 4.0 * map::TiledGrid::kTileSize * params_.resolution)
+            in.fail("a map index wider than max_map_extent");
+    }
+    // Read in full before anything changes: a corrupt state leaves this engine as it was.
+    started_ = started;
+    steps_ = steps;
+    updates_ = updates;
+    best_ = best;
+    last_timestamp_ = last_timestamp;
+    last_odometry_ = last_odometry;
+    update_odometry_ = update_odometry;
+    partial_ = partial;
+    trigger_.setSums(travelled, turned);
+    odometry_path_ = std::move(odometry_path);
+    particles_ = std::move(particles);
 }
 
 MemoryStats RbpfEngine::memory() const {

@@ -77,6 +77,22 @@ void regrid(std::vector<std::shared_ptr<const T>>& tiles, int tx0, int ty0, int 
 TiledGrid::TiledGrid(double resolution, double max_extent)
     : resolution_(resolution), inv_resolution_(1.0 / resolution), max_extent_(max_extent) {}
 
+TiledGrid TiledGrid::fromTiles(double resolution, double max_extent, const Layout& layout,
+                               std::vector<std::shared_ptr<const Tile>> tiles) {
+    if (layout.ntx < 0 || layout.nty < 0 ||
+        tiles.size() != static_cast<std::size_t>(layout.ntx) * static_cast<std::size_t>(layout.nty))
+        throw RuntimeError("TiledGrid::fromTiles: " + std::to_string(tiles.size()) +
+                           " tiles for an index of " + std::to_string(layout.ntx) + " x " +
+                           std::to_string(layout.nty));
+    TiledGrid g(resolution, max_extent);
+    g.tx0_ = layout.tx0;
+    g.ty0_ = layout.ty0;
+    g.ntx_ = layout.ntx;
+    g.nty_ = layout.nty;
+    g.tiles_ = std::move(tiles);
+    return g;
+}
+
 void TiledGrid::checkExtent(double x0, double y0, double x1, double y1) const {
     const double w = (x1 - x0 + 1.0) * resolution_, h = (y1 - y0 + 1.0) * resolution_;
     if (max_extent_ > 0.0 && !(w <= max_extent_ && h <= max_extent_)) {

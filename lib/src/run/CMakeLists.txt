@@ -6,5 +6,6 @@ target_sources(rbpf_core PRIVATE
   ResourceUsage.cpp
   Runner.cpp
   Session.cpp
+  SessionFile.cpp
   StepCache.cpp
 )

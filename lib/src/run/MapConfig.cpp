@@ -73,17 +73,24 @@ void applyNode(MapConfig& c, const mrpt::containers::yaml& node, const std::stri
     }
 }
 
+void applyDocument(MapConfig& config, const mrpt::containers::yaml& doc, const std::string& name) {
+    if (doc.isNullNode() || (doc.isMap() && doc.asMap().empty())) return;
+    if (!doc.isMap()) throw ConfigError(name + ": the top level must be a mapping");
+    try {
+        applyNode(config, doc, "");
+    } catch (const ConfigError& e) {
+        throw ConfigError(name + ": " + e.what());
+    }
+}
+
 }  // namespace
 
 void MapConfig::applyYamlFile(const std::string& path) {
-    const mrpt::containers::yaml doc = readYamlFile(path, "config file");
-    if (doc.isNullNode() || (doc.isMap() && doc.asMap().empty())) return;
-    if (!doc.isMap()) throw ConfigError(path + ": the top level must be a mapping");
-    try {
-        applyNode(*this, doc, "");
-    } catch (const ConfigError& e) {
-        throw ConfigError(path + ": " + e.what());
-    }
+    applyDocument(*this, readYamlFile(path, "config file"), path);
+}
+
+void MapConfig::applyYamlText(const std::string& text, const std::string& name) {
+    applyDocument(*this, parseYamlText(text, name), name);
 }
 
 void MapConfig::applyYaml(const mrpt::containers::yaml& section, const std::string& key) {

@@ -81,6 +81,10 @@ std::string buildReportJson(const ReportInputs& in) {
     for (const auto& [name, v] : in.params->values()) params[name] = exporter::paramJson(v);
     j["source"]["min_range"] = in.config->source.min_range;
     j["stop_reason"] = in.stop_reason;
+    if (!in.resumed_from.empty()) {
+        j["resumed"]["from"] = in.resumed_from;
+        j["resumed"]["at_step"] = in.resumed_at;
+    }
 
     Json& t = j["totals"];
     t["steps"] = rec.steps.size();

@@ -24,12 +24,34 @@ std::optional<filter::StepStats> Runner::step() {
         throw RuntimeError(source_->name() + ": step " + std::to_string(s->index + 1) + at + ": " +
                            e.what());
     }
-    record_.steps.push_back(stats);
-    record_.online.push_back({s->timestamp, stats.best_pose});
-    record_.odometry.push_back({s->timestamp, s->odometry});
-    record_.observations.push_back(s->observation);
-    last_step_ = std::make_shared<const io::Step>(std::move(*s));
+    append(std::move(*s), stats);
     return stats;
+}
+
+void Runner::append(io::Step step, const filter::StepStats& stats) {
+    record_.steps.push_back(stats);
+    record_.online.push_back({step.timestamp, stats.best_pose});
+    record_.odometry.push_back({step.timestamp, step.odometry});
+    record_.observations.push_back(step.observation);
+    last_step_ = std::make_shared<const io::Step>(std::move(step));
+}
+
+void Runner::replay(const std::vector<filter::StepStats>& saved) {
+    for (const filter::StepStats& stats : saved) {
+        const std::size_t n = record_.steps.size() + 1;
+        std::optional<io::Step> s = source_->next();
+        if (!s)
+            throw IoError(source_->name() + ": ends after " + std::to_string(n - 1) +
+                          " scans, but the saved run had processed " +
+                          std::to_string(saved.size()) + ": not the log it was saved from");
+        if (s->timestamp != stats.timestamp) {
+            char what[160];
+            std::snprintf(what, sizeof what, "scan %zu is at t = %.6f s, the saved run's at %.6f s",
+                          n, s->timestamp, stats.timestamp);
+            throw IoError(source_->name() + ": " + what + ": not the log it was saved from");
+        }
+        append(std::move(*s), stats);
+    }
 }
 
 void Runner::rewindRecord(std::size_t steps, std::shared_ptr<const io::Step> last) {

@@ -1,11 +1,13 @@
 #include <rbpf/run/Session.h>
 
+#include <rbpf/core/BinaryStream.h>
 #include <rbpf/core/Errors.h>
 #include <rbpf/io/LogSummary.h>
 #include <rbpf/plugin/FilterRegistry.h>
 #include <rbpf/run/MapOutputs.h>
 #include <rbpf/run/Report.h>
 #include <rbpf/run/ResourceUsage.h>
+#include <rbpf/run/SessionFile.h>
 #include <rbpf/run/StepCache.h>
 
 #include <filesystem>
@@ -50,6 +52,36 @@ std::unique_ptr<Session> Session::openLog(const std::string& path, const MapConf
     s->summary_ = std::move(summary);
     s->input_error_ = input_error;
     return s;
+}
+
+std::unique_ptr<Session> Session::resume(const SessionFile& saved, const std::string& file,
+                                         std::shared_ptr<const plugin::FilterRegistry> registry,
+                                         const SessionOptions& options, const ResumeOptions& how) {
+    if (!registry->contains(saved.filter))
+        throw ConfigError(file + ": saved from a run of filter '" + saved.filter +
+                          "', which this rbpf does not have (rbpf filters lists those it has)");
+    if (saved.rbpf_version != RBPF_VERSION && how.warn)
+        how.warn(file + ": saved by rbpf " + saved.rbpf_version +
+                 ", this is rbpf " RBPF_VERSION
+                 ": the run goes on, but may differ from one made by a single version");
+    MapConfig config;
+    config.applyYamlText(saved.config_yaml, file + ": its configuration");
+    config.reference = saved.reference;
+    config.source.warn = how.warn;
+    auto s = openLog(how.log.empty() ? saved.input : how.log, config, std::move(registry), options);
+    s->restore(saved, file);
+    return s;
+}
+
+void Session::restore(const SessionFile& saved, const std::string& file) {
+    runner_->replay(saved.steps);
+    BinaryReader in(saved.engine_state, file + ": the filter's state");
+    runner_->engine().readState(in);
+    if (in.left() != 0) in.fail("the filter left " + std::to_string(in.left()) + " bytes unread");
+    first_runs_ = processed();
+    resumed_from_ = file;
+    resumed_at_ = processed();
+    if (options_.checkpoint_every > 0) checkpoint();
 }
 
 std::unique_ptr<Session> Session::overSteps(std::shared_ptr<StepCache> steps,
@@ -190,6 +222,32 @@ void Session::restart(const MapConfig& config) {
     createRunnerOverCache();
 }
 
+std::string Session::whyNotSavable() const {
+    if (extension_) return "a live run cannot be saved as a session: open its recording as a log";
+    if (!runner_->engine().canWriteState())
+        return "filter " + config_.filter +
+               " cannot save its state in a session (its state is MRPT's own); basic, "
+               "gaussian-resampling and annealed-ga can";
+    return {};
+}
+
+void Session::save(const std::string& path) const {
+    if (const std::string why = whyNotSavable(); !why.empty()) throw RuntimeError(why);
+    SessionFile f;
+    f.rbpf_version = RBPF_VERSION;
+    f.filter = config_.filter;
+    f.particles = config_.particles;
+    f.seed = config_.seed;
+    f.config_yaml = config_.toYaml(params_);
+    f.reference = config_.reference;
+    f.input = std::filesystem::absolute(input_).lexically_normal().string();
+    f.steps = runner_->record().steps;
+    BinaryWriter state;
+    runner_->engine().writeState(state);
+    f.engine_state = state.take();
+    writeSessionFile(path, f);
+}
+
 void Session::setSpeed(double factor) {
     speed_ = factor;
     pacing_started_ = false;
@@ -275,6 +333,8 @@ void Session::finish(const std::string& dir) {
     report.usage = currentResourceUsage();
     report.wall_seconds = wall;
     report.stop_reason = stopReason();
+    report.resumed_from = resumed_from_;
+    report.resumed_at = resumed_at_;
     writeTextFile((std::filesystem::path(dir) / "report.json").string(), buildReportJson(report));
     if (extension_) extension_->finish(dir, *this);
 }

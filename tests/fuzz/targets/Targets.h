@@ -21,6 +21,7 @@ int sickCola(const std::uint8_t* data, std::size_t size);
 int sickLms2xx(const std::uint8_t* data, std::size_t size);
 int yamlConfig(const std::uint8_t* data, std::size_t size);
 int setAssignments(const std::uint8_t* data, std::size_t size);
+int sessionFile(const std::uint8_t* data, std::size_t size);
 
 /// Writes `size` bytes to one file per process and `suffix` (rewritten for every input; fuzzing
 /// is single-threaded) and returns its path.

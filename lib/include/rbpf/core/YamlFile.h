@@ -15,4 +15,8 @@ namespace rbpf {
 mrpt::containers::yaml readYamlFile(const std::string& path, const std::string& what,
                                     bool is_data = false);
 
+/// Parses YAML `text` as readYamlFile does a file's; `name` stands for the file in messages.
+mrpt::containers::yaml parseYamlText(const std::string& text, const std::string& name,
+                                     bool is_data = false);
+
 }  // namespace rbpf

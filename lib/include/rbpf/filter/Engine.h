@@ -10,6 +10,11 @@
 #include <functional>
 #include <memory>
 
+namespace rbpf {
+class BinaryReader;
+class BinaryWriter;
+}  // namespace rbpf
+
 namespace rbpf::filter {
 
 /// What every engine is created from: the particle count, the seed and the filter's
@@ -49,6 +54,19 @@ class Engine {
     /// Returns to a state this engine (or one created with the same config) saved. Throws
     /// RuntimeError for a state of another kind.
     virtual void restoreState(const EngineState& /*state*/) {
+        throw RuntimeError("this filter cannot restore a saved state");
+    }
+
+    /// Session files (run/SessionFile.h): whether writeState() works for this engine.
+    virtual bool canWriteState() const { return false; }
+    /// Writes the state after the last process() call, bit for bit, for readState() of an
+    /// engine created with the same config. RuntimeError when !canWriteState().
+    virtual void writeState(BinaryWriter& /*out*/) const {
+        throw RuntimeError("this filter cannot save its state");
+    }
+    /// Reads what writeState() wrote: from here the engine goes on as the saved one would.
+    /// IoError for data this engine did not write (BinaryReader::fail).
+    virtual void readState(BinaryReader& /*in*/) {
         throw RuntimeError("this filter cannot restore a saved state");
     }
 };

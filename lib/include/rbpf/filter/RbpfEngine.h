@@ -46,6 +46,9 @@ class RbpfEngine : public Engine {
 
     std::shared_ptr<const EngineState> saveState() const override;
     void restoreState(const EngineState& state) override;
+    bool canWriteState() const override { return true; }
+    void writeState(BinaryWriter& out) const override;
+    void readState(BinaryReader& in) override;
 
    private:
     struct SavedState;

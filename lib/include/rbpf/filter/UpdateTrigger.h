@@ -23,6 +23,13 @@ class UpdateTrigger {
     bool due() const { return travelled_ >= linear_ || turned_ >= angular_; }
     /// Called at each update: the sums start again from zero.
     void reset() { travelled_ = turned_ = 0.0; }
+    double travelled() const { return travelled_; }
+    double turned() const { return turned_; }
+    /// Sets the sums since the last update (a saved run resumed).
+    void setSums(double travelled, double turned) {
+        travelled_ = travelled;
+        turned_ = turned;
+    }
 
    private:
     double linear_ = 0.0, angular_ = 0.0;

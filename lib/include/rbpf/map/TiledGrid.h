@@ -79,6 +79,20 @@ class TiledGrid {
     /// Whether this grid and `other` hold the very same tile object for cell (cx, cy).
     bool sharesTileWith(const TiledGrid& other, int cx, int cy) const;
 
+    /// Where the tile index lies (tile coordinates of its first slot, its size in tiles) and
+    /// what it holds: the form a session file stores grids in (filter/ParticleSetCodec.h).
+    struct Layout {
+        int tx0 = 0, ty0 = 0, ntx = 0, nty = 0;
+    };
+    Layout layout() const { return {tx0_, ty0_, ntx_, nty_}; }
+    /// The index's tiles, row-major over layout(); nullptr: unknown.
+    const std::vector<std::shared_ptr<const Tile>>& tiles() const { return tiles_; }
+    double maxExtent() const { return max_extent_; }
+    /// A grid holding `tiles` (row-major over `layout`, ntx * nty of them), shared as given.
+    /// RuntimeError when their count does not match the layout.
+    static TiledGrid fromTiles(double resolution, double max_extent, const Layout& layout,
+                               std::vector<std::shared_ptr<const Tile>> tiles);
+
     /// The explored area as an MRPT grid of the same resolution (cells unknown stay p = 0.5).
     std::shared_ptr<mrpt::maps::COccupancyGridMap2D> toMrpt() const;
 

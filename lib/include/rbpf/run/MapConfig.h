@@ -39,6 +39,8 @@ struct MapConfig {
     /// Throws ConfigError "<file>: <key path>: <what>" for unknown keys or bad values (the one
     /// format of every config, core/ConfigValue.h), IoError when the file cannot be read.
     void applyYamlFile(const std::string& path);
+    /// Applies YAML `text` as applyYamlFile does a file's, `name` standing for the file.
+    void applyYamlText(const std::string& text, const std::string& name);
     /// Applies one section of a YAML document, as applyYamlFile does, `key` its key path
     /// ("filter", "source", "output"): a live config's map sections. ConfigError names the key
     /// path, not the file.

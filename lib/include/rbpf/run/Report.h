@@ -19,7 +19,9 @@ struct ReportInputs {
     filter::MemoryStats memory;
     ResourceUsage usage;
     double wall_seconds = 0.0;
-    std::string stop_reason;  ///< why the run ended (Session::stopReason)
+    std::string stop_reason;     ///< why the run ended (Session::stopReason)
+    std::string resumed_from;    ///< the session file the run was resumed from, or empty
+    std::size_t resumed_at = 0;  ///< the steps that file held
 };
 
 /// report.json: inputs, parameters, seed, why the run ended, per-step stats and totals (wall and

@@ -34,6 +34,11 @@ class Runner {
     std::optional<filter::StepStats> step();
 
     const RunRecord& record() const { return record_; }
+    /// A saved run resumed (Session::resume): reads the next saved.size() Steps from the source
+    /// without processing them (the engine's state is restored apart) and records each with
+    /// its saved result. IoError when the source's Steps are not the saved run's (another log,
+    /// or one cut shorter).
+    void replay(const std::vector<filter::StepStats>& saved);
     /// Forgets the record past `steps` entries (after the engine was restored to that step);
     /// `last` is the Step processed last at that point.
     void rewindRecord(std::size_t steps, std::shared_ptr<const io::Step> last);
@@ -44,6 +49,8 @@ class Runner {
     const std::shared_ptr<const io::Step>& lastStep() const { return last_step_; }
 
    private:
+    void append(io::Step step, const filter::StepStats& stats);
+
     std::unique_ptr<io::Source> source_;
     filter::EnginePtr engine_;
     RunRecord record_;

@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -31,6 +32,7 @@ namespace rbpf::run {
 class CachedSource;
 class Session;
 class StepCache;
+struct SessionFile;
 
 /// What a front end adds to a run whose Source is a device (live::LiveRun): how to end the
 /// source, and the files it writes beside the map.
@@ -59,6 +61,14 @@ struct SessionOptions {
     bool read_ahead = false;
 };
 
+/// How a saved run is resumed (Session::resume).
+struct ResumeOptions {
+    /// The log to read, when it is no longer where the run was saved from; empty: that one.
+    std::string log;
+    /// Input warnings of the log (io::SourceOptions::warn).
+    std::function<void(const std::string&)> warn;
+};
+
 class Session {
    public:
     /// Opens a log as `rbpf map` does (config.source; IoError naming the file) and creates the
@@ -66,6 +76,16 @@ class Session {
     static std::unique_ptr<Session> openLog(const std::string& path, const MapConfig& config,
                                             std::shared_ptr<const plugin::FilterRegistry> registry,
                                             const SessionOptions& options = {});
+    /// A run saved with save(), going on where it stopped: its log is opened as openLog does
+    /// (with the saved configuration), the Steps the run had processed are read again without
+    /// processing them, and the filter's state is restored; from there every step is what the
+    /// uninterrupted run's would have been. `file` names the session in messages. ConfigError
+    /// for a filter this rbpf does not have; IoError when the log cannot be opened or is not
+    /// the one the run was saved from, or the state is corrupt.
+    static std::unique_ptr<Session> resume(const SessionFile& saved, const std::string& file,
+                                           std::shared_ptr<const plugin::FilterRegistry> registry,
+                                           const SessionOptions& options,
+                                           const ResumeOptions& how = {});
     /// A run over the Steps another Session read (a comparison: two filters, one reading).
     /// Needs options.checkpoint_every > 0.
     static std::unique_ptr<Session> overSteps(
@@ -109,6 +129,19 @@ class Session {
     /// Steps. Needs checkpoints.
     void restart(const MapConfig& config);
 
+    // --- saving ---
+    /// Why save() would refuse (empty: it would not): a filter that cannot write its state
+    /// (mrpt-rbpf), or a live run (kept as its recording).
+    std::string whyNotSavable() const;
+    bool canSave() const { return whyNotSavable().empty(); }
+    /// Writes the run as it stands to the session file `path` (run/SessionFile.h). RuntimeError
+    /// with whyNotSavable() when it cannot; IoError naming the file that cannot be written.
+    void save(const std::string& path) const;
+    /// The session file this run was resumed from (empty: it started at the log's first scan)
+    /// and the steps it held.
+    const std::string& resumedFrom() const { return resumed_from_; }
+    std::size_t resumedAt() const { return resumed_at_; }
+
     // --- pacing ---
     /// Real-time factor (> 0), or <= 0 for as fast as possible (the default).
     void setSpeed(double factor);
@@ -150,6 +183,7 @@ class Session {
     Session(std::shared_ptr<StepCache> cache, std::string input, const MapConfig& config,
             std::shared_ptr<const plugin::FilterRegistry> registry, const SessionOptions& options);
     void createRunner(std::unique_ptr<io::Source> source);
+    void restore(const SessionFile& saved, const std::string& file);
     void createRunnerOverCache();
     void checkpoint();
 
@@ -167,6 +201,8 @@ class Session {
     std::size_t first_runs_ = 0;  ///< Steps processed for the first time (not replays)
     std::string input_error_;
     bool at_end_ = false;
+    std::string resumed_from_;
+    std::size_t resumed_at_ = 0;
 
     bool playing_ = false;
     std::size_t target_ = 0;
