@@ -89,6 +89,7 @@ endif()
 if(RBPF_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)  # libbenchmark-dev: the kernel benchmarks (tests/benchmarks)
   add_subdirectory(tests)
 endif()
 

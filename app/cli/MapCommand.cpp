@@ -109,18 +109,25 @@ int runMap(const std::vector<std::string>& argv) {
         std::fputs(kMapUsage, stdout);
         return 0;
     }
+    // Before any thread starts (the engine's pool): blocked in all of them, a signal waits to
+    // be taken between steps.
+    StopSignals stop;
     const auto resume = args.value("resume");
-    const auto registry = std::make_shared<const plugin::FilterRegistry>(
-        plugin::FilterRegistry::discover(args.values("plugin-path")));
-    if (!args.flag("quiet"))
-        for (const auto& d : registry->diagnostics()) printWarning(d.message);
+    const bool quiet = args.flag("quiet");
+    // Only the filter's own plugin is loaded: a run maps no other plugin's libraries.
+    const auto registryFor = [&](const std::string& filter) {
+        auto r = std::make_shared<const plugin::FilterRegistry>(
+            plugin::FilterRegistry::discoverFor(filter, args.values("plugin-path")));
+        if (!quiet)
+            for (const auto& d : r->diagnostics()) printWarning(d.message);
+        return r;
+    };
     const auto checkpoint = args.value("checkpoint");
     const long long checkpoint_every =
         args.integer("checkpoint-every").value_or(kDefaultCheckpointEvery);
     if (checkpoint_every < 1) throw ConfigError("option --checkpoint-every: must be at least 1");
     if (args.integer("checkpoint-every") && !checkpoint)
         throw ConfigError("option --checkpoint-every: needs --checkpoint FILE");
-    const bool quiet = args.flag("quiet");
 
     std::unique_ptr<run::Session> session;
     if (resume) {
@@ -135,13 +142,14 @@ int runMap(const std::vector<std::string>& argv) {
         run::ResumeOptions how;
         if (!args.positional().empty()) how.log = args.positional().front();
         how.warn = printWarning;
-        session = run::Session::resume(saved, *resume, registry, {}, how);
+        session = run::Session::resume(saved, *resume, registryFor(saved.filter), {}, how);
         if (!quiet)
             std::fprintf(stderr, "rbpf map: resuming %s at scan %zu of %s (%s, %zu particles)\n",
                          resume->c_str(), session->processed(), session->input().c_str(),
                          saved.filter.c_str(), saved.particles);
     } else {
         const run::MapConfig config = buildConfig(args);
+        const auto registry = registryFor(config.filter);
         const ParamSet params = config.resolveParams(registry->filterParams(config.filter));
         if (args.flag("print-config")) {
             std::fputs(config.toYaml(params).c_str(), stdout);
@@ -159,7 +167,6 @@ int runMap(const std::vector<std::string>& argv) {
     const std::string out = *args.value("out");
     const run::MapConfig& config = session->config();
 
-    StopSignals stop;
     ProgressLine progress(!quiet);
     int signal = 0;
     while (const auto stats = session->step()) {

@@ -4,6 +4,7 @@
 #include "Datasets.h"
 #include "ReadFile.h"
 #include "TempDir.h"
+#include "TimingSlack.h"
 
 #include <gtest/gtest.h>
 
@@ -43,14 +44,15 @@ TEST(BenchInterruptCli, SigintKeepsTheFinishedRunsAndReportsThem) {
     // about 14 s), interrupt.
     const auto first =
         std::filesystem::path(out) / "runs" / "intel" / "ga" / "N30" / "s1" / "report.json";
-    for (int i = 0; i < 600 && !std::filesystem::exists(first); ++i)
+    const int polls = static_cast<int>(600 * kTimingSlack);  // 60 s (x10 under the sanitizers)
+    for (int i = 0; i < polls && !std::filesystem::exists(first); ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
     ASSERT_TRUE(std::filesystem::exists(first)) << rbpf::test::readFile(err);
     std::this_thread::sleep_for(std::chrono::seconds(2));
     ::kill(pid, SIGINT);
     int status = 0;
     bool reaped = false;
-    for (int i = 0; i < 600 && !reaped; ++i) {
+    for (int i = 0; i < polls && !reaped; ++i) {
         reaped = ::waitpid(pid, &status, WNOHANG) == pid;
         if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }

@@ -1,10 +1,12 @@
 #include <rbpf/filter/LikelihoodField.h>
+#include <rbpf/filter/Random.h>
 #include <rbpf/map/TiledGrid.h>
 
 #include "LikelihoodByHand.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using rbpf::Pose2;
@@ -74,4 +76,38 @@ TEST(LikelihoodField, ScanLogLikelihoodIsTemperedSumAndPeaksAtTruePose) {
     EXPECT_NEAR(shifted, 0.5 * 2 * thrunTerm(p, 0.10), 1e-9);
     EXPECT_GT(at_truth, shifted);
     EXPECT_EQ(lf.prepare(scan, 1.0).size(), 0u) << "max_range drops longer beams";
+}
+
+// The search reads rows of occupied bits (TiledGrid::Tile::occupied); it must find what testing
+// every cell of the disc finds: the same term, bit for bit, for points anywhere on sparse and
+// dense maps, across tile borders and negative coordinates, for radii up to the window's and
+// beyond it (the cell-by-cell search).
+TEST(LikelihoodField, RowSearchFindsTheNearestOccupiedCellOfTheDisc) {
+    rbpf::filter::Random rng(11);
+    for (const double radius : {0.05, 0.12, 0.3, 0.5, 0.76, 1.0}) {
+        LikelihoodParams p;
+        p.max_corr_dist = radius;
+        const LikelihoodField lf(p, kRes);
+        for (const double density : {0.002, 0.03, 0.3}) {
+            TiledGrid g(kRes);
+            for (int cy = -90; cy < 90; ++cy)
+                for (int cx = -90; cx < 90; ++cx)
+                    g.addLogOdds(cx, cy, rng.uniform() < density ? 1.0 : -1.0, 3.5);
+            for (int n = 0; n < 3000; ++n) {
+                const double wx = rng.uniform(-5.0, 5.0), wy = rng.uniform(-5.0, 5.0);
+                const int cx = g.cellX(wx), cy = g.cellY(wy);
+                const int k = static_cast<int>(std::ceil(radius / kRes)) + 1;
+                double nearest = radius;  // the miss value's distance
+                for (int dy = -k; dy <= k; ++dy)
+                    for (int dx = -k; dx <= k; ++dx) {
+                        const double d = std::sqrt(static_cast<double>(dx * dx + dy * dy)) * kRes;
+                        if (d <= radius + 1e-9 && g.occupied(cx + dx, cy + dy))
+                            nearest = std::min(nearest, d);
+                    }
+                ASSERT_EQ(lf.pointTerm(g, wx, wy), lf.termAtDistance(nearest))
+                    << "radius " << radius << ", density " << density << ", point " << wx << ", "
+                    << wy;
+            }
+        }
+    }
 }

@@ -1,3 +1,4 @@
+#include <rbpf/core/BinaryStream.h>
 #include <rbpf/core/Errors.h>
 #include <rbpf/filter/BasicFilter.h>
 #include <rbpf/filter/RbpfEngine.h>
@@ -189,28 +190,23 @@ TEST(BasicEngine, MapsASyntheticCorridorAndBeatsOdometry) {
     EXPECT_NEAR(m.map_bytes_per_particle * 30, m.map_bytes_total, 1e-6);
 }
 
-TEST(BasicEngine, SameSeedSamePathWhateverTheThreadCount) {
+TEST(BasicEngine, SameSeedSameStateWhateverTheThreadCount) {
     const Recording run = simulate();
-    auto bestPath = [&](std::uint64_t seed, const char* threads) {
+    // The whole filter state (every particle's pose, weight, map and path) as bytes.
+    auto finalState = [&](std::uint64_t seed, const char* threads) {
         EngineConfig c = config(seed, 12);
         c.params.setFromText("threads", threads, "threads");
         auto e = makeBasicEngine(c);
         for (const auto& s : run.steps) e->process(s);
-        return e->snapshot()->best_path;
+        rbpf::BinaryWriter out;
+        e->writeState(out);
+        return out.take();
     };
-    const auto a = bestPath(9, "2"), b = bestPath(9, "2"), c = bestPath(9, "1"),
-               d = bestPath(10, "2");
-    ASSERT_EQ(a.size(), b.size());
-    ASSERT_EQ(a.size(), c.size());
-    bool differs = false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        EXPECT_EQ(a[i].pose.x, b[i].pose.x);
-        EXPECT_EQ(a[i].pose.theta, b[i].pose.theta);
-        EXPECT_EQ(a[i].pose.x, c[i].pose.x);
-        EXPECT_EQ(a[i].pose.y, c[i].pose.y);
-        differs = differs || a[i].pose.x != d[i].pose.x;
-    }
-    EXPECT_TRUE(differs) << "another seed must give another path";
+    const std::string one = finalState(9, "1");
+    // 0: one per core; 12: one per particle; 16: more threads than particles.
+    for (const char* threads : {"2", "2", "3", "5", "0", "12", "16"})
+        EXPECT_TRUE(finalState(9, threads) == one) << threads << " threads: another state";
+    EXPECT_FALSE(finalState(10, "2") == one) << "another seed must give another state";
 }
 
 TEST(BasicEngine, EmptyScanOnlyMovesParticles) {

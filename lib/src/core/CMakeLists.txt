@@ -1,6 +1,7 @@
 target_sources(rbpf_core PRIVATE
   AllocationLimit.cpp
   BinaryStream.cpp
+  ThreadPool.cpp
   ConfigValue.cpp
   NumberText.cpp
   Params.cpp

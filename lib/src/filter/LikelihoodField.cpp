@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
 #include <tuple>
 
 namespace rbpf::filter {
@@ -33,6 +36,12 @@ LikelihoodField::LikelihoodField(const LikelihoodParams& params, double resoluti
         return std::make_tuple(a.dx * a.dx + a.dy * a.dy, a.dy, a.dx) <
                std::make_tuple(b.dx * b.dx + b.dy * b.dy, b.dy, b.dx);
     });
+    for (const Offset& o : offsets_) radius_ = std::max({radius_, std::abs(o.dx), std::abs(o.dy)});
+    // The term of each squared cell distance within the window, as the offsets have it (the
+    // same expression); beyond max_corr_dist the miss value.
+    term_by_d2_.assign(static_cast<std::size_t>(2 * radius_ * radius_ + 1), miss_term_);
+    for (const Offset& o : offsets_)
+        term_by_d2_[static_cast<std::size_t>(o.dx * o.dx + o.dy * o.dy)] = o.term;
 }
 
 double LikelihoodField::termAtDistance(double d) const {
@@ -63,11 +72,66 @@ ScanPoints LikelihoodField::prepare(const io::Scan& scan, double max_range) cons
     return pts;
 }
 
-double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double wy) const {
-    const int cx = grid.cellX(wx), cy = grid.cellY(wy);
+double LikelihoodField::pointTermCellByCell(const map::TiledGrid& grid, int cx, int cy) const {
     for (const Offset& o : offsets_)
         if (isOccupied(grid, cx + o.dx, cy + o.dy)) return o.term;
     return miss_term_;
+}
+
+double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double wy) const {
+    using Tile = map::TiledGrid::Tile;
+    constexpr int kBits = map::TiledGrid::kTileBits, kMask = map::TiledGrid::kTileSize - 1;
+    const int cx = grid.cellX(wx), cy = grid.cellY(wy);
+    const int r = radius_;
+    if (r > kMaxWindowRadius) return pointTermCellByCell(grid, cx, cy);
+    // The nearest occupied cell by rows of occupied bits (Tile::occupied), the rows taken
+    // outwards from the point's (|dy| = 0, 1, ...) until no nearer cell can follow. The window
+    // (2r+1 cells) is narrower than a tile: each row lies in at most two tiles side by side, and
+    // the rows in the point's tile row and at most one other; tiles are looked up as rows need
+    // them. Most points of a pose near the truth fall on a wall: their own cell is tested first.
+    const Tile* own = grid.tileOf(cx, cy);
+    if (own && ((own->occupied[static_cast<std::size_t>(cy & kMask)] >> (cx & kMask)) & 1u))
+        return term_by_d2_[0];
+    const int x0 = cx - r, x1 = cx + r;
+    const int shift = x0 & kMask;
+    const std::uint32_t width_mask =
+        2 * r + 1 >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << (2 * r + 1)) - 1;
+    const bool two = (x0 >> kBits) != (x1 >> kBits);
+    const int own_row = cy >> kBits;
+    // [0]: the point's tile row, [1]: the other one; each its left and right tile.
+    const Tile* tiles[2][2] = {{nullptr, nullptr}, {nullptr, nullptr}};
+    bool fetched[2] = {false, false};
+    const auto rowBits = [&](int y) {
+        const int slot = (y >> kBits) == own_row ? 0 : 1;
+        if (!fetched[slot]) {
+            fetched[slot] = true;
+            tiles[slot][0] = grid.tileOf(x0, y);
+            tiles[slot][1] = two ? grid.tileOf(x1, y) : nullptr;
+        }
+        const Tile* const* t = tiles[slot];
+        const auto ry = static_cast<std::size_t>(y & kMask);
+        std::uint64_t bits = t[0] ? t[0]->occupied[ry] : 0u;
+        if (t[1]) bits |= static_cast<std::uint64_t>(t[1]->occupied[ry]) << 32;
+        return static_cast<std::uint32_t>(bits >> shift) & width_mask;
+    };
+    // Bit i of a row is the cell at dx = i - r.
+    const std::uint32_t left_mask = (std::uint32_t{2} << r) - 1;  // dx <= 0
+    int best = std::numeric_limits<int>::max();                   // dx^2 + dy^2
+    for (int k = 0; k <= r && k * k < best; ++k)
+        for (int side = 0; side < (k == 0 ? 1 : 2); ++side) {
+            const std::uint32_t bits = rowBits(side == 0 ? cy + k : cy - k);
+            if (const std::uint32_t left = bits & left_mask) {
+                const int dx = r - (31 - __builtin_clz(left));
+                best = std::min(best, dx * dx + k * k);
+            }
+            if (const std::uint32_t right = bits >> r) {
+                const int dx = __builtin_ctz(right);
+                best = std::min(best, dx * dx + k * k);
+            }
+        }
+    return static_cast<std::size_t>(best) < term_by_d2_.size()
+               ? term_by_d2_[static_cast<std::size_t>(best)]
+               : miss_term_;
 }
 
 double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& points,

@@ -18,7 +18,7 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
 
 constexpr std::uint32_t kTag = 0x54455350;  // "PSET"
 constexpr std::uint32_t kVersion = 1;
-constexpr std::size_t kTileBytes = sizeof(map::TiledGrid::Tile);
+constexpr std::size_t kTileBytes = sizeof(map::TiledGrid::Tile::cells);
 constexpr std::size_t kNodeBytes = 5 * 8;
 constexpr std::size_t kMinParticleBytes = 200;  // poses, weight, grid header, proposal report
 /// Tile coordinates a grid's index may start at or span: cells stay far inside int (2^25 x 32).
@@ -155,6 +155,7 @@ std::vector<Particle> readParticles(BinaryReader& in) {
     for (auto& t : tiles) {
         auto tile = std::make_shared<map::TiledGrid::Tile>();
         in.bytes(tile->cells.data(), kTileBytes);
+        tile->rebuildOccupied();
         t = std::move(tile);
     }
     std::vector<std::shared_ptr<const PathNode>> nodes(in.count(kNodeBytes));

@@ -1,5 +1,6 @@
 #include <rbpf/core/BinaryStream.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/ThreadPool.h>
 #include <rbpf/filter/ParticleSetCodec.h>
 #include <rbpf/filter/RbpfEngine.h>
 #include <rbpf/filter/Weights.h>
@@ -11,7 +12,6 @@
 #include <cmath>
 #include <exception>
 #include <limits>
-#include <thread>
 #include <unordered_set>
 
 namespace rbpf::filter {
@@ -40,6 +40,10 @@ RbpfEngine::RbpfEngine(const RbpfParams& params, std::size_t particles, std::uin
     if (!proposal_ || !resampler_)
         throw RuntimeError("RbpfEngine needs a proposal and a resampler");
     particles_.assign(n_, Particle(params_.resolution, params_.max_map_extent));
+    const unsigned threads = ThreadPool::resolve(static_cast<unsigned>(params_.threads));
+    if (threads > 1 && n_ > 1)
+        pool_ =
+            std::make_unique<ThreadPool>(static_cast<unsigned>(std::min<std::size_t>(threads, n_)));
 }
 
 RbpfEngine::~RbpfEngine() = default;
@@ -54,29 +58,13 @@ double RbpfEngine::usableRange(const io::Scan& scan) const {
 }
 
 void RbpfEngine::forEachParticle(const std::function<void(std::size_t)>& fn) {
-    if (params_.threads < 2 || n_ < 2) {
+    // Every particle's work depends only on its own state and random stream: the results are
+    // the same for any thread count and any order.
+    if (!pool_) {
         for (std::size_t i = 0; i < n_; ++i) fn(i);
         return;
     }
-    // Two fixed halves; every particle's work depends only on its own state and random stream.
-    const std::size_t half = n_ / 2;
-    std::exception_ptr worker_error;
-    std::thread worker([&] {
-        try {
-            for (std::size_t i = half; i < n_; ++i) fn(i);
-        } catch (...) {
-            worker_error = std::current_exception();
-        }
-    });
-    std::exception_ptr main_error;
-    try {
-        for (std::size_t i = 0; i < half; ++i) fn(i);
-    } catch (...) {
-        main_error = std::current_exception();
-    }
-    worker.join();
-    if (main_error) std::rethrow_exception(main_error);
-    if (worker_error) std::rethrow_exception(worker_error);
+    pool_->forEach(n_, fn);
 }
 
 Pose2 RbpfEngine::displayPose(std::size_t i) const {

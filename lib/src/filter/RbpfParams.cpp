@@ -51,7 +51,8 @@ std::vector<ParamSpec> rbpfCommonParams() {
              "log-odds added to each cell a beam crosses"),
         real("occ_log_odds_clamp", d.occupancy.clamp, 0.1, 30.0,
              "cells saturate at +-this log-odds"),
-        integer("threads", d.threads, 1, 2, "worker threads for per-particle work"),
+        integer("threads", d.threads, 0, 256,
+                "threads for per-particle work (0: one per core); results are the same for any"),
     };
 }
 

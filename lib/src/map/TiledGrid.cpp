@@ -74,6 +74,15 @@ void regrid(std::vector<std::shared_ptr<const T>>& tiles, int tx0, int ty0, int 
 
 }  // namespace
 
+void TiledGrid::Tile::rebuildOccupied() {
+    for (int y = 0; y < kTileSize; ++y) {
+        std::uint32_t row = 0;
+        for (int x = 0; x < kTileSize; ++x)
+            if (cells[static_cast<std::size_t>((y << kTileBits) | x)] > 0) row |= 1u << x;
+        occupied[static_cast<std::size_t>(y)] = row;
+    }
+}
+
 TiledGrid::TiledGrid(double resolution, double max_extent)
     : resolution_(resolution), inv_resolution_(1.0 / resolution), max_extent_(max_extent) {}
 
@@ -136,9 +145,12 @@ TiledGrid::Tile& TiledGrid::writableTile(int cx, int cy) {
 
 void TiledGrid::addLogOdds(int cx, int cy, double delta, double clamp) {
     reserveTiles(cx >> kTileBits, cy >> kTileBits, cx >> kTileBits, cy >> kTileBits);
-    std::int16_t& c = writableTile(cx, cy).cells[index(cx, cy)];
+    Tile& tile = writableTile(cx, cy);
+    const int i = index(cx, cy);
     const int lim = toRaw(clamp);
-    c = static_cast<std::int16_t>(std::clamp(c + static_cast<int>(toRaw(delta)), -lim, lim));
+    tile.set(i, static_cast<std::int16_t>(std::clamp(
+                    tile.cells[static_cast<std::size_t>(i)] + static_cast<int>(toRaw(delta)), -lim,
+                    lim)));
 }
 
 void TiledGrid::castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss,
@@ -158,8 +170,10 @@ void TiledGrid::castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int1
             cached_tx = tx;
             cached_ty = ty;
         }
-        std::int16_t& c = tile->cells[index(cx, cy)];
-        c = static_cast<std::int16_t>(std::clamp(c + delta, -int{clamp}, int{clamp}));
+        const int i = index(cx, cy);
+        tile->set(i,
+                  static_cast<std::int16_t>(std::clamp(
+                      tile->cells[static_cast<std::size_t>(i)] + delta, -int{clamp}, int{clamp})));
     };
     while (true) {
         const bool at_end = (x == x1 && y == y1);

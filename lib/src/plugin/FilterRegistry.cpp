@@ -92,6 +92,16 @@ FilterRegistry FilterRegistry::discover(const std::vector<std::string>& extra_pa
     return discover(search);
 }
 
+FilterRegistry FilterRegistry::discoverFor(const std::string& name,
+                                           const std::vector<std::string>& extra_paths) {
+    PluginSearch search;
+    search.extra_paths = extra_paths;
+    search.only_filter = name;
+    FilterRegistry registry = discover(search);
+    if (registry.contains(name)) return registry;
+    return discover(extra_paths);
+}
+
 bool FilterRegistry::add(FilterInfo info, EngineFactory factory) {
     if (contains(info.name)) {
         const std::string& first = entry(info.name).info.origin;

@@ -104,7 +104,9 @@ void PluginLoader::load(const PluginSearch& search) {
         std::error_code ec;
         for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
             const std::string name = it->path().filename().string();
-            if (matchesPattern(name)) files.push_back(it->path().string());
+            if (matchesPattern(name) &&
+                (search.only_filter.empty() || filterNameOf(name) == search.only_filter))
+                files.push_back(it->path().string());
         }
         if (ec) {
             diagnostics_.push_back(

@@ -58,8 +58,17 @@ class LikelihoodField {
         double term;
     };
 
+    /// The search by testing each offset's cell, for radii beyond what a window of 32-bit rows
+    /// holds (kMaxWindowRadius).
+    double pointTermCellByCell(const map::TiledGrid& grid, int cx, int cy) const;
+
+    /// Windows up to (2 * 15 + 1) cells wide are tested a row at a time (Tile::occupied).
+    static constexpr int kMaxWindowRadius = 15;
+
     LikelihoodParams p_;
-    std::vector<Offset> offsets_;  ///< within max_corr_dist, nearest first
+    std::vector<Offset> offsets_;     ///< within max_corr_dist, nearest first
+    int radius_ = 0;                  ///< cells: the largest |dx| or |dy| of offsets_
+    std::vector<double> term_by_d2_;  ///< term by dx^2 + dy^2 (cells); miss beyond the radius
     double miss_term_;
 };
 

@@ -13,6 +13,10 @@
 #include <memory>
 #include <vector>
 
+namespace rbpf {
+class ThreadPool;
+}
+
 namespace rbpf::filter {
 
 /// The grid RBPF framework (DESIGN.md "Engines"): particles with copy-on-write maps and shared
@@ -22,7 +26,7 @@ namespace rbpf::filter {
 /// on the scan, Proposal::refine; no weight update, no map insert);
 /// otherwise proposal -> normalise (E15) -> resampler -> insert the scan into every map.
 /// The first Step only inserts its scan. Results depend only on the seed and the Steps (per-
-/// particle random streams), not on thread scheduling. Not thread-safe.
+/// particle random streams), not on thread scheduling or count. Not thread-safe.
 class RbpfEngine : public Engine {
    public:
     RbpfEngine(const RbpfParams& params, std::size_t particles, std::uint64_t seed,
@@ -88,6 +92,7 @@ class RbpfEngine : public Engine {
     Pose2 partial_;          ///< update_odometry_ -> last_odometry_
     UpdateTrigger trigger_;  ///< odometry since the last update
     std::vector<TimedPose> odometry_path_;
+    std::unique_ptr<ThreadPool> pool_;  ///< params.threads of them (0: the cores); none for 1
 };
 
 }  // namespace rbpf::filter

@@ -22,7 +22,7 @@ struct RbpfParams {
     double linear_update = 1.0;      ///< m of odometry travel that triggers an update
     double angular_update = 0.5;     ///< rad of odometry rotation that triggers an update
     double max_usable_range = 30.0;  ///< m; longer beams carry free space only (<= 0: sensor max)
-    int threads = 2;                 ///< worker threads for per-particle work (1 or 2)
+    int threads = 0;                 ///< threads for per-particle work; 0: one per core
     double max_map_extent = 2000.0;  ///< m; a map wider or taller than this stops the run
 };
 

@@ -36,6 +36,19 @@ class TiledGrid {
 
     struct Tile {
         std::array<std::int16_t, kTileSize * kTileSize> cells{};
+        /// Bit x of occupied[y]: cell (x, y) of the tile is occupied (log-odds > 0). Kept by
+        /// set(), so the likelihood field tests a row of 32 cells with one load.
+        std::array<std::uint32_t, kTileSize> occupied{};
+
+        /// Writes cell `i` (index()) and its occupied bit.
+        void set(int i, std::int16_t v) {
+            cells[static_cast<std::size_t>(i)] = v;
+            std::uint32_t& row = occupied[static_cast<std::size_t>(i >> kTileBits)];
+            const std::uint32_t bit = 1u << (i & (kTileSize - 1));
+            row = v > 0 ? (row | bit) : (row & ~bit);
+        }
+        /// Makes `occupied` that of `cells` (after the cells were filled directly).
+        void rebuildOccupied();
     };
 
     /// A grid that would grow wider or taller than `max_extent` metres (<= 0: no limit) throws

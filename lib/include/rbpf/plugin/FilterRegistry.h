@@ -38,6 +38,12 @@ class FilterRegistry {
     /// Same, with the default folder and RBPF_PLUGIN_PATH after `extra_paths`.
     static FilterRegistry discover(const std::vector<std::string>& extra_paths = {});
 
+    /// What a run of filter `name` needs: the built-in filters and the plugin file named for it
+    /// (rbpf-plugin-<name>.so), so a run maps no other plugin's libraries. When that gives no
+    /// filter `name`, every plugin, as discover() (an unknown name then lists every known one).
+    static FilterRegistry discoverFor(const std::string& name,
+                                      const std::vector<std::string>& extra_paths = {});
+
     /// Adds a filter; a name already present is not replaced: it becomes a diagnostic and
     /// false is returned.
     bool add(FilterInfo info, EngineFactory factory);

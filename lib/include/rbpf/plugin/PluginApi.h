@@ -66,7 +66,9 @@
 /// 2: filter::StepStats carries a filter's own figures as named diagnostics; its GA fields
 ///    (ga_round, class sizes, crossovers, mutations, MH counts, alpha and match-quality means)
 ///    are gone. A version-1 plugin is refused with a message naming both versions.
-inline constexpr std::uint32_t kRbpfPluginAbiVersion = 2;
+/// 3: filter::Engine saves and restores its whole state for session files (canWriteState,
+///    writeState, readState), and map::TiledGrid's tiles carry their occupied bits.
+inline constexpr std::uint32_t kRbpfPluginAbiVersion = 3;
 
 extern "C" {
 

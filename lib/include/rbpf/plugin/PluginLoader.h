@@ -16,6 +16,8 @@ struct PluginSearch {
     std::vector<std::string> extra_paths;  ///< `--plugin-path` folders, first; each must exist
     bool use_env = true;      ///< then the colon-separated RBPF_PLUGIN_PATH (missing ones skipped)
     bool use_default = true;  ///< then <exe dir>/../lib/rbpf-studio/plugins (via /proc/self/exe)
+    /// When set, only the files named for this filter (rbpf-plugin-<only_filter>.so) are loaded.
+    std::string only_filter;
 };
 
 /// A plugin file that was skipped, with the reason; `rbpf filters` prints these as warnings.
