@@ -61,6 +61,13 @@ void expectSamePath(const run::Session& a, const run::Session& b) {
     }
 }
 
+/// Saves a run of `filter` on aces after `steps` steps to `file`.
+void saveAfter(const std::string& filter, std::size_t steps, const std::string& file) {
+    auto s = run::Session::openLog(kAces, config(filter), registry());
+    stepTo(*s, steps);
+    s->save(file);
+}
+
 class ResumeEachFilter : public ::testing::TestWithParam<const char*> {};
 
 }  // namespace
@@ -148,9 +155,7 @@ TEST(SessionResume, ASeekableSessionResumesAndSeeksBackBeforeTheSavedStep) {
 TEST(SessionResume, AnotherLogIsRefusedNamingTheScanThatDiffers) {
     rbpf::test::TempDir dir;
     const std::string file = dir.file("s.rbpfs");
-    auto s = run::Session::openLog(kAces, config("basic"), registry());
-    stepTo(*s, 30);
-    s->save(file);
+    saveAfter("basic", 30, file);
     run::ResumeOptions other;
     other.log = kIntel;
     try {
@@ -166,9 +171,7 @@ TEST(SessionResume, AnotherLogIsRefusedNamingTheScanThatDiffers) {
 TEST(SessionResume, AFileOfAnotherRbpfVersionResumesWithAWarningNamingBoth) {
     rbpf::test::TempDir dir;
     const std::string file = dir.file("s.rbpfs");
-    auto s = run::Session::openLog(kAces, config("basic"), registry());
-    stepTo(*s, 5);
-    s->save(file);
+    saveAfter("basic", 5, file);
     run::SessionFile saved = run::readSessionFile(file);
     std::vector<std::string> warnings;
     run::ResumeOptions how;
@@ -186,9 +189,7 @@ TEST(SessionResume, AFileOfAnotherRbpfVersionResumesWithAWarningNamingBoth) {
 TEST(SessionResume, AFilterThisRbpfDoesNotHaveIsAConfigErrorNamingIt) {
     rbpf::test::TempDir dir;
     const std::string file = dir.file("s.rbpfs");
-    auto s = run::Session::openLog(kAces, config("basic"), registry());
-    stepTo(*s, 5);
-    s->save(file);
+    saveAfter("basic", 5, file);
     run::SessionFile saved = run::readSessionFile(file);
     saved.filter = "slam-of-the-future";
     try {
@@ -222,9 +223,7 @@ TEST(SessionResume, MrptRbpfSaysItCannotSave) {
 TEST(SessionResume, ACorruptFilterStateIsAnErrorNamingTheFile) {
     rbpf::test::TempDir dir;
     const std::string file = dir.file("s.rbpfs");
-    auto s = run::Session::openLog(kAces, config("annealed-ga"), registry());
-    stepTo(*s, 40);
-    s->save(file);
+    saveAfter("annealed-ga", 40, file);
     const run::SessionFile good = run::readSessionFile(file);
     // Cut anywhere, or with a byte changed in the particle set's header: an IoError, not a crash.
     for (const double cut : {0.0, 0.01, 0.5, 0.999}) {

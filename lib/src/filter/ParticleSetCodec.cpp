@@ -25,30 +25,6 @@ constexpr std::size_t kMinParticleBytes = 200;  // poses, weight, grid header, p
 constexpr int kMaxTileCoordinate = 1 << 20;
 constexpr double kMaxCoordinate = 1e6;  // m
 
-void writePose(BinaryWriter& out, const Pose2& p) {
-    out.f64(p.x);
-    out.f64(p.y);
-    out.f64(p.theta);
-}
-
-Pose2 readPose(BinaryReader& in) {
-    Pose2 p;
-    p.x = in.f64();
-    p.y = in.f64();
-    p.theta = in.f64();
-    return p;
-}
-
-/// A pose the filter computes with: finite and within 1000 km of the origin, so every cell it
-/// touches has an int index (the proposal's report may hold NaN, not these).
-Pose2 readFinitePose(BinaryReader& in) {
-    const Pose2 p = readPose(in);
-    if (!(std::fabs(p.x) <= kMaxCoordinate) || !(std::fabs(p.y) <= kMaxCoordinate) ||
-        !std::isfinite(p.theta))
-        in.fail("a pose beyond any map or not finite");
-    return p;
-}
-
 void writeInfo(BinaryWriter& out, const ProposalInfo& q) {
     out.f64(q.alpha);
     out.f64(q.match_quality);
@@ -104,6 +80,28 @@ struct SharedParts {
 };
 
 }  // namespace
+
+void writePose(BinaryWriter& out, const Pose2& p) {
+    out.f64(p.x);
+    out.f64(p.y);
+    out.f64(p.theta);
+}
+
+Pose2 readPose(BinaryReader& in) {
+    Pose2 p;
+    p.x = in.f64();
+    p.y = in.f64();
+    p.theta = in.f64();
+    return p;
+}
+
+Pose2 readFilterPose(BinaryReader& in) {
+    const Pose2 p = readPose(in);
+    if (!(std::fabs(p.x) <= kMaxCoordinate) || !(std::fabs(p.y) <= kMaxCoordinate) ||
+        !std::isfinite(p.theta))
+        in.fail("a pose beyond any map or not finite");
+    return p;
+}
 
 void writeParticles(BinaryWriter& out, const std::vector<Particle>& particles) {
     SharedParts parts;
@@ -162,15 +160,15 @@ std::vector<Particle> readParticles(BinaryReader& in) {
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         TimedPose pose;
         pose.t = in.f64();
-        pose.pose = readFinitePose(in);
+        pose.pose = readFilterPose(in);
         const std::uint64_t parent = in.u64();
         if (parent > i) in.fail("a path node's parent comes after it");
         nodes[i] = std::make_shared<const PathNode>(pose, parent ? nodes[parent - 1] : nullptr);
     }
     std::vector<Particle> particles(in.count(kMinParticleBytes));
     for (Particle& p : particles) {
-        p.pose = readFinitePose(in);
-        p.prev_pose = readFinitePose(in);
+        p.pose = readFilterPose(in);
+        p.prev_pose = readFilterPose(in);
         p.log_weight = in.f64();
         if (std::isnan(p.log_weight) || p.log_weight == std::numeric_limits<double>::infinity())
             in.fail("a log-weight of " + std::to_string(p.log_weight));
@@ -217,7 +215,7 @@ std::vector<Particle> readParticles(BinaryReader& in) {
         p.weight_class = static_cast<WeightClass>(weight_class);
         p.info = readInfo(in);
         p.tracked = in.boolean();
-        p.track = readFinitePose(in);
+        p.track = readFilterPose(in);
     }
     return particles;  // `tiles` and `nodes` let go: the particles alone share them now
 }

@@ -350,23 +350,6 @@ namespace {
 constexpr std::uint32_t kStateTag = 0x45504252;  // "RBPE"
 constexpr std::uint32_t kStateVersion = 1;
 
-void writePose(BinaryWriter& out, const Pose2& p) {
-    out.f64(p.x);
-    out.f64(p.y);
-    out.f64(p.theta);
-}
-
-Pose2 readPose(BinaryReader& in) {
-    Pose2 p;
-    p.x = in.f64();
-    p.y = in.f64();
-    p.theta = in.f64();
-    // Within 1000 km of the origin (as the particle set's poses, ParticleSetCodec.cpp).
-    if (!(std::fabs(p.x) <= 1e6) || !(std::fabs(p.y) <= 1e6) || !std::isfinite(p.theta))
-        in.fail("a pose beyond any map or not finite");
-    return p;
-}
-
 }  // namespace
 
 void RbpfEngine::writeState(BinaryWriter& out) const {
@@ -408,15 +391,15 @@ void RbpfEngine::readState(BinaryReader& in) {
     if (best >= n_) in.fail("a best particle beyond the particles");
     const double last_timestamp = in.f64();
     if (!std::isfinite(last_timestamp)) in.fail("a time that is not finite");
-    const Pose2 last_odometry = readPose(in), update_odometry = readPose(in),
-                partial = readPose(in);
+    const Pose2 last_odometry = readFilterPose(in), update_odometry = readFilterPose(in),
+                partial = readFilterPose(in);
     const double travelled = in.f64(), turned = in.f64();
     if (!(travelled >= 0.0) || !(turned >= 0.0) || !std::isfinite(travelled + turned))
         in.fail("motion since the last update that is not a distance");
     std::vector<TimedPose> odometry_path(in.count(4 * 8));
     for (auto& p : odometry_path) {
         p.t = in.f64();
-        p.pose = readPose(in);
+        p.pose = readFilterPose(in);
     }
     std::vector<Particle> particles = readParticles(in);
     if (particles.size() != n_) in.fail("the particle set does not hold the filter's particles");
