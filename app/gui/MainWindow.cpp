@@ -688,13 +688,19 @@ void MainWindow::startCompare() {
         Qt::QueuedConnection);
 }
 
+std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> MainWindow::shownMap() const {
+    if (!last_frame_ || !last_frame_->snapshot) return nullptr;
+    return filter::mapOf(*last_frame_->snapshot);
+}
+
 bool MainWindow::exportMapPng(const QString& path) {
-    if (!last_frame_ || !last_frame_->snapshot || !last_frame_->snapshot->map) {
+    const auto map = shownMap();
+    if (!map) {
         showError(tr("There is no map to export yet."));
         return false;
     }
     try {
-        exporter::writeMapPng(*last_frame_->snapshot->map, path.toStdString());
+        exporter::writeMapPng(*map, path.toStdString());
     } catch (const std::exception& e) {
         showError(QString::fromStdString(e.what()));
         return false;
@@ -704,7 +710,8 @@ bool MainWindow::exportMapPng(const QString& path) {
 }
 
 bool MainWindow::exportMapPgmYaml(const QString& pgm_path) {
-    if (!last_frame_ || !last_frame_->snapshot || !last_frame_->snapshot->map) {
+    const auto map = shownMap();
+    if (!map) {
         showError(tr("There is no map to export yet."));
         return false;
     }
@@ -712,8 +719,7 @@ bool MainWindow::exportMapPgmYaml(const QString& pgm_path) {
     if (yaml.endsWith(".pgm")) yaml.chop(4);
     yaml += ".yaml";
     try {
-        exporter::writeMapPgmYaml(*last_frame_->snapshot->map, pgm_path.toStdString(),
-                                  yaml.toStdString());
+        exporter::writeMapPgmYaml(*map, pgm_path.toStdString(), yaml.toStdString());
     } catch (const std::exception& e) {
         showError(QString::fromStdString(e.what()));
         return false;

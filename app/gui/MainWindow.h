@@ -90,6 +90,8 @@ class MainWindow : public QMainWindow {
     bool exportMapPgmYaml(const QString& pgm_path);
     bool exportTrajectory(const QString& path);
     bool exportScreenshot(const QString& path);
+    /// The shown frame's map as MRPT's grid (converted from its tiles), or null.
+    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> shownMap() const;
     void loadReference(const QString& path);
     void loadRelations(const QString& path);
 

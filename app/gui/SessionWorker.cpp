@@ -172,7 +172,7 @@ void SessionWorker::emitFrame(bool force) {
     since_emit_.restart();  // frames 33 ms apart from start to start, whatever a snapshot costs
     const auto& steps = session_->record().steps;
     auto frame = std::make_shared<Frame>();
-    frame->snapshot = session_->engine().snapshot();
+    frame->snapshot = session_->engine().viewSnapshot();  // no MRPT grid: the renderer draws tiles
     emitted_upto_ = std::min(emitted_upto_, steps.size());
     frame->first_index = emitted_upto_;
     frame->new_stats.assign(steps.begin() + static_cast<std::ptrdiff_t>(emitted_upto_),

@@ -219,6 +219,10 @@ TEST(BenchCli, ReferenceOdometryDatasetsRunOnTheReferencePoses) {
             EXPECT_LT(column(row, "ate_rmse_m"), 1e-3) << row;
         else
             EXPECT_GT(column(row, "ate_rmse_m"), 0.1) << row;
+        // The cost columns come from each run's report.json: time per scan within the run's.
+        const double ms = column(row, "ms_per_scan"), wall = column(row, "wall_s");
+        EXPECT_GT(ms, 0.0) << row;
+        EXPECT_LT(ms * 1e-3, wall) << row;
     }
 }
 

@@ -57,6 +57,7 @@ foreach(group MainWindowTest.OpenStepAndSeekBack MainWindowTest.SwitchFilter Mai
               MainWindowFilesTest.SettingsComeBackInTheNextWindow
               MainWindowFilesTest.RecentFilesMostRecentFirstAtMostEight
               MainWindowFilesTest.MapImageShowsTheExportedGrid
+              MainWindowFilesTest.TheMapRedrawnTileByTileIsTheWholeMapRedrawn
               ParamFormTest.* StudioCommandLine.* MainWindowShortcutsTest.*
               MainWindowStaleStateTest.*)
   if(group IN_LIST RBPF_LARGE_LOG_TESTS)

@@ -268,7 +268,9 @@ TEST(MainWindowFilesTest, ExportDialogsWriteDecodableFiles) {
     stepTo(*w, 8);
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
-    const auto& grid = *w->lastFrame()->snapshot->map;
+    const auto shown = w->shownMap();
+    ASSERT_TRUE(shown);
+    const auto& grid = *shown;
 
     const auto exportVia = [&](const QString& text, const QString& typed) {
         QAction* a = action(w.get(), text);
@@ -470,13 +472,16 @@ TEST(MainWindowFilesTest, MapImageShowsTheExportedGrid) {
     ASSERT_TRUE(test::waitFor(
         [&] { return w->processedSteps() == 300 && !w->lastFrame()->playing; }, 240000));
     const FramePtr frame = w->mapView()->frame();
-    ASSERT_TRUE(frame && frame->snapshot && frame->snapshot->map);
-    const auto& grid = *frame->snapshot->map;
+    ASSERT_TRUE(frame && frame->snapshot);
+    EXPECT_FALSE(frame->snapshot->map) << "a view snapshot: the renderer drew its tiles";
+    const auto shown_map = filter::mapOf(*frame->snapshot);
+    ASSERT_TRUE(shown_map);
+    const auto& grid = *shown_map;
     const exporter::GreyImage full = exporter::rasterizeMap(grid);
     const QImage& shown = frame->map_image;
     ASSERT_EQ(shown.format(), QImage::Format_Grayscale8);
     const double res = grid.getResolution();
-    EXPECT_DOUBLE_EQ(frame->map_resolution, res);
+    EXPECT_NEAR(frame->map_resolution, res, 1e-6);  // MRPT keeps it as a float
     const int col0 = static_cast<int>(std::lround((frame->map_x_min - grid.getXMin()) / res));
     const int row0 = static_cast<int>(std::lround((grid.getYMax() - frame->map_y_max) / res));
     ASSERT_GE(col0, 0);
@@ -528,4 +533,37 @@ TEST(MainWindowFilesTest, MapImageShowsTheExportedGrid) {
         "intel step 300, %d x %d cells: FrameRenderer::render %.2f ms, rasterizeMap %.2f ms\n",
         full.width, full.height, render_ms, raster_ms);
     test::screenshot(w.get(), "intel_step300_map");
+}
+
+// The view redraws only the tiles that changed since the frame before (FrameRenderer::
+// renderTiles): after seeking back, after another log and after a restart its image must be the
+// one a full rendering of the same snapshot makes, pixel for pixel and placed the same.
+TEST(MainWindowFilesTest, TheMapRedrawnTileByTileIsTheWholeMapRedrawn) {
+    auto w = showWindow(false);
+    const auto expectFullRendering = [&](const char* when) {
+        ASSERT_TRUE(test::waitFor([&] { return w->lastFrame() && !w->lastFrame()->playing; }));
+        const FramePtr frame = w->mapView()->frame();
+        ASSERT_TRUE(frame && frame->snapshot && frame->snapshot->grid) << when;
+        Frame full;
+        full.snapshot = frame->snapshot;
+        FrameRenderer::render(full);
+        EXPECT_TRUE(frame->map_image == full.map_image)
+            << when << ": " << frame->map_image.width() << " x " << frame->map_image.height()
+            << " against " << full.map_image.width() << " x " << full.map_image.height();
+        EXPECT_NEAR(frame->map_x_min, full.map_x_min, 1e-6) << when;
+        EXPECT_NEAR(frame->map_y_max, full.map_y_max, 1e-6) << when;
+    };
+    openAndWait(*w, test::dataset("aces.clf.gz"));
+    stepTo(*w, 60);
+    expectFullRendering("aces, step 60");
+    w->seekTo(25);
+    ASSERT_TRUE(test::waitFor([&] { return w->processedSteps() == 25; }));
+    expectFullRendering("aces, back at step 25");
+    openAndWait(*w, test::dataset("intel.clf.gz"));
+    stepTo(*w, 30);
+    expectFullRendering("intel after aces, step 30");
+    w->restartSession();
+    ASSERT_TRUE(test::waitFor([&] { return w->lastFrame() && w->processedSteps() == 0; }));
+    stepTo(*w, 3);
+    expectFullRendering("intel restarted, step 3");
 }

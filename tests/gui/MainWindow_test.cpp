@@ -224,7 +224,9 @@ TEST_F(MainWindowTest, Export) {
     ASSERT_TRUE(window_->exportMapPng(png));
     const QImage image(png);
     ASSERT_FALSE(image.isNull()) << "the PNG does not decode";
-    const auto& grid = *window_->lastFrame()->snapshot->map;
+    const auto shown = window_->shownMap();
+    ASSERT_TRUE(shown);
+    const auto& grid = *shown;
     EXPECT_EQ(image.width(), static_cast<int>(grid.getSizeX()));
     EXPECT_EQ(image.height(), static_cast<int>(grid.getSizeY()));
 
@@ -401,7 +403,9 @@ TEST_F(MainWindowTest, ScanDrawnOnTheMapWalls) {
     ASSERT_GT(points.size(), 50u);
     // The scan drawn at the best pose must land on the walls the filter mapped: most end
     // points lie on or next to an occupied cell (a wrong frame or angle puts them in space).
-    const auto& grid = *window_->lastFrame()->snapshot->map;
+    const auto shown = window_->shownMap();
+    ASSERT_TRUE(shown);
+    const auto& grid = *shown;
     std::size_t on_wall = 0;
     for (const QPointF& p : points) {
         const int cx = grid.x2idx(p.x()), cy = grid.y2idx(p.y());

@@ -42,6 +42,7 @@ const std::vector<Metric>& metrics() {
         {"wall_s", "wall (s)", &RunResult::wall_s, 2},
         {"cpu_s", "CPU (s)", &RunResult::cpu_s, 2},
         {"peak_rss_mb", "peak RSS (MB)", &RunResult::peak_rss_mb, 0},
+        {"ms_per_scan", "ms/scan", &RunResult::ms_per_scan, 2},
         {"resampling_count", "resamplings", &RunResult::resampling_count, 1},
         {"ga_rounds", "GA rounds", &RunResult::ga_rounds, 1},
         {"distinct_ancestors_mean", "distinct ancestors", &RunResult::distinct_ancestors_mean, 1},
@@ -271,7 +272,7 @@ std::string reportMarkdown(const BenchSpec& spec, const BenchContext& context,
                "map_precision", "map_recall", "map_false_occupied"});
         md << "### Cost and filter behaviour\n\n";
         table(md, spec, results, d.name,
-              {"wall_s", "cpu_s", "peak_rss_mb", "resampling_count", "ga_rounds",
+              {"wall_s", "cpu_s", "peak_rss_mb", "ms_per_scan", "resampling_count", "ga_rounds",
                "distinct_ancestors_mean", "n_eff_mean", "alpha_mean"});
         if (spec.target) {
             const Metric* m = findMetric(spec.target->metric);

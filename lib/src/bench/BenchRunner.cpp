@@ -145,6 +145,7 @@ RunResult::RunResult()
       wall_s(kNaN),
       cpu_s(kNaN),
       peak_rss_mb(kNaN),
+      ms_per_scan(kNaN),
       resampling_count(kNaN),
       ga_rounds(kNaN),
       distinct_ancestors_mean(kNaN),
@@ -183,6 +184,7 @@ void scoreRun(RunResult& run, const DatasetSpec& dataset) {
         run.wall_s = numberAt(report, {"totals", "wall_seconds"});
         run.cpu_s = numberAt(report, {"totals", "cpu_seconds"});
         run.peak_rss_mb = numberAt(report, {"totals", "peak_rss_bytes"}) / (1024.0 * 1024.0);
+        run.ms_per_scan = numberAt(report, {"totals", "ms_per_step_mean"});
         run.resampling_count = numberAt(report, {"totals", "resampling_count"});
         // Figures a filter reports by name (annealed-ga's GA rounds; NaN for other filters).
         run.ga_rounds = numberAt(report, {"totals", "diagnostics", "ga_round"});

@@ -8,5 +8,6 @@ target_sources(rbpf_core PRIVATE
   Random.cpp
   RbpfEngine.cpp
   RbpfParams.cpp
+  Snapshot.cpp
   Weights.cpp
 )

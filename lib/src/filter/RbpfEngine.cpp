@@ -261,11 +261,17 @@ StepStats RbpfEngine::process(const io::Step& step) {
 }
 
 std::shared_ptr<const Snapshot> RbpfEngine::snapshot() const {
+    auto s = std::const_pointer_cast<Snapshot>(viewSnapshot());
+    s->map = s->grid->toMrpt();
+    return s;
+}
+
+std::shared_ptr<const Snapshot> RbpfEngine::viewSnapshot() const {
     auto s = std::make_shared<Snapshot>();
     s->step = steps_;
     s->timestamp = last_timestamp_;
     s->best_index = best_;
-    s->map = particles_[best_].map.toMrpt();
+    s->grid = std::make_shared<const map::TiledGrid>(particles_[best_].map);
     s->best_path = PathNode::toVector(particles_[best_].path);
     std::vector<double> log_w(n_);
     for (std::size_t i = 0; i < n_; ++i) log_w[i] = particles_[i].log_weight;

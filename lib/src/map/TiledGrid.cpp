@@ -300,6 +300,10 @@ bool TiledGrid::sharesTileWith(const TiledGrid& other, int cx, int cy) const {
     return a != nullptr && a == other.tileOf(cx, cy);
 }
 
+int TiledGrid::mrptCell(std::int16_t raw) {
+    return rawToMrptLut()[static_cast<std::size_t>(raw + 32768)];
+}
+
 std::shared_ptr<mrpt::maps::COccupancyGridMap2D> TiledGrid::toMrpt() const {
     auto out = std::make_shared<mrpt::maps::COccupancyGridMap2D>();
     int cx0 = 0, cy0 = 0, cx1 = kTileSize, cy1 = kTileSize;

@@ -40,7 +40,8 @@ struct RunResult {
     std::string error;
     double ate_rmse, local_trans_m, local_rot_deg, loop_trans_m, loop_rot_deg;
     double map_precision, map_recall, map_f1, map_false_occupied;
-    double wall_s, cpu_s, peak_rss_mb, resampling_count, ga_rounds, distinct_ancestors_mean;
+    double wall_s, cpu_s, peak_rss_mb, ms_per_scan, resampling_count, ga_rounds,
+        distinct_ancestors_mean;
     double n_eff_mean, alpha_mean;
     RunResult();
 };

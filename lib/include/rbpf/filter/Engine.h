@@ -46,6 +46,9 @@ class Engine {
     virtual StepStats process(const io::Step& step) = 0;
     /// The current state, built on demand (cost ~ one grid conversion).
     virtual std::shared_ptr<const Snapshot> snapshot() const = 0;
+    /// The same for display, many times a second: an engine with Snapshot::grid may leave
+    /// `map` null and skip the conversion (the GUI draws the tiles that changed).
+    virtual std::shared_ptr<const Snapshot> viewSnapshot() const { return snapshot(); }
     virtual MemoryStats memory() const { return {}; }
 
     /// Checkpoints for seeking back (the GUI keeps one every K steps, then replays): the state

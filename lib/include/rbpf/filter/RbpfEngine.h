@@ -35,6 +35,7 @@ class RbpfEngine : public Engine {
 
     StepStats process(const io::Step& step) override;
     std::shared_ptr<const Snapshot> snapshot() const override;
+    std::shared_ptr<const Snapshot> viewSnapshot() const override;
     MemoryStats memory() const override;
 
     const std::vector<Particle>& particles() const { return particles_; }

@@ -12,6 +12,9 @@
 namespace mrpt::maps {
 class COccupancyGridMap2D;
 }
+namespace rbpf::map {
+class TiledGrid;
+}
 
 namespace rbpf::filter {
 
@@ -48,11 +51,20 @@ struct ParticleView {
 struct Snapshot {
     std::size_t step = 0;  ///< number of Steps processed
     double timestamp = 0.0;
-    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> map;  ///< best particle's map
+    /// The best particle's map as MRPT's grid; null in a view snapshot (Engine::viewSnapshot)
+    /// of an engine that has `grid` (mapOf() converts it then).
+    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> map;
+    /// The best particle's own grid, sharing its tiles (the grid filters; null for MRPT's RBPF).
+    /// A tile that changes later is another tile object: comparing tile pointers finds what
+    /// changed since an earlier snapshot.
+    std::shared_ptr<const map::TiledGrid> grid;
     std::vector<TimedPose> best_path;  ///< best particle's whole path, one pose per Step
     std::vector<ParticleView> particles;
     std::size_t best_index = 0;
     std::vector<TimedPose> odometry;  ///< odometry pose per Step
 };
+
+/// The snapshot's map as MRPT's grid: `map`, or `grid` converted when `map` is null.
+std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> mapOf(const Snapshot& snapshot);
 
 }  // namespace rbpf::filter

@@ -106,6 +106,9 @@ class TiledGrid {
     static TiledGrid fromTiles(double resolution, double max_extent, const Layout& layout,
                                std::vector<std::shared_ptr<const Tile>> tiles);
 
+    /// The value of MRPT's cell (COccupancyGridMap2D::cellType) a raw cell becomes in toMrpt().
+    static int mrptCell(std::int16_t raw);
+
     /// The explored area as an MRPT grid of the same resolution (cells unknown stay p = 0.5).
     std::shared_ptr<mrpt::maps::COccupancyGridMap2D> toMrpt() const;
 
