@@ -27,9 +27,12 @@ for exe in bin/rbpf bin/rbpf-studio; do
 done
 
 "$prefix/bin/rbpf" --version | grep -Eq '^rbpf [0-9]+\.[0-9]+\.[0-9]+ ' || fail "rbpf --version"
-filters=$(env -u RBPF_PLUGIN_PATH "$prefix/bin/rbpf" filters)
+filters=$(env -u RBPF_PLUGIN_PATH "$prefix/bin/rbpf" filters 2> "$prefix/filters.err")
 for plugin in annealed-ga gaussian-resampling mrpt-rbpf; do
-  echo "$filters" | grep -q "^$plugin  ($prefix/" || fail "plugin $plugin not listed from $prefix: $filters"
+  echo "$filters" | grep -q "^$plugin  ($prefix/" ||
+    fail "plugin $plugin not listed from $prefix: $(cat "$prefix/filters.err")
+installed plugins: $(ls -la "$prefix/lib/rbpf-studio/plugins" 2>&1)
+filters: $(echo "$filters" | grep '^[a-z]')"
 done
 echo "$filters" | grep -q "^basic  (built-in)" || fail "basic not listed"
 
