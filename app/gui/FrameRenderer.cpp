@@ -300,7 +300,7 @@ void FrameRenderer::renderTiles(Frame& frame) {
                 in ? grid.tiles()[static_cast<std::size_t>(ty - layout.ty0) * layout.ntx +
                                   (tx - layout.tx0)]
                    : kNone;
-            if (tile != d.tile || (!tile && d.x1 >= 0)) drawTile(d, tx, ty, tile);
+            if (tile != d.tile) drawTile(d, tx, ty, tile);
             if (d.x1 < 0) continue;
             k_x0 = std::min(k_x0, tx * kTile + d.x0);
             k_x1 = std::max(k_x1, tx * kTile + d.x1);

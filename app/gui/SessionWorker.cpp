@@ -113,10 +113,9 @@ void SessionWorker::openSession(const QString& file, quint64 session) {
         auto warnings = std::make_shared<HeldWarnings>();
         run::ResumeOptions how;
         how.warn = warnInto(warnings);
-        auto resumed = run::Session::resume(saved, path, registry_, logOptions(), how);
-        const run::MapConfig config = resumed->config();
-        showLog(std::move(resumed), session, *warnings);
-        emit sessionOpened(file, config, static_cast<quint64>(session_->processed()));
+        showLog(run::Session::resume(saved, path, registry_, logOptions(), how), session,
+                *warnings);
+        emit sessionOpened(file, session_->config(), static_cast<quint64>(session_->processed()));
         emitFrame(true);
     } catch (const std::exception& e) {
         fail(e);

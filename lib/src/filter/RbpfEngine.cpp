@@ -261,12 +261,14 @@ StepStats RbpfEngine::process(const io::Step& step) {
 }
 
 std::shared_ptr<const Snapshot> RbpfEngine::snapshot() const {
-    auto s = std::const_pointer_cast<Snapshot>(viewSnapshot());
+    auto s = buildSnapshot();
     s->map = s->grid->toMrpt();
     return s;
 }
 
-std::shared_ptr<const Snapshot> RbpfEngine::viewSnapshot() const {
+std::shared_ptr<const Snapshot> RbpfEngine::viewSnapshot() const { return buildSnapshot(); }
+
+std::shared_ptr<Snapshot> RbpfEngine::buildSnapshot() const {
     auto s = std::make_shared<Snapshot>();
     s->step = steps_;
     s->timestamp = last_timestamp_;

@@ -57,6 +57,8 @@ class RbpfEngine : public Engine {
 
    private:
     struct SavedState;
+    /// Everything of a snapshot but the MRPT grid (viewSnapshot; snapshot() adds it).
+    std::shared_ptr<Snapshot> buildSnapshot() const;
     void initialise(const io::Step& step, StepStats& stats);
     /// What the proposal and resampler see of `step`: odometry `u` since the last update, the
     /// scan's `points` (both must outlive the context).
