@@ -111,3 +111,78 @@ TEST(LikelihoodField, RowSearchFindsTheNearestOccupiedCellOfTheDisc) {
         }
     }
 }
+
+namespace {
+
+// lambda * the sum of the point terms in their order: what logLikelihood must return, computed
+// with pointTerm, which keeps nothing between calls.
+double sumOfTerms(const LikelihoodField& lf, const TiledGrid& g,
+                  const rbpf::filter::ScanPoints& pts, const Pose2& pose) {
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < pts.size(); ++k) sum += lf.pointTerm(g, pts, k, pose, c, s);
+    return lf.params().lambda * sum;
+}
+
+}  // namespace
+
+// logLikelihood keeps the distances it found for the cells of the grid it last read: they must
+// be forgotten when that grid is written, and not be taken for another grid or another field.
+TEST(LikelihoodField, LogLikelihoodIsTheSumOfItsTermsAfterWritesCopiesAndOtherFields) {
+    LikelihoodParams narrow, wide;
+    narrow.max_corr_dist = 0.15;
+    wide.max_corr_dist = 0.4;
+    wide.lambda = 0.7;
+    const LikelihoodField a_field(narrow, kRes), b_field(wide, kRes);
+    rbpf::filter::Random rng(5);
+    rbpf::filter::ScanPoints pts;
+    for (int k = 0; k < 200; ++k) {
+        pts.x.push_back(rng.uniform(-3.0, 3.0));
+        pts.y.push_back(rng.uniform(-3.0, 3.0));
+    }
+    TiledGrid a(kRes);
+    // Each check evaluates one field on `a` at poses near the origin, twice each; a write
+    // between two checks of one field must not leave the first check's distances in use.
+    const auto check = [&](const LikelihoodField& lf, const TiledGrid& g, const char* what) {
+        for (int n = 0; n < 20; ++n) {
+            const Pose2 pose{rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1),
+                             rng.uniform(-0.2, 0.2)};
+            for (int twice = 0; twice < 2; ++twice)
+                ASSERT_EQ(lf.logLikelihood(g, pts, pose), sumOfTerms(lf, g, pts, pose)) << what;
+        }
+    };
+    const auto scatter = [&](TiledGrid& g, double density) {
+        for (int cy = -70; cy < 70; ++cy)
+            for (int cx = -70; cx < 70; ++cx)
+                if (rng.uniform() < density) g.addLogOdds(cx, cy, 1.0, 3.5);
+    };
+    check(a_field, a, "empty grid");
+    scatter(a, 0.01);
+    check(a_field, a, "after cells were added");
+    check(b_field, a, "another field on the same grid");
+    const TiledGrid copy = a;
+    std::vector<float> ranges(90, 2.5f);
+    std::vector<unsigned char> valid(90, 1);
+    a.insertScan({0.3, -0.2, 0.4}, {}, ranges, valid, -1.5, 3.0 / 90, 30.0, 30.0, {});
+    check(b_field, a, "after a scan was inserted");
+    // The copy still holds the cells from before the scan; each grid's terms are its own.
+    for (int n = 0; n < 20; ++n) {
+        const Pose2 pose{rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2)};
+        ASSERT_EQ(b_field.logLikelihood(copy, pts, pose), sumOfTerms(b_field, copy, pts, pose));
+        ASSERT_EQ(b_field.logLikelihood(a, pts, pose), sumOfTerms(b_field, a, pts, pose));
+        ASSERT_NE(sumOfTerms(b_field, copy, pts, pose), sumOfTerms(b_field, a, pts, pose))
+            << "the scan must have changed what the points see";
+    }
+    check(a_field, copy, "the copy, with the first field again");
+}
+
+TEST(TiledGrid, FloorToIntIsTheFloor) {
+    rbpf::filter::Random rng(3);
+    std::vector<double> values = {0.0,          -0.0,         1e-300,       -1e-300, 0.5,
+                                  -0.5,         1.0,          -1.0,         -2.0,    2.999999999,
+                                  -2.000000001, 2147483646.5, -2147483647.5};
+    for (int n = 0; n < 100000; ++n) values.push_back(rng.uniform(-1e6, 1e6));
+    for (int n = 0; n < 1000; ++n) values.push_back(static_cast<double>(n - 500) * 0.05 / 0.05);
+    for (const double v : values)
+        ASSERT_EQ(TiledGrid::floorToInt(v), static_cast<int>(std::floor(v))) << v;
+}

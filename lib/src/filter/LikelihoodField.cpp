@@ -2,10 +2,13 @@
 #include <rbpf/filter/LikelihoodField.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <tuple>
 
 namespace rbpf::filter {
@@ -17,9 +20,15 @@ bool isOccupied(const map::TiledGrid& grid, int x, int y) {
     return t && t->cells[map::TiledGrid::index(x, y)] > 0;
 }
 
+std::uint64_t newFieldId() {
+    static std::atomic<std::uint64_t> next{1};
+    return next.fetch_add(1, std::memory_order_relaxed);
+}
+
 }  // namespace
 
-LikelihoodField::LikelihoodField(const LikelihoodParams& params, double resolution) : p_(params) {
+LikelihoodField::LikelihoodField(const LikelihoodParams& params, double resolution)
+    : p_(params), id_(newFieldId()) {
     if (!(resolution > 0.0)) throw ConfigError("resolution must be > 0");
     if (!(p_.std_hit > 0.0)) throw ConfigError("lf_std_hit must be > 0");
     if (p_.decimation < 1) throw ConfigError("lf_decimation must be >= 1");
@@ -72,18 +81,17 @@ ScanPoints LikelihoodField::prepare(const io::Scan& scan, double max_range) cons
     return pts;
 }
 
-double LikelihoodField::pointTermCellByCell(const map::TiledGrid& grid, int cx, int cy) const {
+int LikelihoodField::nearestD2CellByCell(const map::TiledGrid& grid, int cx, int cy) const {
     for (const Offset& o : offsets_)
-        if (isOccupied(grid, cx + o.dx, cy + o.dy)) return o.term;
-    return miss_term_;
+        if (isOccupied(grid, cx + o.dx, cy + o.dy)) return o.dx * o.dx + o.dy * o.dy;
+    return kNone;
 }
 
-double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double wy) const {
+int LikelihoodField::nearestD2(const map::TiledGrid& grid, int cx, int cy) const {
     using Tile = map::TiledGrid::Tile;
     constexpr int kBits = map::TiledGrid::kTileBits, kMask = map::TiledGrid::kTileSize - 1;
-    const int cx = grid.cellX(wx), cy = grid.cellY(wy);
     const int r = radius_;
-    if (r > kMaxWindowRadius) return pointTermCellByCell(grid, cx, cy);
+    if (r > kMaxWindowRadius) return nearestD2CellByCell(grid, cx, cy);
     // The nearest occupied cell by rows of occupied bits (Tile::occupied), the rows taken
     // outwards from the point's (|dy| = 0, 1, ...) until no nearer cell can follow. The window
     // (2r+1 cells) is narrower than a tile: each row lies in at most two tiles side by side, and
@@ -91,7 +99,7 @@ double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double 
     // them. Most points of a pose near the truth fall on a wall: their own cell is tested first.
     const Tile* own = grid.tileOf(cx, cy);
     if (own && ((own->occupied[static_cast<std::size_t>(cy & kMask)] >> (cx & kMask)) & 1u))
-        return term_by_d2_[0];
+        return 0;
     const int x0 = cx - r, x1 = cx + r;
     const int shift = x0 & kMask;
     const std::uint32_t width_mask =
@@ -116,7 +124,7 @@ double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double 
     };
     // Bit i of a row is the cell at dx = i - r.
     const std::uint32_t left_mask = (std::uint32_t{2} << r) - 1;  // dx <= 0
-    int best = std::numeric_limits<int>::max();                   // dx^2 + dy^2
+    int best = kNone;                                             // dx^2 + dy^2
     for (int k = 0; k <= r && k * k < best; ++k)
         for (int side = 0; side < (k == 0 ? 1 : 2); ++side) {
             const std::uint32_t bits = rowBits(side == 0 ? cy + k : cy - k);
@@ -129,10 +137,47 @@ double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double 
                 best = std::min(best, dx * dx + k * k);
             }
         }
-    return static_cast<std::size_t>(best) < term_by_d2_.size()
-               ? term_by_d2_[static_cast<std::size_t>(best)]
-               : miss_term_;
+    return best;
 }
+
+double LikelihoodField::pointTerm(const map::TiledGrid& grid, double wx, double wy) const {
+    return termOfD2(nearestD2(grid, grid.cellX(wx), grid.cellY(wy)));
+}
+
+/// The nearest-obstacle distances found for cells of one grid content, direct-mapped by the
+/// cell's position (a 128 x 128 cell window wraps over the plane, so the cells of a scan rarely
+/// meet in one slot). Bound to a grid content and a field; binding another empties it.
+class LikelihoodField::CellMemo {
+   public:
+    void bind(std::uint64_t grid, std::uint64_t field) {
+        if (grid == grid_ && field == field_) return;
+        grid_ = grid;
+        field_ = field;
+        if (++generation_ == 0) {  // wrapped: entries of an old generation could match again
+            slots_.fill(Slot{});
+            generation_ = 1;
+        }
+    }
+    /// The memoised d2 of (cx, cy), or computes and keeps it.
+    template <class Compute>
+    int d2(int cx, int cy, const Compute& compute) {
+        Slot& s = slots_[static_cast<std::size_t>(((cy & kMask) << kBits) | (cx & kMask))];
+        if (s.generation == generation_ && s.cx == cx && s.cy == cy) return s.d2;
+        s = {cx, cy, generation_, compute()};
+        return s.d2;
+    }
+
+   private:
+    static constexpr int kBits = 7, kMask = (1 << kBits) - 1;
+    struct Slot {
+        int cx = 0, cy = 0;
+        std::uint32_t generation = 0;
+        int d2 = 0;
+    };
+    std::array<Slot, std::size_t{1} << (2 * kBits)> slots_{};
+    std::uint64_t grid_ = 0, field_ = 0;  ///< ids are never 0
+    std::uint32_t generation_ = 0;
+};
 
 double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& points,
                                   std::size_t k, const Pose2& pose, double c, double s) const {
@@ -143,11 +188,16 @@ double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& 
 double LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
                                       const Pose2& pose) const {
     // The hottest loop of every filter.
+    thread_local std::unique_ptr<CellMemo> memo;
+    if (!memo) memo = std::make_unique<CellMemo>();
+    memo->bind(grid.contentId(), id_);
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     double sum = 0.0;
-    for (std::size_t k = 0; k < points.size(); ++k)
-        sum += pointTerm(grid, pose.x + c * points.x[k] - s * points.y[k],
-                         pose.y + s * points.x[k] + c * points.y[k]);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const int cx = grid.cellX(pose.x + c * points.x[k] - s * points.y[k]);
+        const int cy = grid.cellY(pose.y + s * points.x[k] + c * points.y[k]);
+        sum += termOfD2(memo->d2(cx, cy, [&] { return nearestD2(grid, cx, cy); }));
+    }
     return p_.lambda * sum;
 }
 

@@ -83,6 +83,11 @@ void TiledGrid::Tile::rebuildOccupied() {
     }
 }
 
+std::uint64_t TiledGrid::newContentId() {
+    static std::atomic<std::uint64_t> next{1};
+    return next.fetch_add(1, std::memory_order_relaxed);
+}
+
 TiledGrid::TiledGrid(double resolution, double max_extent)
     : resolution_(resolution), inv_resolution_(1.0 / resolution), max_extent_(max_extent) {}
 
@@ -144,6 +149,7 @@ TiledGrid::Tile& TiledGrid::writableTile(int cx, int cy) {
 }
 
 void TiledGrid::addLogOdds(int cx, int cy, double delta, double clamp) {
+    content_id_ = newContentId();
     reserveTiles(cx >> kTileBits, cy >> kTileBits, cx >> kTileBits, cy >> kTileBits);
     Tile& tile = writableTile(cx, cy);
     const int i = index(cx, cy);
@@ -233,6 +239,7 @@ void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
         hi_y = std::max(hi_y, std::floor(wy));
     }
     if (rays.empty()) return;
+    content_id_ = newContentId();
     if (ntx_ > 0)
         checkExtent(std::min(lo_x, static_cast<double>(tx0_) * kTileSize),
                     std::min(lo_y, static_cast<double>(ty0_) * kTileSize),

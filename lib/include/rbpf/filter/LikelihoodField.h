@@ -5,6 +5,7 @@
 #include <rbpf/map/TiledGrid.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace rbpf::filter {
@@ -31,7 +32,10 @@ struct ScanPoints {
 /// max_corr_dist, as MRPT measures it (so L is piecewise constant at the grid resolution), then
 /// lambda * sum log(z_hit exp(-d^2 / (2 sigma^2)) + z_random / z_max).
 /// The grid must have the field's resolution.
-/// Immutable after construction; thread-safe; no allocation per evaluation.
+/// Immutable after construction; thread-safe; no allocation per evaluation. logLikelihood keeps,
+/// per thread, the distances it found for the cells of the last grid content it read
+/// (TiledGrid::contentId): the poses a proposal tries on one map put their points in the same
+/// cells again and again. The terms are the same with or without it.
 class LikelihoodField {
    public:
     LikelihoodField(const LikelihoodParams& params, double resolution);
@@ -58,9 +62,21 @@ class LikelihoodField {
         double term;
     };
 
-    /// The search by testing each offset's cell, for radii beyond what a window of 32-bit rows
+    class CellMemo;
+
+    /// dx^2 + dy^2 (cells) to the nearest occupied cell within the search window of cell
+    /// (cx, cy); kNone when there is none.
+    int nearestD2(const map::TiledGrid& grid, int cx, int cy) const;
+    /// nearestD2 by testing each offset's cell, for radii beyond what a window of 32-bit rows
     /// holds (kMaxWindowRadius).
-    double pointTermCellByCell(const map::TiledGrid& grid, int cx, int cy) const;
+    int nearestD2CellByCell(const map::TiledGrid& grid, int cx, int cy) const;
+    double termOfD2(int d2) const {
+        return static_cast<unsigned>(d2) < term_by_d2_.size()
+                   ? term_by_d2_[static_cast<std::size_t>(d2)]
+                   : miss_term_;
+    }
+
+    static constexpr int kNone = 0x7fffffff;
 
     /// Windows up to (2 * 15 + 1) cells wide are tested a row at a time (Tile::occupied).
     static constexpr int kMaxWindowRadius = 15;
@@ -70,6 +86,7 @@ class LikelihoodField {
     int radius_ = 0;                  ///< cells: the largest |dx| or |dy| of offsets_
     std::vector<double> term_by_d2_;  ///< term by dx^2 + dy^2 (cells); miss beyond the radius
     double miss_term_;
+    std::uint64_t id_;  ///< unique per construction; a copy has the same terms and keeps it
 };
 
 }  // namespace rbpf::filter

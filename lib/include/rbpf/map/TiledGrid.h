@@ -56,8 +56,18 @@ class TiledGrid {
     explicit TiledGrid(double resolution = 0.05, double max_extent = 0.0);
 
     double resolution() const { return resolution_; }
-    int cellX(double x) const { return static_cast<int>(std::floor(x * inv_resolution_)); }
-    int cellY(double y) const { return static_cast<int>(std::floor(y * inv_resolution_)); }
+    /// Grids with the same content id hold the same cells: a copy keeps its source's id, every
+    /// write gives the grid a new one (unique in the process). Lets readers cache what they
+    /// computed from a grid's cells (LikelihoodField).
+    std::uint64_t contentId() const { return content_id_; }
+    int cellX(double x) const { return floorToInt(x * inv_resolution_); }
+    int cellY(double y) const { return floorToInt(y * inv_resolution_); }
+    /// static_cast<int>(std::floor(v)) for v within int's range, without the call or the long
+    /// sequence std::floor takes on baseline x86-64 (no SSE4.1): the likelihood's hottest line.
+    static int floorToInt(double v) {
+        const int t = static_cast<int>(v);  // towards zero
+        return t - (v < static_cast<double>(t) ? 1 : 0);
+    }
 
     /// Raw stored log-odds of a cell (units of 1/kScale); 0 when unknown.
     std::int16_t raw(int cx, int cy) const {
@@ -141,9 +151,13 @@ class TiledGrid {
     /// Throws RuntimeError when a grid spanning cells [x0, x1] x [y0, y1] exceeds max_extent_.
     void checkExtent(double x0, double y0, double x1, double y1) const;
 
+    /// A content id never used before.
+    static std::uint64_t newContentId();
+
     double resolution_;
     double inv_resolution_;
     double max_extent_;
+    std::uint64_t content_id_ = newContentId();
     int tx0_ = 0, ty0_ = 0;  ///< tile coordinates of tiles_[0]
     int ntx_ = 0, nty_ = 0;
     std::vector<std::shared_ptr<const Tile>> tiles_;  ///< row-major, nullptr = unknown
