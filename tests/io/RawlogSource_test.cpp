@@ -11,6 +11,7 @@
 #include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CActionRobotMovement3D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CRawlog.h>
@@ -19,6 +20,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -407,6 +409,94 @@ TEST(RawlogSource, AScanWhoseGeometryIsNotFiniteIsAnErrorNamingTheRecord) {
         const std::string error = ioErrorOf(path);
         EXPECT_EQ(error.rfind(path + ": record 2: ", 0), 0u) << error;
         EXPECT_NE(error.find(bad_pose ? "sensor pose" : "aperture"), std::string::npos) << error;
+    }
+}
+
+// A container's header and element count written by hand (MRPT's own writers cannot put a
+// non-action in an action collection, nor write an old frame version): 0x80 | name length, the
+// name, the version byte, then what `fields` writes; the elements and the end flag follow.
+void writeHeader(mrpt::serialization::CArchive& a, const std::string& name, std::uint8_t version) {
+    a << static_cast<std::uint8_t>(0x80 | name.size());
+    a.WriteBuffer(name.data(), name.size());
+    a << version;
+}
+
+void writeNullObject(mrpt::serialization::CArchive& a) {
+    a.WriteObject(static_cast<const mrpt::serialization::CSerializable*>(nullptr));
+}
+
+constexpr std::uint8_t kEndFlag = 0x88;  // MRPT's end of every object
+
+// MRPT 2.5.8 reads an element of an action collection that is not an action (an observation, a
+// null object) and then copies it through the empty pointer its cast gave: a crash. The guard
+// checks the first element from the bytes; a later one is refused as MRPT reads its header,
+// naming the record. An action of another kind before the odometry is read past.
+TEST(RawlogSource, AnActionCollectionElementThatIsNoActionIsRefusedNamingTheRecord) {
+    test::TempDir dir;
+    const std::string path = dir.file("mixed-actions.rawlog");
+    enum class Second { Move3d, Null, Observation };
+    for (const Second second : {Second::Move3d, Second::Null, Second::Observation}) {
+        {
+            mrpt::io::CFileOutputStream out(path);
+            auto a = mrpt::serialization::archiveFrom(out);
+            a << frame(50.0);
+            writeHeader(a, "mrpt::obs::CActionCollection", 0);
+            a << std::uint32_t{3};
+            const mrpt::obs::CActionRobotMovement3D move3d;
+            a.WriteObject(&move3d);
+            const mrpt::obs::CObservationOdometry odo = odometry(50.5, 7.0, 7.0, 0.0);
+            if (second == Second::Move3d) a.WriteObject(&move3d);
+            if (second == Second::Null) writeNullObject(a);
+            if (second == Second::Observation) a.WriteObject(&odo);
+            const auto acts = moveBy(1.0, 0.0, M_PI / 2, 51.0);
+            a.WriteObject(&acts.get(0));
+            a << kEndFlag;
+            a << frame(51.0);
+        }
+        if (second == Second::Move3d) {
+            const auto steps = test::readSteps(path);
+            ASSERT_EQ(steps.size(), 2u);
+            EXPECT_NEAR(steps[1].odometry.x, 1.0, 1e-6);
+            EXPECT_NEAR(steps[1].odometry.theta, M_PI / 2, 1e-6);
+            continue;
+        }
+        EXPECT_EQ(ioErrorOf(path),
+                  path + ": record 2: corrupt: " +
+                      (second == Second::Null ? "a null object" : "a CObservationOdometry") +
+                      " as an element of a CActionCollection, which holds actions only");
+    }
+}
+
+// CSensoryFrame version 0 sets the frame's time into every element MRPT read, an empty pointer
+// too; only the first element can be checked before MRPT reads on, so such a frame of more than
+// one observation is refused, naming the record. One of one observation is read.
+TEST(RawlogSource, AVersion0SensoryFrameOfSeveralObservationsIsRefusedNamingTheRecord) {
+    test::TempDir dir;
+    const std::string path = dir.file("old-frame.rawlog");
+    for (const std::uint32_t count : {1u, 2u}) {
+        {
+            mrpt::io::CFileOutputStream out(path);
+            auto a = mrpt::serialization::archiveFrom(out);
+            a << frame(50.0);
+            writeHeader(a, "mrpt::obs::CSensoryFrame", 0);
+            a << std::uint32_t{0};  // the ID of versions 0 and 1
+            // Version 0's time stamp, which MRPT gives every element.
+            const auto stamp = static_cast<std::uint64_t>(
+                mrpt::Clock::fromDouble(51.0).time_since_epoch().count());
+            a << stamp;
+            a << count;
+            a.WriteObject(clockwiseScan(51.0).get());
+            if (count == 2) writeNullObject(a);
+            a << kEndFlag;
+        }
+        if (count == 1) {
+            EXPECT_EQ(test::readSteps(path).size(), 2u);
+            continue;
+        }
+        EXPECT_EQ(ioErrorOf(path), path +
+                                       ": record 2: a CSensoryFrame of serialization version 0 "
+                                       "holding 2 observations: MRPT 2.5.8 reads them unchecked, "
+                                       "so only frames of one are read in that version");
     }
 }
 

@@ -3,6 +3,7 @@
 #include <rbpf/core/Errors.h>
 
 #include <algorithm>
+#include <cctype>
 
 namespace rbpf::io::detail {
 
@@ -81,7 +82,8 @@ void MrptObjectGuard::checkContainers() {
 }
 
 // The record's own container header, ending at `name_end`: after its version byte and element
-// count (uint32), the first element must be of the container's kind. CSensoryFrame versions 0
+// count (uint32), the first element must be of the container's kind (later elements of another
+// kind become empty pointers, which RawlogSource skips). CSensoryFrame versions 0
 // and 1 keep an ID (and version 0 a time) before the count. Bytes not read yet are looked at on
 // a later read.
 void MrptObjectGuard::checkFirstElement(const std::string& container, std::size_t name_end) {
@@ -100,6 +102,12 @@ void MrptObjectGuard::checkFirstElement(const std::string& container, std::size_
     if (count > can_hold_ / 3)
         refuse("corrupt: a " + container + " of " + std::to_string(count) +
                " elements, more than the file could hold");
+    // Version 0 (MRPT before 0.5) sets the frame's time into every element it read, null or
+    // not; only the first can be checked here (an element's length is known only by reading it).
+    if (container == "CSensoryFrame" && version == 0 && count > 1)
+        refuse("a CSensoryFrame of serialization version 0 holding " + std::to_string(count) +
+               " observations: MRPT 2.5.8 reads them unchecked, so only frames of one are read "
+               "in that version");
     const auto element_marker = static_cast<unsigned char>(tail_[element_at]);
     const std::size_t length = element_marker & 0x7F;
     if (!(element_marker & 0x80))
@@ -113,8 +121,41 @@ void MrptObjectGuard::checkFirstElement(const std::string& container, std::size_
 
 size_t MrptObjectGuard::Read(void* buffer, size_t count) {
     const size_t n = in_.Read(buffer, count);
+    followObjects(static_cast<const char*>(buffer), n);
     inspect(static_cast<const char*>(buffer), n);
     return n;
+}
+
+// MRPT reads an object's header as three reads: 1 byte (0x80 | the name's length), the name, the
+// version byte (none for "nullptr"); after the object's fields, 1 byte, the end flag 0x88. Data
+// read in one byte with the high bit set, followed by a read of exactly that many bytes that
+// spell a class name, is not a case MRPT's classes have. An element of an action collection
+// that is not an action, or a null object there, is read by MRPT and then copied through the
+// empty pointer its cast gave: refused when its header is read.
+void MrptObjectGuard::followObjects(const char* data, std::size_t n) {
+    const auto isName = [](const char* p, std::size_t len) {
+        if (len == 0 || !(std::isalpha(static_cast<unsigned char>(p[0])) || p[0] == '_'))
+            return false;
+        return std::all_of(p, p + len, [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':';
+        });
+    };
+    const bool header = name_length_ > 0 && n == name_length_ && isName(data, n);
+    if (maybe_end_ && !header && !open_.empty()) open_.pop_back();  // that 0x88 was an end flag
+    maybe_end_ = false;
+    name_length_ = 0;
+    if (header) {
+        const std::string name = stripNamespace(std::string(data, n));
+        if (!open_.empty() && open_.back() == "CActionCollection" && name.rfind("CAction", 0) != 0)
+            refuse("corrupt: " + (name == "nullptr" ? std::string("a null object") : "a " + name) +
+                   " as an element of a CActionCollection, which holds actions only");
+        open_.push_back(name);
+        return;
+    }
+    if (n != 1) return;
+    const auto b = static_cast<unsigned char>(data[0]);
+    if (b == 0x88) maybe_end_ = true;  // an end flag, unless an 8-character name follows
+    if ((b & 0x80) && (b & 0x7F) > 0) name_length_ = b & 0x7F;
 }
 
 size_t MrptObjectGuard::Write(const void*, size_t) {

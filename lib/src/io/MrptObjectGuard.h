@@ -6,7 +6,9 @@
 // class, which crashes the program instead of throwing (found by the rawlog fuzz target,
 // docs/RELIABILITY.md). It also dereferences, unchecked, an element of a sensory frame or an
 // action collection that is not an observation or an action: so a sensory frame or an action
-// collection anywhere but as a record of its own (or inside a CRawlog) is refused too. When such
+// collection anywhere but as a record of its own (or inside a CRawlog) is refused too, and so is
+// an element of an action collection that is no action (MRPT copies it through an empty pointer,
+// found by following the objects MRPT reads, followObjects()). When such
 // a header passes, Read throws IoError naming the record, before MRPT reads on; MRPT wraps it in
 // its own exception, so refusal() keeps the message.
 #include "GzStream.h"
@@ -15,6 +17,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace rbpf::io::detail {
 
@@ -35,6 +38,7 @@ class MrptObjectGuard : public mrpt::io::CStream {
 
    private:
     void inspect(const char* data, std::size_t n);
+    void followObjects(const char* data, std::size_t n);
     void checkContainers();
     void checkFirstElement(const std::string& container, std::size_t name_end);
     [[noreturn]] void refuse(const std::string& what);
@@ -44,6 +48,12 @@ class MrptObjectGuard : public mrpt::io::CStream {
     std::string tail_;        ///< the last bytes read, for a header split across reads
     std::size_t erased_ = 0;  ///< bytes of the record before tail_
     std::string top_;         ///< the record's class (namespace stripped), once read
+    /// The objects MRPT is inside, outermost first (namespace stripped), followed by the reads it
+    /// makes: a header is a 1-byte read of 0x80 | n then a read of n name bytes, and an object
+    /// ends with a 1-byte read of the end flag (0x88, which is also 0x80 | 8).
+    std::vector<std::string> open_;
+    std::size_t name_length_ = 0;  ///< the length the last 1-byte read announced, or 0
+    bool maybe_end_ = false;       ///< the last read was the 1-byte 0x88
     std::string refusal_;
 };
 

@@ -97,7 +97,11 @@ void RawlogSource::handleObservation(mrpt::obs::CObservation& obs) {
 }
 
 void RawlogSource::handleActions(const mrpt::obs::CActionCollection& acts) {
-    const auto move = acts.getActionByClass<mrpt::obs::CActionRobotMovement2D>();
+    // The first odometry action. Not getActionByClass: MRPT reads an element of another class,
+    // or a null object, into the collection as an empty pointer, which that dereferences.
+    const mrpt::obs::CActionRobotMovement2D* move = nullptr;
+    for (const auto& action : acts)
+        if ((move = dynamic_cast<const mrpt::obs::CActionRobotMovement2D*>(action.get()))) break;
     if (!move) return;
     if (odometry_kind_ == OdometryKind::None) odometry_kind_ = OdometryKind::Actions;
     if (odometry_kind_ != OdometryKind::Actions) return;
