@@ -1,6 +1,8 @@
 # Cost of every filter at 8 and 30 particles: ms per scan, CPU seconds and peak resident memory
 # (report.md's "Cost and filter behaviour" table), with the accuracy beside them, one seed, one
-# run at a time so the runs do not share the cores. docs/PERFORMANCE.md quotes it.
+# run at a time so the runs do not share the cores; MRPT's rbpf-slam program (mrpt-apps) as the
+# peer, with the mrpt-rbpf filter's settings (bench/peers/rbpf-slam.ini). docs/PERFORMANCE.md
+# quotes it.
 # Run: rbpf bench bench/perf.yaml --out /tmp/perf -j 1 --quiet
 name: perf
 description: >-
@@ -19,6 +21,9 @@ filters:
     filter: gaussian-resampling
   - label: mrpt-rbpf
     filter: mrpt-rbpf
+  - label: rbpf-slam
+    peer: rbpf-slam
+    config: peers/rbpf-slam.ini
 particles: [8, 30]
 seeds: [1]
 map_args: [--set, output.octomap=false]

@@ -172,6 +172,83 @@ TEST(BenchCli, TinySpecProducesEveryFileAndRecordsFailures) {
     }
 }
 
+// MRPT's rbpf-slam as a peer beside a filter, with the shipped configuration (bench/peers):
+// freiburg-101 at 2 particles. Its row is measured by the bench (CPU and peak memory of the
+// process), its trajectory (the filter's mean after each scan) scored against the reference as
+// the filter's is; a peer that is not installed fails its own rows only.
+TEST(BenchCli, APeerRunsOnTheSameLogMeasuredAndScoredBesideTheFilters) {
+    const TempDir scratch;
+    const fs::path& dir = scratch.dir();
+    std::ofstream spec(dir / "peer.yaml");
+    spec << "datasets_dir: " << RBPF_DATASETS_DIR
+         << "\n"
+            "datasets:\n"
+            "  - radish: freiburg-101\n"
+            "filters:\n"
+            "  - basic\n"
+            "  - label: rbpf-slam\n"
+            "    peer: rbpf-slam\n"
+            "    config: "
+         << RBPF_BENCH_SPEC_DIR
+         << "/peers/rbpf-slam.ini\n"
+            "  - label: missing\n"
+            "    peer: no-such-peer-program\n"
+            "    config: "
+         << RBPF_BENCH_SPEC_DIR
+         << "/peers/rbpf-slam.ini\n"
+            "particles: [2]\n"
+            "seeds: [3]\n"
+            "map_args: [--set, output.octomap=false]\n";
+    spec.close();
+    const auto r =
+        runCommand(rbpf::test::rbpfExe() + " bench " + shellQuote((dir / "peer.yaml").string()) +
+                   " --out " + shellQuote((dir / "out").string()) + " --quiet");
+    const std::string csv = readFile(dir / "out" / "results.csv");
+    const auto rows = lines(csv);
+    ASSERT_EQ(rows.size(), 4u) << r.output << csv;
+    const auto column = [&](const std::string& row, const std::string& name) {
+        std::vector<std::string> cells, names;
+        std::istringstream h(rows[0]), c(row);
+        for (std::string x; std::getline(h, x, ',');) names.push_back(x);
+        for (std::string x; std::getline(c, x, ',');) cells.push_back(x);
+        for (std::size_t i = 0; i < names.size() && i < cells.size(); ++i)
+            if (names[i] == name) return cells[i].empty() ? -1.0 : std::stod(cells[i]);
+        ADD_FAILURE() << name << " not in " << row;
+        return -1.0;
+    };
+    const std::string& filter = rows[1];
+    const std::string& peer = rows[2];
+    ASSERT_EQ(peer.rfind("\"freiburg-101\",\"rbpf-slam\",\"rbpf-slam\",2,3,ok,0", 0), 0u) << csv;
+    const fs::path run = dir / "out" / "runs" / "freiburg-101" / "rbpf-slam" / "N2" / "s3";
+    const std::string ini = readFile(run / "peer.ini");
+    EXPECT_NE(ini.find("sampleSize=2\n"), std::string::npos);
+    EXPECT_NE(ini.find("RANDOM_SEED=3\n"), std::string::npos);
+    EXPECT_NE(ini.find("logOutput_dir=" + (run / "output").string() + "\n"), std::string::npos);
+    EXPECT_EQ(ini.find('@'), std::string::npos) << "every placeholder filled";
+    // A pose per scan of the log but the first: rbpf-slam reads action and observation pairs,
+    // and the first scan comes before any action.
+    const std::size_t peer_poses = lines(readFile(run / "trajectory.txt")).size();
+    const std::size_t filter_poses = lines(readFile(dir / "out" / "runs" / "freiburg-101" /
+                                                    "basic" / "N2" / "s3" / "trajectory.txt"))
+                                         .size();
+    EXPECT_EQ(peer_poses + 1, filter_poses);
+    // MRPT's libraries alone take more than 20 MB; the CPU time is the process's own.
+    EXPECT_GT(column(peer, "peak_rss_mb"), 20.0) << peer;
+    EXPECT_GT(column(peer, "cpu_s"), 0.05) << peer;
+    EXPECT_LT(column(peer, "cpu_s"), 2.0 * column(peer, "wall_s") + 0.1) << peer;
+    EXPECT_GT(column(peer, "ms_per_scan"), 0.0) << peer;
+    EXPECT_LT(column(peer, "ms_per_scan") * 1e-3, column(peer, "wall_s")) << peer;
+    // A pose per scan near the reference: far from 0 (odometry noise) and from the map's size.
+    const double ate = column(peer, "ate_rmse_m");
+    EXPECT_GT(ate, 0.0) << peer;
+    EXPECT_LT(ate, 3.0) << peer;
+    EXPECT_NE(filter.find(",ok,"), std::string::npos) << filter;
+    EXPECT_NE(rows[3].find("no-such-peer-program: cannot start process"), std::string::npos)
+        << rows[3];
+    const std::string report = readFile(dir / "out" / "report.md");
+    EXPECT_NE(report.find("| rbpf-slam | 2 |"), std::string::npos) << report;
+}
+
 // freiburg-101 twice, as recorded and with its reference as the odometry, through `basic` with
 // one particle and no motion noise, which follows whatever odometry it is given.
 TEST(BenchCli, ReferenceOdometryDatasetsRunOnTheReferencePoses) {

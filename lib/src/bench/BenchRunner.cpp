@@ -1,3 +1,4 @@
+#include "PeerRun.h"
 #include "ReportJson.h"
 
 #include <rbpf/bench/BenchRunner.h>
@@ -7,9 +8,11 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -57,7 +60,10 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& out_file,
     // bench), a signal sent while the run is still starting waits for `rbpf map` to take it
     // between steps instead of killing it before it could write anything.
     pid_t pid = -1;
-    const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    // A bare program name (a peer's, e.g. rbpf-slam) is looked up in PATH.
+    const bool bare = args[0].find('/') == std::string::npos;
+    const int rc =
+        (bare ? posix_spawnp : posix_spawn)(&pid, argv[0], &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0)
         throw IoError(args[0] + ": cannot start process: " + std::string(std::strerror(rc)));
@@ -97,7 +103,31 @@ struct Job {
     std::size_t index;  ///< into the results
     const DatasetSpec* dataset;
     std::vector<std::string> args;
+    std::string peer_config;  ///< a peer's filled configuration, written into its folder
 };
+
+struct Running {
+    pid_t pid;
+    Job job;
+    std::chrono::steady_clock::time_point start;
+};
+
+// The dataset's log as sensory frames, for peers (rbpf-slam reads only those): made anew by
+// every bench, as the exact-odometry copies are. Returns the failure text or "".
+std::string convertForPeers(const DatasetSpec& d, const std::string& frames,
+                            const BenchOptions& options) {
+    fs::create_directories(fs::path(frames).parent_path());
+    const std::vector<std::string> args{options.exe, "convert", d.log, frames, "--format", "sf"};
+    const std::string err = frames + "-stderr.txt";
+    const pid_t pid = spawn(args, frames + "-stdout.txt", err);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    const int code = exitCode(status);
+    if (code == 0 && fs::exists(frames)) return {};
+    return "rbpf convert for the peers failed (exit " + std::to_string(code) +
+           "): " + fileTail(err);
+}
 
 // Generates one dataset, synchronously: a simulated world (kept once made), or a recorded log
 // with the reference as its odometry (always remade: a copy cut short would look whole).
@@ -128,6 +158,37 @@ std::string generate(const DatasetSpec& d, const BenchOptions& options) {
     if (code == 0 && fs::exists(d.log)) return {};
     if (d.simulated) fs::remove(dir / "sim.yaml");
     return "rbpf " + tool + " failed (exit " + std::to_string(code) + "): " + fileTail(err);
+}
+
+// ATE and relative errors against the dataset's reference; map quality when `with_map` and
+// the dataset has a truth map.
+void scoreTrajectory(RunResult& run, const DatasetSpec& dataset, bool with_map) {
+    if (!dataset.reference.empty()) {
+        std::vector<std::string> rel;
+        if (!dataset.local_relations.empty()) rel.push_back(dataset.local_relations);
+        if (!dataset.loop_relations.empty()) rel.push_back(dataset.loop_relations);
+        const auto ev = eval::evaluateFiles((fs::path(run.dir) / "trajectory.txt").string(),
+                                            dataset.reference, rel);
+        run.ate_rmse = ev.ate.rmse;
+        std::size_t k = 0;
+        if (!dataset.local_relations.empty() && k < ev.relations.size()) {
+            run.local_trans_m = ev.relations[k].error.translation_mean;
+            run.local_rot_deg = ev.relations[k].error.rotation_mean_deg;
+            ++k;
+        }
+        if (!dataset.loop_relations.empty() && k < ev.relations.size()) {
+            run.loop_trans_m = ev.relations[k].error.translation_mean;
+            run.loop_rot_deg = ev.relations[k].error.rotation_mean_deg;
+        }
+        if (with_map && !dataset.truth_map.empty()) {
+            const auto q = compareMaps(readMapYaml((fs::path(run.dir) / "map.yaml").string()),
+                                       readMapYaml(dataset.truth_map), ev.ate.alignment, 1);
+            run.map_precision = q.precision;
+            run.map_recall = q.recall;
+            run.map_f1 = q.f1;
+            run.map_false_occupied = q.false_occupied_rate;
+        }
+    }
 }
 
 }  // namespace
@@ -204,32 +265,23 @@ void scoreRun(RunResult& run, const DatasetSpec& dataset) {
         if (n_neff) run.n_eff_mean = neff / static_cast<double>(n_neff);
         if (n_alpha) run.alpha_mean = alpha / static_cast<double>(n_alpha);
 
-        if (!dataset.reference.empty()) {
-            std::vector<std::string> rel;
-            if (!dataset.local_relations.empty()) rel.push_back(dataset.local_relations);
-            if (!dataset.loop_relations.empty()) rel.push_back(dataset.loop_relations);
-            const auto ev = eval::evaluateFiles((fs::path(run.dir) / "trajectory.txt").string(),
-                                                dataset.reference, rel);
-            run.ate_rmse = ev.ate.rmse;
-            std::size_t k = 0;
-            if (!dataset.local_relations.empty() && k < ev.relations.size()) {
-                run.local_trans_m = ev.relations[k].error.translation_mean;
-                run.local_rot_deg = ev.relations[k].error.rotation_mean_deg;
-                ++k;
-            }
-            if (!dataset.loop_relations.empty() && k < ev.relations.size()) {
-                run.loop_trans_m = ev.relations[k].error.translation_mean;
-                run.loop_rot_deg = ev.relations[k].error.rotation_mean_deg;
-            }
-            if (!dataset.truth_map.empty()) {
-                const auto q = compareMaps(readMapYaml((fs::path(run.dir) / "map.yaml").string()),
-                                           readMapYaml(dataset.truth_map), ev.ate.alignment, 1);
-                run.map_precision = q.precision;
-                run.map_recall = q.recall;
-                run.map_f1 = q.f1;
-                run.map_false_occupied = q.false_occupied_rate;
-            }
-        }
+        scoreTrajectory(run, dataset, true);
+        run.ok = true;
+    } catch (const std::exception& e) {
+        run.ok = false;
+        run.error = std::string("scoring failed: ") + e.what();
+    }
+}
+
+void scorePeerRun(RunResult& run, const DatasetSpec& dataset) {
+    try {
+        const nlohmann::json figures = readReportJson((fs::path(run.dir) / "peer.json").string());
+        run.wall_s = numberAt(figures, {"totals", "wall_seconds"});
+        run.cpu_s = numberAt(figures, {"totals", "cpu_seconds"});
+        run.peak_rss_mb = numberAt(figures, {"totals", "peak_rss_bytes"}) / (1024.0 * 1024.0);
+        run.ms_per_scan = convertPeerOutput((fs::path(run.dir) / "output").string(),
+                                            (fs::path(run.dir) / "trajectory.txt").string());
+        scoreTrajectory(run, dataset, false);
         run.ok = true;
     } catch (const std::exception& e) {
         run.ok = false;
@@ -248,6 +300,21 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
         if ((spec.datasets[i].simulated || spec.datasets[i].reference_odometry) &&
             !options.rescore_only)
             dataset_error[i] = generate(spec.datasets[i], options);
+    // Peers read the logs as sensory frames, converted once per bench.
+    const bool with_peers = std::any_of(spec.filters.begin(), spec.filters.end(),
+                                        [](const FilterSpec& f) { return !f.peer.empty(); });
+    std::vector<std::string> frames(spec.datasets.size()), frames_error(spec.datasets.size());
+    for (std::size_t i = 0; i < spec.datasets.size() && with_peers; ++i) {
+        frames[i] = (fs::absolute(options.out_dir) / "datasets" / spec.datasets[i].name /
+                     "peer-frames.rawlog")
+                        .string();
+        if (dataset_error[i].empty() && !options.rescore_only)
+            frames_error[i] = convertForPeers(spec.datasets[i], frames[i], options);
+    }
+    std::vector<std::string> peer_templates(spec.filters.size());
+    for (std::size_t fi = 0; fi < spec.filters.size(); ++fi)
+        if (!spec.filters[fi].peer.empty())
+            peer_templates[fi] = readAll(spec.filters[fi].peer_config);
 
     std::vector<RunResult> results;
     std::deque<Job> pending;
@@ -255,8 +322,9 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
     for (std::uint64_t seed : spec.seeds)
         for (std::size_t di = 0; di < spec.datasets.size(); ++di) {
             const auto& d = spec.datasets[di];
-            for (const auto& f : spec.filters)
+            for (std::size_t fi = 0; fi < spec.filters.size(); ++fi)
                 for (std::size_t n : spec.particles) {
+                    const FilterSpec& f = spec.filters[fi];
                     RunResult r;
                     r.dataset = d.name;
                     r.label = f.label;
@@ -267,15 +335,30 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
                              ("N" + std::to_string(n)) / ("s" + std::to_string(seed)))
                                 .string();
                     r.error = "not finished";
-                    if (!dataset_error[di].empty()) {
-                        r.error = dataset_error[di];
+                    const std::string& error = f.peer.empty() || !dataset_error[di].empty()
+                                                   ? dataset_error[di]
+                                                   : frames_error[di];
+                    if (!error.empty()) {
+                        r.error = error;
                         results.push_back(r);
+                        continue;
+                    }
+                    if (!f.peer.empty()) {
+                        const std::string config = (fs::path(r.dir) / "peer.ini").string();
+                        Job job{results.size(),
+                                &d,
+                                {f.peer, config, frames[di]},
+                                fillPeerConfig(peer_templates[fi], n, seed,
+                                               (fs::path(r.dir) / "output").string())};
+                        results.push_back(r);
+                        pending.push_back(std::move(job));
                         continue;
                     }
                     Job job{results.size(),
                             &d,
                             {options.exe, "map", d.log, "--out", r.dir, "--filter", f.filter,
-                             "--particles", std::to_string(n), "--seed", std::to_string(seed)}};
+                             "--particles", std::to_string(n), "--seed", std::to_string(seed)},
+                            {}};
                     for (const auto& [k, v] : f.params) {
                         job.args.push_back("--set");
                         job.args.push_back(k + "=" + v);
@@ -290,16 +373,17 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
     if (options.rescore_only) {
         for (const Job& job : pending) {
             RunResult& r = results[job.index];
-            if (!fs::exists(fs::path(r.dir) / "report.json")) continue;
+            const bool peer = !job.peer_config.empty();
+            if (!fs::exists(fs::path(r.dir) / (peer ? "peer.json" : "report.json"))) continue;
             r.error.clear();
             r.exit_code = 0;
-            scoreRun(r, *job.dataset);
+            peer ? scorePeerRun(r, *job.dataset) : scoreRun(r, *job.dataset);
         }
         return results;
     }
     const std::size_t total = results.size();
     std::size_t done = total - pending.size();
-    std::vector<std::pair<pid_t, Job>> running;
+    std::vector<Running> running;
     const std::size_t jobs = std::max<std::size_t>(1, options.jobs);
     if (progress) progress(done, total, 0);
     bool stopping = false;
@@ -309,7 +393,7 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
             for (const Job& job : pending)
                 results[job.index].error = "not run: the bench was interrupted";
             pending.clear();
-            for (const auto& [pid, job] : running) ::kill(pid, SIGTERM);
+            for (const Running& run : running) ::kill(run.pid, SIGTERM);
         }
         while (!pending.empty() && running.size() < jobs) {
             Job job = std::move(pending.front());
@@ -320,23 +404,57 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
                 std::ofstream cmd(fs::path(r.dir) / "command.txt");
                 cmd << joinCommand(job.args) << "\n";
             }
-            const pid_t pid = spawn(job.args, (fs::path(r.dir) / "stdout.txt").string(),
-                                    (fs::path(r.dir) / "stderr.txt").string());
-            running.emplace_back(pid, std::move(job));
+            if (!job.peer_config.empty()) {
+                fs::create_directories(fs::path(r.dir) / "output", ec);
+                std::ofstream(job.args[1]) << job.peer_config;
+            }
+            pid_t pid = -1;
+            try {
+                pid = spawn(job.args, (fs::path(r.dir) / "stdout.txt").string(),
+                            (fs::path(r.dir) / "stderr.txt").string());
+            } catch (const IoError& e) {
+                if (job.peer_config.empty()) throw;
+                // A peer that is not installed fails its rows; the filters' runs go on.
+                r.error = std::string(e.what()) +
+                          (job.args[0] == "rbpf-slam" ? " (Debian's mrpt-apps has it)" : "");
+                ++done;
+                if (on_finished) on_finished(results);
+                continue;
+            }
+            running.push_back({pid, std::move(job), std::chrono::steady_clock::now()});
         }
         bool reaped = false;
         for (std::size_t i = 0; i < running.size();) {
             int status = 0;
-            const pid_t got = waitpid(running[i].first, &status, WNOHANG);
+            struct rusage usage {};
+            const pid_t got = wait4(running[i].pid, &status, WNOHANG, &usage);
             if (got == 0 || (got < 0 && errno == EINTR)) {
                 ++i;
                 continue;
             }
-            RunResult& r = results[running[i].second.index];
+            const Job& job = running[i].job;
+            RunResult& r = results[job.index];
             r.exit_code = got < 0 ? -1 : exitCode(status);
             r.error.clear();
-            if (r.exit_code == 0) {
-                scoreRun(r, *running[i].second.dataset);
+            if (r.exit_code == 0 && !job.peer_config.empty()) {
+                // A peer writes no report.json: what it cost is measured here, as rbpf map
+                // measures itself (CPU of user and system, the peak resident set).
+                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                                  running[i].start)
+                                        .count();
+                const auto seconds = [](const timeval& t) {
+                    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+                };
+                try {
+                    writePeerFigures(r.dir, wall, seconds(usage.ru_utime) + seconds(usage.ru_stime),
+                                     1024.0 * static_cast<double>(usage.ru_maxrss));
+                    scorePeerRun(r, *job.dataset);
+                } catch (const std::exception& e) {
+                    r.ok = false;
+                    r.error = e.what();
+                }
+            } else if (r.exit_code == 0) {
+                scoreRun(r, *job.dataset);
             } else if (r.exit_code == 4 && stopping) {
                 r.ok = false;
                 r.error = "interrupted with the bench (the scans it mapped are in its folder)";

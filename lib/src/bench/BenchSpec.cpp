@@ -147,9 +147,23 @@ BenchSpec loadBenchSpec(const std::string& path) {
             entry.filter = entry.label = f.as<std::string>();
         } else {
             if (!f.isMap()) ctx.fail(key, "must be a filter name or a mapping");
-            ctx.onlyKeys(f, key + ".", {"label", "filter", "params"});
-            if (!f.has("filter")) ctx.fail(key + ".filter", "is required");
-            entry.filter = ctx.scalar(f["filter"], key + ".filter");
+            ctx.onlyKeys(f, key + ".", {"label", "filter", "params", "peer", "config"});
+            if (f.has("peer")) {
+                // Another program on the same logs (MRPT's rbpf-slam), not an rbpf filter.
+                if (f.has("filter") || f.has("params"))
+                    ctx.fail(key + ".peer", "runs its own config, not filter or params");
+                entry.peer = ctx.scalar(f["peer"], key + ".peer");
+                if (!f.has("config")) ctx.fail(key + ".config", "is required with peer");
+                entry.peer_config =
+                    relativeTo(spec.path, ctx.scalar(f["config"], key + ".config")).string();
+                if (!fs::is_regular_file(entry.peer_config))
+                    ctx.fail(key + ".config", "no such file: " + entry.peer_config);
+                entry.filter = fs::path(entry.peer).filename().string();
+            } else {
+                if (f.has("config")) ctx.fail(key + ".config", "is for peers only");
+                if (!f.has("filter")) ctx.fail(key + ".filter", "is required");
+                entry.filter = ctx.scalar(f["filter"], key + ".filter");
+            }
             entry.label = f.has("label") ? ctx.scalar(f["label"], key + ".label") : entry.filter;
             if (f.has("params")) {
                 if (!f["params"].isMap()) ctx.fail(key + ".params", "must be a mapping");

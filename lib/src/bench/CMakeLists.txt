@@ -7,6 +7,7 @@ rbpf_add_library(rbpf_bench
     Plot.cpp
     BenchSpec.cpp
     BenchRunner.cpp
+    PeerRun.cpp
     BenchReport.cpp
     BenchPlots.cpp
   LINK mrpt::io ${OpenCV_LIBS} nlohmann_json::nlohmann_json)

@@ -53,9 +53,10 @@ using ProgressFn = std::function<void(std::size_t done, std::size_t total, std::
 using RunFinishedFn = std::function<void(const std::vector<RunResult>& results)>;
 
 /// Generates the simulated datasets (once: an existing OUT/datasets/<name>/sim.yaml is reused),
-/// then runs every combination as a separate `exe map` process, at most `jobs` at once, each
-/// writing stdout.txt/stderr.txt into its folder, and scores it (scoreRun). Never throws for a
-/// failing run; throws IoError when OUT cannot be created or a process cannot be spawned.
+/// then runs every combination as a separate `exe map` process (for a peer, its program on the
+/// log converted to sensory frames, OUT/datasets/<name>/peer-frames.rawlog), at most `jobs` at
+/// once, each writing stdout.txt/stderr.txt into its folder, and scores it (scoreRun). Never throws
+/// for a failing run; throws IoError when OUT cannot be created or a process cannot be spawned.
 std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& options,
                                     const ProgressFn& progress = {},
                                     const RunFinishedFn& on_finished = {});
@@ -64,6 +65,9 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
 /// ATE and relative errors (rbpf/eval), map quality (compareMaps) when a truth map exists.
 /// Sets ok = false with the reason in `error` when a file is missing or malformed.
 void scoreRun(RunResult& run, const DatasetSpec& dataset);
+/// Scores a finished peer's folder: peer.json (what the bench measured of the process), the
+/// peer's trajectory (written as trajectory.txt) against the reference, its ms per scan.
+void scorePeerRun(RunResult& run, const DatasetSpec& dataset);
 
 /// The last `max_bytes` of a text file (whole lines where possible); empty when unreadable.
 std::string fileTail(const std::string& path, std::size_t max_bytes = 600);

@@ -26,11 +26,15 @@ struct DatasetSpec {
     std::string source_log;  ///< the recorded log, when reference_odometry
 };
 
-/// One filter configuration; `label` names it in paths, tables and plots.
+/// One filter configuration; `label` names it in paths, tables and plots. A peer is another
+/// program run on the same logs at the same particle counts and seeds in place of `rbpf map`:
+/// MRPT's rbpf-slam (Debian's mrpt-apps), its figures from the same run as the filters'.
 struct FilterSpec {
     std::string label;
-    std::string filter;
+    std::string filter;  ///< the filter; for a peer, its program's file name
     std::vector<std::pair<std::string, std::string>> params;  ///< passed as --set name=value
+    std::string peer;         ///< non-empty: the program (PATH is searched for a bare name)
+    std::string peer_config;  ///< its .ini template (absolute): @PARTICLES@, @SEED@, @OUT@
 };
 
 /// Table 3: the fewest particles whose mean `metric` (a results.csv column) reaches `threshold`
