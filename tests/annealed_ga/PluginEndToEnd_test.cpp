@@ -62,4 +62,24 @@ TEST(AnnealedGaPlugin, ListedByRbpfFilters) {
     EXPECT_NE(r.output.find("alpha_schedule"), std::string::npos);
 }
 
+// MRPT's ICP lives in mrpt-slam, which brings mrpt-vision, OpenCV's GUI and Qt along: the
+// matcher's library is loaded only by runs that choose matcher=icp (glibc's LD_DEBUG=files names
+// every library a process loads), and such a run maps.
+TEST(AnnealedGaPlugin, LoadsMrptSlamOnlyForTheIcpMatcher) {
+    for (const std::string matcher : {"hill", "icp"}) {
+        const TempDir dir;
+        const auto r = runCommand(
+            "LD_DEBUG=files " + rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") +
+            " --filter annealed-ga --plugin-path " + shellQuote(RBPF_PLUGIN_DIR) +
+            " --particles 2 --set matcher=" + matcher +
+            " --set output.octomap=false --quiet --out " + shellQuote(dir.dir()) + " 2>&1");
+        ASSERT_EQ(r.exit_code, 0) << matcher << "\n" << r.output.substr(0, 2000);
+        const bool slam = r.output.find("file=libmrpt-slam.so") != std::string::npos;
+        const bool icp = r.output.find("librbpf-annealed-ga-icp.so") != std::string::npos;
+        EXPECT_EQ(slam, matcher == "icp") << matcher;
+        EXPECT_EQ(icp, matcher == "icp") << matcher;
+        EXPECT_TRUE(fs::exists(dir.dir() / "trajectory.txt")) << matcher;
+    }
+}
+
 }  // namespace

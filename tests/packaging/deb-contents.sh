@@ -20,6 +20,7 @@ for f in ./usr/bin/rbpf ./usr/bin/rbpf-studio ./usr/libexec/rbpf-tools ./usr/lib
          ./usr/lib/rbpf-studio/plugins/rbpf-plugin-annealed-ga.so \
          ./usr/lib/rbpf-studio/plugins/rbpf-plugin-gaussian-resampling.so \
          ./usr/lib/rbpf-studio/plugins/rbpf-plugin-mrpt-rbpf.so \
+         ./usr/lib/librbpf-annealed-ga-icp.so.0.1.0 \
          ./usr/share/applications/rbpf-studio.desktop \
          ./usr/share/icons/hicolor/scalable/apps/rbpf-studio.svg \
          ./usr/share/man/man1/rbpf.1.gz ./usr/share/man/man1/rbpf-studio.1.gz; do

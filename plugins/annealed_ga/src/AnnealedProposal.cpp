@@ -59,6 +59,7 @@ void AnnealedProposal::keep(const std::vector<Draw>& draws, filter::Particle& p,
 
 AnnealedProposal::AnnealedProposal(const ProposalParams& params)
     : p_(params), matcher_(params.lstep, params.astep, params.iterations) {
+    if (p_.matcher == Matcher::Icp) IcpMatcher::load();  // fails here, not in the first step
     // E7: Sigma_floor = diag(s_l^2/12, s_l^2/12, s_a^2/12), the variance of one grid cell.
     floor_ =
         Eigen::Vector3d(p_.grid_lstep * p_.grid_lstep / 12.0, p_.grid_lstep * p_.grid_lstep / 12.0,

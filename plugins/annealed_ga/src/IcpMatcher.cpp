@@ -1,61 +1,43 @@
+#include "IcpAlign.h"
+
 #include <rbpf/annealed_ga/IcpMatcher.h>
+#include <rbpf/core/Errors.h>
 
-#include <mrpt/maps/CSimplePointsMap.h>
-#include <mrpt/poses/CPose2D.h>
-#include <mrpt/poses/CPosePDF.h>
-#include <mrpt/slam/CICP.h>
+#include <dlfcn.h>
 
-#include <algorithm>
-#include <cmath>
-#include <vector>
+#include <string>
 
 namespace rbpf::annealed_ga {
+
+namespace {
+
+// Loaded on the first ICP match, once per process; found through the loading object's run path
+// (the plugin's and the test programs' lead to the project's libraries).
+IcpAlignFn icpAlign() {
+    static const IcpAlignFn fn = [] {
+        void* lib = dlopen(RBPF_ICP_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+        if (!lib)
+            throw RuntimeError(std::string("matcher=icp: cannot load ") + RBPF_ICP_LIBRARY +
+                               ", which holds MRPT's ICP: " + dlerror());
+        void* sym = dlsym(lib, kIcpAlignSymbol);
+        if (!sym)
+            throw RuntimeError(std::string("matcher=icp: ") + RBPF_ICP_LIBRARY + " has no " +
+                               kIcpAlignSymbol);
+        return reinterpret_cast<IcpAlignFn>(sym);
+    }();
+    return fn;
+}
+
+}  // namespace
+
+void IcpMatcher::load() { icpAlign(); }
 
 MatchResult IcpMatcher::match(const filter::LikelihoodField& field, const map::TiledGrid& grid,
                               const filter::ScanPoints& points, const Pose2& start) const {
     MatchResult r;
     r.pose = start;
     if (points.size() == 0) return r;
-    // The map's occupied cells near where the scan points fall from `start`: a box of
-    // ICP's correspondence distance plus 0.25 m around each, each cell taken once.
-    mrpt::slam::CICP icp;
-    const double margin = icp.options.thresholdDist + 0.25;
-    const double c = std::cos(start.theta), sn = std::sin(start.theta);
-    std::vector<int> px(points.size()), py(points.size());
-    const int box = static_cast<int>(std::ceil(margin / grid.resolution()));
-    int x0 = 0, x1 = -1, y0 = 0, y1 = -1;
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        px[k] = grid.cellX(start.x + c * points.x[k] - sn * points.y[k]);
-        py[k] = grid.cellY(start.y + sn * points.x[k] + c * points.y[k]);
-        if (k == 0 || px[k] - box < x0) x0 = px[k] - box;
-        if (k == 0 || px[k] + box > x1) x1 = px[k] + box;
-        if (k == 0 || py[k] - box < y0) y0 = py[k] - box;
-        if (k == 0 || py[k] + box > y1) y1 = py[k] + box;
-    }
-    const int w = x1 - x0 + 1;
-    std::vector<char> seen(static_cast<std::size_t>(w) * static_cast<std::size_t>(y1 - y0 + 1), 0);
-    mrpt::maps::CSimplePointsMap reference, scan;
-    const double res = grid.resolution();
-    for (std::size_t k = 0; k < points.size(); ++k)
-        for (int cy = py[k] - box; cy <= py[k] + box; ++cy)
-            for (int cx = px[k] - box; cx <= px[k] + box; ++cx) {
-                char& s = seen[static_cast<std::size_t>((cy - y0) * w + (cx - x0))];
-                if (s) continue;
-                s = 1;
-                if (grid.occupied(cx, cy))
-                    reference.insertPoint(static_cast<float>((cx + 0.5) * res),
-                                          static_cast<float>((cy + 0.5) * res));
-            }
-    if (reference.size() < 3) return r;
-    for (std::size_t k = 0; k < points.size(); ++k)
-        scan.insertPoint(static_cast<float>(points.x[k]), static_cast<float>(points.y[k]));
-    mrpt::slam::CICP::TReturnInfo info;
-    const auto pdf =
-        icp.Align(&reference, &scan, mrpt::poses::CPose2D(start.x, start.y, start.theta), info);
-    mrpt::poses::CPose2D m;
-    pdf->getMean(m);
-    r.pose = {m.x(), m.y(), wrapAngle(m.phi())};
-    r.evaluations = static_cast<int>(info.nIterations);
+    if (!icpAlign()(grid, points, start, r.pose, r.evaluations)) return r;
     r.log_l = field.logLikelihood(grid, points, r.pose);
     r.quality = ScanMatcher::quality(field, grid, points, r.pose);
     return r;

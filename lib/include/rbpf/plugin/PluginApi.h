@@ -68,7 +68,9 @@
 ///    are gone. A version-1 plugin is refused with a message naming both versions.
 /// 3: filter::Engine saves and restores its whole state for session files (canWriteState,
 ///    writeState, readState), and map::TiledGrid's tiles carry their occupied bits.
-inline constexpr std::uint32_t kRbpfPluginAbiVersion = 3;
+/// 4: map::TiledGrid carries a content id and filter::LikelihoodField an id (the likelihood's
+///    per-thread cache of distances), so both changed size.
+inline constexpr std::uint32_t kRbpfPluginAbiVersion = 4;
 
 extern "C" {
 
