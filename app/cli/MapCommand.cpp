@@ -182,7 +182,7 @@ int runMap(const std::vector<std::string>& argv) {
     if (signal)
         session->requestStop(signal == SIGINT ? "interrupted (SIGINT)" : "interrupted (SIGTERM)");
     const double wall = session->elapsedSeconds();
-    session->finish(out);
+    session->finishAndRelease(out);
     if (signal) {
         std::fprintf(stderr, "rbpf map: %s after %zu scans; their outputs are in %s\n",
                      session->stopReason().c_str(), session->processed(), out.c_str());

@@ -17,6 +17,7 @@
 
 #include <deque>
 #include <filesystem>
+#include <map>
 
 using namespace rbpf;
 
@@ -205,6 +206,30 @@ TEST(Session, FinishWritesTheFolderAndHandsTheEndToTheExtension) {
     const std::string report = test::readFile(out.file("report.json"));
     EXPECT_NE(report.find("\"list.rawlog\""), std::string::npos);
     EXPECT_NE(report.find("\"basic\""), std::string::npos);
+}
+
+// finishAndRelease (rbpf map's end) drops the filter before writing: the files must be those
+// finish() writes from the same run, every one, byte for byte.
+TEST(Session, FinishAndReleaseWritesWhatFinishWrites) {
+    std::vector<std::map<std::string, std::string>> outputs;
+    for (const bool release : {false, true}) {
+        test::TempDir out;
+        auto s = run::Session::openLog(kAces, config("annealed-ga", 4), registry());
+        for (int i = 0; i < 120; ++i) ASSERT_TRUE(s->step());
+        release ? s->finishAndRelease(out.path()) : s->finish(out.path());
+        EXPECT_EQ(s->processed(), 120u);
+        std::map<std::string, std::string> files;
+        for (const auto& f : std::filesystem::directory_iterator(out.path()))
+            if (f.path().filename() != "report.json")  // holds times and memory figures
+                files[f.path().filename().string()] = test::readFile(f.path());
+        outputs.push_back(std::move(files));
+    }
+    ASSERT_GE(outputs[0].size(), 5u);
+    for (const auto& [name, bytes] : outputs[0]) {
+        ASSERT_EQ(outputs[1].count(name), 1u) << name;
+        EXPECT_TRUE(outputs[1].at(name) == bytes) << name << " differs";
+    }
+    EXPECT_EQ(outputs[0].size(), outputs[1].size());
 }
 
 TEST(Session, FinishWithoutAStepNamesTheInput) {

@@ -10,6 +10,8 @@
 #include <rbpf/run/SessionFile.h>
 #include <rbpf/run/StepCache.h>
 
+#include <malloc.h>
+
 #include <filesystem>
 #include <utility>
 
@@ -311,7 +313,11 @@ double Session::elapsedSeconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - created_).count();
 }
 
-void Session::finish(const std::string& dir) {
+void Session::finish(const std::string& dir) { finish(dir, false); }
+
+void Session::finishAndRelease(const std::string& dir) { finish(dir, true); }
+
+void Session::finish(const std::string& dir, bool release_filter) {
     playing_ = false;
     if (extension_) {
         requestStop();
@@ -322,6 +328,14 @@ void Session::finish(const std::string& dir) {
     const double wall = elapsedSeconds();
     if (processed() == 0) throw IoError(input_ + ": no laser scans to map");
     const auto final_state = runner_->engine().snapshot();
+    const auto memory = runner_->engine().memory();
+    if (release_filter) {
+        // The snapshot owns the best particle's map; every other map goes now. malloc keeps
+        // freed small blocks resident: its free pages go back to the system before the map
+        // files allocate theirs.
+        runner_->releaseEngine();
+        malloc_trim(0);
+    }
     writeMapOutputs(dir, *final_state, runner_->record(), config_, input_);
 
     ReportInputs report;
@@ -329,7 +343,7 @@ void Session::finish(const std::string& dir) {
     report.config = &config_;
     report.params = &params_;
     report.record = &runner_->record();
-    report.memory = runner_->engine().memory();
+    report.memory = memory;
     report.usage = currentResourceUsage();
     report.wall_seconds = wall;
     report.stop_reason = stopReason();

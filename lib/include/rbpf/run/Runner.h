@@ -42,6 +42,8 @@ class Runner {
     /// Forgets the record past `steps` entries (after the engine was restored to that step);
     /// `last` is the Step processed last at that point.
     void rewindRecord(std::size_t steps, std::shared_ptr<const io::Step> last);
+    /// Destroys the engine (Session::finishAndRelease); engine() must not be called after.
+    void releaseEngine() { engine_.reset(); }
     filter::Engine& engine() { return *engine_; }
     const filter::Engine& engine() const { return *engine_; }
     const io::Source& source() const { return *source_; }

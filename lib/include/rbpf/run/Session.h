@@ -174,8 +174,14 @@ class Session {
     /// report.json and the extension's files. IoError "<input>: no laser scans to map" when no
     /// Step was processed, or naming the file that cannot be written.
     void finish(const std::string& dir);
+    /// finish() for a run that ends with it (rbpf map): the filter is released as soon as its
+    /// final state is taken, before the map files are written, so that writing them does not
+    /// add to the memory every particle's map holds. Afterwards only processed(), stopReason(),
+    /// inputError() and elapsedSeconds() may be called.
+    void finishAndRelease(const std::string& dir);
 
    private:
+    void finish(const std::string& dir, bool release_filter);
     /// What every constructor does first: the configuration, its parameters resolved.
     Session(std::string input, const MapConfig& config,
             std::shared_ptr<const plugin::FilterRegistry> registry, const SessionOptions& options,
