@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -133,6 +134,17 @@ TEST(ScipSimulator, MrptHokuyoDriverReadsScansMatchingTheWorld) {
     EXPECT_EQ(st.connections, 1u);
 }
 
+namespace {
+
+// How far a scan's stamp is from when the nearest of the frames written last was made.
+double nearestFrameError(const ScipSimulatorStats& stats, double t) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const double made : stats.recent_frame_times) best = std::min(best, std::fabs(t - made));
+    return best;
+}
+
+}  // namespace
+
 TEST(LidarDevice, StampsScansWhenMadeAndReconnectsAfterADrop) {
     const auto world = room();
     ScipSimulator simulator(roomOptions(world));
@@ -163,8 +175,9 @@ TEST(LidarDevice, StampsScansWhenMadeAndReconnectsAfterADrop) {
     for (int i = 0; i < 10; ++i) {
         const auto n = lidar.status().scans;
         ASSERT_TRUE(lidar.waitUntil([&](const LidarDeviceStatus& s) { return s.scans > n; }, 1.0));
-        const double made = simulator.stats().last_frame_time;
-        worst = std::max(worst, std::fabs(lidar.takeScans().back().t - made));
+        // Against its own frame: the simulator may have written the next one meanwhile.
+        const double t = lidar.takeScans().back().t;
+        worst = std::max(worst, nearestFrameError(simulator.stats(), t));
     }
     std::printf("worst stamp error against the frame's making: %.2f ms\n", 1000.0 * worst);
     // a 100 ms scan period, the sensor's 1 ms counter
@@ -208,10 +221,11 @@ TEST(LidarDevice, BatchedFramesKeepTheTimeTheSensorMadeThem) {
         for (auto m = lidar.status().scans;
              lidar.waitUntil([&](const LidarDeviceStatus& s) { return s.scans > m; }, 0.1);)
             m = lidar.status().scans;
-        const double made = simulator.stats().last_frame_time;
         auto scans = lidar.takeScans();
         ASSERT_FALSE(scans.empty());
-        if (batch >= 10) worst_newest = std::max(worst_newest, std::fabs(scans.back().t - made));
+        if (batch >= 10)
+            worst_newest =
+                std::max(worst_newest, nearestFrameError(simulator.stats(), scans.back().t));
         worst_lag = std::max(worst_lag, arrived - scans.front().t);
         if (batch >= 10) all.insert(all.end(), scans.begin(), scans.end());
     }

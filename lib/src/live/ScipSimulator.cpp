@@ -87,10 +87,10 @@ struct ScipSimulator::Impl {
     bool intensity = false;
     unsigned skip = 0;
     Clock::time_point next_frame;
-    // Frames made but not yet written (opt.batch_s), and when the newest was made.
+    // Frames made but not yet written (opt.batch_s), and when each was made.
     std::string held;
     std::uint64_t held_frames = 0;
-    double held_made = 0.0;
+    std::vector<double> held_made;
     Clock::time_point next_flush;
 
     void run();
@@ -281,6 +281,7 @@ void ScipSimulator::Impl::serve(int fd) {
     laser_on = streaming = false;
     held.clear();
     held_frames = 0;
+    held_made.clear();
     next_flush = Clock::now();
     std::string buffer;
     while (running && !drop && !unplug) {
@@ -288,7 +289,7 @@ void ScipSimulator::Impl::serve(int fd) {
         if (streaming) {
             const auto now = Clock::now();
             if (now >= next_frame) {
-                held_made = mrpt::Clock::nowDouble();
+                held_made.push_back(mrpt::Clock::nowDouble());
                 held += frame();
                 ++held_frames;
                 const auto period = std::chrono::duration_cast<Clock::duration>(
@@ -301,8 +302,14 @@ void ScipSimulator::Impl::serve(int fd) {
                 {
                     std::lock_guard<std::mutex> lock(mutex);
                     stats.frames += held_frames;
-                    stats.last_frame_time = held_made;
+                    stats.last_frame_time = held_made.back();
+                    auto& recent = stats.recent_frame_times;
+                    recent.insert(recent.end(), held_made.begin(), held_made.end());
+                    if (recent.size() > kRecentFrames)
+                        recent.erase(recent.begin(),
+                                     recent.end() - static_cast<std::ptrdiff_t>(kRecentFrames));
                 }
+                held_made.clear();
                 held.clear();
                 held_frames = 0;
                 // A fixed schedule, as a USB adapter's latency timer: its phase against the

@@ -38,13 +38,18 @@ struct ScipSimulatorOptions {
     double batch_s = 0.0;
 };
 
+inline constexpr std::size_t kRecentFrames = 16;
+
 struct ScipSimulatorStats {
     std::uint64_t connections = 0;  ///< clients accepted (serial: times the tty was opened)
     std::uint64_t commands = 0;     ///< command lines received
     std::uint64_t frames = 0;       ///< MD/ME data frames sent
     std::uint64_t unknown = 0;      ///< commands answered 0E
     double last_frame_time = 0.0;   ///< host time the last frame written was made (mrpt::Clock, s)
-    std::uint64_t opens = 0;        ///< serial: pty (re)creations
+    /// When each of the last kRecentFrames frames written was made, oldest first: a scan's stamp
+    /// is compared with its own frame's even when the next one was written meanwhile.
+    std::vector<double> recent_frame_times;
+    std::uint64_t opens = 0;  ///< serial: pty (re)creations
 };
 
 class ScipSimulator {
