@@ -174,6 +174,14 @@ TEST(LikelihoodField, LogLikelihoodIsTheSumOfItsTermsAfterWritesCopiesAndOtherFi
             << "the scan must have changed what the points see";
     }
     check(a_field, copy, "the copy, with the first field again");
+    // A grid moved from is left empty: its terms are the empty grid's, not the cells it had.
+    TiledGrid moved_to = std::move(a);
+    check(b_field, moved_to, "the grid moved to");
+    check(b_field, a, "the grid moved from");
+    EXPECT_EQ(a.tileCount(), 0u);
+    EXPECT_EQ(b_field.logLikelihood(a, pts, {}), b_field.logLikelihood(TiledGrid(kRes), pts, {}));
+    a.addLogOdds(3, 4, 1.0, 3.5);  // and it can be written again
+    check(b_field, a, "the grid moved from, written");
 }
 
 TEST(TiledGrid, FloorToIntIsTheFloor) {

@@ -54,6 +54,11 @@ class TiledGrid {
     /// A grid that would grow wider or taller than `max_extent` metres (<= 0: no limit) throws
     /// RuntimeError instead, before allocating.
     explicit TiledGrid(double resolution = 0.05, double max_extent = 0.0);
+    TiledGrid(const TiledGrid&) = default;
+    TiledGrid& operator=(const TiledGrid&) = default;
+    /// A grid moved from is left empty (with a content id of its own), readable and writable.
+    TiledGrid(TiledGrid&& other) noexcept;
+    TiledGrid& operator=(TiledGrid&& other) noexcept;
 
     double resolution() const { return resolution_; }
     /// Grids with the same content id hold the same cells: a copy keeps its source's id, every
