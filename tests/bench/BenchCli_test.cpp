@@ -118,7 +118,8 @@ void checkReportHasIntervalsAndProvenance(const fs::path& dir) {
 }
 
 void checkPlotsDecodeAsPng(const fs::path& dir) {
-    for (const char* name : {"ate", "time", "neff", "alpha", "error", "resampling"}) {
+    for (const char* name :
+         {"ate", "time", "cpu", "memory", "neff", "alpha", "error", "resampling"}) {
         const fs::path p = dir / "out" / "plots" / (std::string("corridor-") + name + ".png");
         ASSERT_TRUE(fs::exists(p)) << p;
         EXPECT_EQ(readFile(p).substr(1, 3), "PNG") << p;
@@ -203,6 +204,7 @@ TEST(BenchCli, APeerRunsOnTheSameLogMeasuredAndScoredBesideTheFilters) {
     const auto r =
         runCommand(rbpf::test::rbpfExe() + " bench " + shellQuote((dir / "peer.yaml").string()) +
                    " --out " + shellQuote((dir / "out").string()) + " --quiet");
+    EXPECT_EQ(r.exit_code, 0) << r.output;  // a failed run is a row, not the bench's failure
     const std::string csv = readFile(dir / "out" / "results.csv");
     const auto rows = lines(csv);
     ASSERT_EQ(rows.size(), 4u) << r.output << csv;

@@ -134,7 +134,7 @@ std::vector<std::string> writePlots(const BenchSpec& spec, const std::vector<Run
                                     const std::string& plots_dir) {
     std::vector<std::string> written;
     for (const auto& d : spec.datasets) {
-        std::vector<Series> ate, time, neff, alpha, error, resampled;
+        std::vector<Series> ate, time, cpu, memory, neff, alpha, error, resampled;
         for (const auto& f : spec.filters) {
             for (const RunResult* w : worstRuns(results, d.name, f.label)) {
                 if (!d.reference.empty())
@@ -143,6 +143,8 @@ std::vector<std::string> writePlots(const BenchSpec& spec, const std::vector<Run
             }
             ate.push_back(perParticles(results, d.name, f.label, &RunResult::ate_rmse));
             time.push_back(perParticles(results, d.name, f.label, &RunResult::wall_s));
+            cpu.push_back(perParticles(results, d.name, f.label, &RunResult::cpu_s));
+            memory.push_back(perParticles(results, d.name, f.label, &RunResult::peak_rss_mb));
             const RunResult* rep = nullptr;
             for (const auto& r : results)
                 if (r.ok && r.dataset == d.name && r.label == f.label &&
@@ -158,6 +160,11 @@ std::vector<std::string> writePlots(const BenchSpec& spec, const std::vector<Run
                       "particles", "ATE RMSE (m)", ate);
         writeLinePlot(base + "-time.png", d.name + ": wall time vs particles (mean over seeds)",
                       "particles", "wall time (s)", time);
+        writeLinePlot(base + "-cpu.png", d.name + ": CPU time vs particles (mean over seeds)",
+                      "particles", "CPU time (s)", cpu);
+        writeLinePlot(base + "-memory.png",
+                      d.name + ": peak resident memory vs particles (mean over seeds)", "particles",
+                      "peak resident memory (MiB)", memory);
         const auto axis = [](std::vector<Series>& series, const char* what) {
             return indexIfUntimed(series) ? std::string(what) : std::string("log time (s)");
         };
@@ -167,7 +174,8 @@ std::vector<std::string> writePlots(const BenchSpec& spec, const std::vector<Run
         x_label = axis(alpha, "filter update");
         writeLinePlot(base + "-alpha.png", d.name + ": mean alpha per filter update (one run each)",
                       x_label, "alpha", alpha);
-        for (const char* k : {"-ate.png", "-time.png", "-neff.png", "-alpha.png"})
+        for (const char* k :
+             {"-ate.png", "-time.png", "-cpu.png", "-memory.png", "-neff.png", "-alpha.png"})
             written.push_back(base + k);
         if (!error.empty()) {
             x_label = axis(error, "pose");

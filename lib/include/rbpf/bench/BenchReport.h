@@ -30,8 +30,9 @@ std::string resultsCsv(const std::vector<RunResult>& results);
 std::string reportMarkdown(const BenchSpec& spec, const BenchContext& context,
                            const std::vector<RunResult>& results);
 
-/// plots/<dataset>-ate.png, -time.png (vs particles, one line per filter) and -neff.png,
-/// -alpha.png (over time, one representative run per filter: largest N, first seed).
+/// plots/<dataset>-ate.png, -time.png, -cpu.png, -memory.png (vs particles, one line per
+/// filter or peer) and -neff.png, -alpha.png (over time, one representative run per filter:
+/// largest N, first seed), -error.png and -resampling.png (worst seed per N).
 /// Returns the files written. Throws IoError when a file cannot be written.
 std::vector<std::string> writePlots(const BenchSpec& spec, const std::vector<RunResult>& results,
                                     const std::string& plots_dir);
