@@ -103,6 +103,7 @@ struct Job {
     std::size_t index;  ///< into the results
     const DatasetSpec* dataset;
     std::vector<std::string> args;
+    bool peer = false;        ///< args run a peer's program, not rbpf map
     std::string peer_config;  ///< a peer's filled configuration, written into its folder
 };
 
@@ -348,6 +349,7 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
                         Job job{results.size(),
                                 &d,
                                 {f.peer, config, frames[di]},
+                                true,
                                 fillPeerConfig(peer_templates[fi], n, seed,
                                                (fs::path(r.dir) / "output").string())};
                         results.push_back(r);
@@ -358,6 +360,7 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
                             &d,
                             {options.exe, "map", d.log, "--out", r.dir, "--filter", f.filter,
                              "--particles", std::to_string(n), "--seed", std::to_string(seed)},
+                            false,
                             {}};
                     for (const auto& [k, v] : f.params) {
                         job.args.push_back("--set");
@@ -373,7 +376,7 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
     if (options.rescore_only) {
         for (const Job& job : pending) {
             RunResult& r = results[job.index];
-            const bool peer = !job.peer_config.empty();
+            const bool peer = job.peer;
             if (!fs::exists(fs::path(r.dir) / (peer ? "peer.json" : "report.json"))) continue;
             r.error.clear();
             r.exit_code = 0;
@@ -404,7 +407,7 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
                 std::ofstream cmd(fs::path(r.dir) / "command.txt");
                 cmd << joinCommand(job.args) << "\n";
             }
-            if (!job.peer_config.empty()) {
+            if (job.peer) {
                 fs::create_directories(fs::path(r.dir) / "output", ec);
                 std::ofstream(job.args[1]) << job.peer_config;
             }
@@ -413,7 +416,7 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
                 pid = spawn(job.args, (fs::path(r.dir) / "stdout.txt").string(),
                             (fs::path(r.dir) / "stderr.txt").string());
             } catch (const IoError& e) {
-                if (job.peer_config.empty()) throw;
+                if (!job.peer) throw;
                 // A peer that is not installed fails its rows; the filters' runs go on.
                 r.error = std::string(e.what()) +
                           (job.args[0] == "rbpf-slam" ? " (Debian's mrpt-apps has it)" : "");
@@ -436,7 +439,7 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
             RunResult& r = results[job.index];
             r.exit_code = got < 0 ? -1 : exitCode(status);
             r.error.clear();
-            if (r.exit_code == 0 && !job.peer_config.empty()) {
+            if (r.exit_code == 0 && job.peer) {
                 // A peer writes no report.json: what it cost is measured here, as rbpf map
                 // measures itself (CPU of user and system, the peak resident set).
                 const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
