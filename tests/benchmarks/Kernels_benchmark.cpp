@@ -1,9 +1,9 @@
 // The hot kernels of the grid filters, measured with Google Benchmark (docs/PERFORMANCE.md):
-// the scan likelihood (E2) of one pose, a scan inserted into a particle's map, one particle's
-// annealed-ga proposal, and a particle copied then written (its first tile cloned). All on the
-// annealed-ga tests' room (tests/annealed_ga/RoomWorld.h), with a 180-beam scan. CI builds and
-// runs them once (a few milliseconds each) so they keep building and running; the figures come
-// from `build/bin/kernel_benchmarks` run on its own.
+// the scan likelihood (E2) of one pose (on a map read before, and on one not), a scan inserted into
+// a particle's map, one particle's annealed-ga proposal, and a particle copied then written (its
+// first tile cloned). All on the annealed-ga tests' room (tests/annealed_ga/RoomWorld.h), with a
+// 180-beam scan. CI builds and runs them once (a few milliseconds each) so they keep building and
+// running; the figures come from `build/bin/kernel_benchmarks` run on its own.
 #include "RoomWorld.h"
 
 #include <rbpf/annealed_ga/AnnealedProposal.h>
@@ -51,6 +51,23 @@ void scanLikelihood(benchmark::State& state) {
     state.counters["points"] = static_cast<double>(room.points.size());
 }
 BENCHMARK(scanLikelihood);
+
+// As scanLikelihood, but every call finds a map it has not read (a cell written with a change of
+// 0: the same cells, a new content id), so no distance is memoised: every point is searched, as
+// for the first pose a proposal tries on a particle's map.
+void scanLikelihoodOnANewMap(benchmark::State& state) {
+    rbpf::map::TiledGrid map = roomMap();
+    test::RoomContext room(kPrev.oplus(kU), kU);
+    Pose2 x = kPrev.oplus(kU);
+    for (auto _ : state) {
+        map.addLogOdds(0, 0, 0.0, 3.5);
+        benchmark::DoNotOptimize(room.field.logLikelihood(map, room.points, x));
+        x.x += 1e-4;
+        if (x.x > kPrev.x + 0.3) x.x = kPrev.x;
+    }
+    state.counters["points"] = static_cast<double>(room.points.size());
+}
+BENCHMARK(scanLikelihoodOnANewMap);
 
 void scanInsertion(benchmark::State& state) {
     const rbpf::map::TiledGrid map = roomMap();
