@@ -41,6 +41,10 @@ env -u RBPF_PLUGIN_PATH "$prefix/bin/rbpf" map "$src/datasets/radish/freiburg-10
 for f in map.png map-figure.png trajectory.txt report.json; do
   [ -s "$prefix/out/$f" ] || fail "rbpf map wrote no $f"
 done
+# annealed-ga's ICP matcher opens its library (MRPT's ICP) from beside rbpf-core when chosen.
+env -u RBPF_PLUGIN_PATH "$prefix/bin/rbpf" map "$src/datasets/radish/freiburg-101.clf.gz" \
+  --filter annealed-ga --particles 2 --set matcher=icp --quiet --out "$prefix/out-icp" ||
+  fail "rbpf map --set matcher=icp failed"
 zcat "$prefix/share/man/man1/rbpf.1.gz" | grep -q '^\.SH EXIT STATUS' || fail "rbpf.1 has no EXIT STATUS"
 grep -q '^Exec=rbpf-studio' "$prefix/share/applications/rbpf-studio.desktop" || fail "desktop Exec"
 echo "installed into $prefix and ran: $(echo "$filters" | grep -c '^[a-z]') filters, map written"

@@ -2,6 +2,7 @@
 
 #include <rbpf/annealed_ga/IcpMatcher.h>
 #include <rbpf/core/Errors.h>
+#include <rbpf/filter/Weights.h>
 
 #include <dlfcn.h>
 
@@ -11,18 +12,29 @@ namespace rbpf::annealed_ga {
 
 namespace {
 
-// Loaded on the first ICP match, once per process; found through the loading object's run path
-// (the plugin's and the test programs' lead to the project's libraries).
+// The ICP library is built and installed beside rbpf-core: its path is rbpf-core's folder and
+// its file name. (Not found by name through the caller's run path: a sanitizer's dlopen
+// interceptor is the caller then.)
+std::string icpLibraryPath() {
+    Dl_info core{};
+    if (dladdr(reinterpret_cast<void*>(&filter::normaliseLogWeights), &core) && core.dli_fname) {
+        const std::string path = core.dli_fname;
+        const std::size_t slash = path.rfind('/');
+        if (slash != std::string::npos) return path.substr(0, slash + 1) + RBPF_ICP_LIBRARY;
+    }
+    return RBPF_ICP_LIBRARY;
+}
+
+// Loaded on the first ICP match, once per process.
 IcpAlignFn icpAlign() {
     static const IcpAlignFn fn = [] {
-        void* lib = dlopen(RBPF_ICP_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+        const std::string path = icpLibraryPath();
+        void* lib = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!lib)
-            throw RuntimeError(std::string("matcher=icp: cannot load ") + RBPF_ICP_LIBRARY +
+            throw RuntimeError("matcher=icp: cannot load " + path +
                                ", which holds MRPT's ICP: " + dlerror());
         void* sym = dlsym(lib, kIcpAlignSymbol);
-        if (!sym)
-            throw RuntimeError(std::string("matcher=icp: ") + RBPF_ICP_LIBRARY + " has no " +
-                               kIcpAlignSymbol);
+        if (!sym) throw RuntimeError("matcher=icp: " + path + " has no " + kIcpAlignSymbol);
         return reinterpret_cast<IcpAlignFn>(sym);
     }();
     return fn;
