@@ -34,6 +34,18 @@ std::size_t count(const std::string& text, const std::string& what) {
     return n;
 }
 
+// The number in column `name` of a results.csv row, given the header; -1 for an empty cell.
+double csvNumber(const std::string& header, const std::string& row, const std::string& name) {
+    std::vector<std::string> cells, names;
+    std::istringstream h(header), c(row);
+    for (std::string x; std::getline(h, x, ',');) names.push_back(x);
+    for (std::string x; std::getline(c, x, ',');) cells.push_back(x);
+    for (std::size_t i = 0; i < names.size() && i < cells.size(); ++i)
+        if (names[i] == name) return cells[i].empty() ? -1.0 : std::stod(cells[i]);
+    ADD_FAILURE() << name << " not in " << row;
+    return -1.0;
+}
+
 // A small corridor, basic and annealed-ga at N = 3 and 6, seeds 1 and 2, plus a filter that
 // does not exist: 12 runs, 4 of which must fail without stopping the bench.
 rbpf::test::CommandResult runTinyBench(const fs::path& dir) {
@@ -209,14 +221,7 @@ TEST(BenchCli, APeerRunsOnTheSameLogMeasuredAndScoredBesideTheFilters) {
     const auto rows = lines(csv);
     ASSERT_EQ(rows.size(), 4u) << r.output << csv;
     const auto column = [&](const std::string& row, const std::string& name) {
-        std::vector<std::string> cells, names;
-        std::istringstream h(rows[0]), c(row);
-        for (std::string x; std::getline(h, x, ',');) names.push_back(x);
-        for (std::string x; std::getline(c, x, ',');) cells.push_back(x);
-        for (std::size_t i = 0; i < names.size() && i < cells.size(); ++i)
-            if (names[i] == name) return cells[i].empty() ? -1.0 : std::stod(cells[i]);
-        ADD_FAILURE() << name << " not in " << row;
-        return -1.0;
+        return csvNumber(rows[0], row, name);
     };
     const std::string& filter = rows[1];
     const std::string& peer = rows[2];
@@ -283,14 +288,7 @@ TEST(BenchCli, ReferenceOdometryDatasetsRunOnTheReferencePoses) {
     ASSERT_EQ(rows.size(), 3u);
     const auto header = rows[0];
     const auto column = [&](const std::string& row, const std::string& name) {
-        std::vector<std::string> cells, names;
-        std::istringstream h(header), c(row);
-        for (std::string x; std::getline(h, x, ',');) names.push_back(x);
-        for (std::string x; std::getline(c, x, ',');) cells.push_back(x);
-        for (std::size_t i = 0; i < names.size() && i < cells.size(); ++i)
-            if (names[i] == name) return std::stod(cells[i]);
-        ADD_FAILURE() << name << " not in " << row;
-        return -1.0;
+        return csvNumber(header, row, name);
     };
     for (const auto& row : {rows[1], rows[2]}) {
         ASSERT_NE(row.find(",ok,"), std::string::npos) << row;
