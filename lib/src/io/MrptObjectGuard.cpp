@@ -149,7 +149,8 @@ void MrptObjectGuard::followObjects(const char* data, std::size_t n) {
         if (!open_.empty() && open_.back() == "CActionCollection" && name.rfind("CAction", 0) != 0)
             refuse("corrupt: " + (name == "nullptr" ? std::string("a null object") : "a " + name) +
                    " as an element of a CActionCollection, which holds actions only");
-        open_.push_back(name);
+        // MRPT's objects nest a few deep; a corrupt record's false headers stop being followed.
+        if (open_.size() < 64) open_.push_back(name);
         return;
     }
     if (n != 1) return;
