@@ -99,6 +99,16 @@ std::string joinCommand(const std::vector<std::string>& args) {
     return out;
 }
 
+// Runs `args` to its end (stdout and stderr into the files); its exit code as exitCode() gives it.
+int runToEnd(const std::vector<std::string>& args, const std::string& out_file,
+             const std::string& err_file) {
+    const pid_t pid = spawn(args, out_file, err_file);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    return exitCode(status);
+}
+
 struct Job {
     std::size_t index;  ///< into the results
     const DatasetSpec* dataset;
@@ -120,11 +130,7 @@ std::string convertForPeers(const DatasetSpec& d, const std::string& frames,
     fs::create_directories(fs::path(frames).parent_path());
     const std::vector<std::string> args{options.exe, "convert", d.log, frames, "--format", "sf"};
     const std::string err = frames + "-stderr.txt";
-    const pid_t pid = spawn(args, frames + "-stdout.txt", err);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    const int code = exitCode(status);
+    const int code = runToEnd(args, frames + "-stdout.txt", err);
     if (code == 0 && fs::exists(frames)) return {};
     return "rbpf convert for the peers failed (exit " + std::to_string(code) +
            "): " + fileTail(err);
@@ -151,11 +157,7 @@ std::string generate(const DatasetSpec& d, const BenchOptions& options) {
         cmd << joinCommand(args) << "\n";
     }
     const std::string err = (dir / (tool + "-stderr.txt")).string();
-    const pid_t pid = spawn(args, (dir / (tool + "-stdout.txt")).string(), err);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    const int code = exitCode(status);
+    const int code = runToEnd(args, (dir / (tool + "-stdout.txt")).string(), err);
     if (code == 0 && fs::exists(d.log)) return {};
     if (d.simulated) fs::remove(dir / "sim.yaml");
     return "rbpf " + tool + " failed (exit " + std::to_string(code) + "): " + fileTail(err);
