@@ -4,8 +4,15 @@
 
 namespace rbpf {
 
-/// Wraps an angle to (-pi, pi].
-inline double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+/// Wraps an angle to (-pi, pi]: an angle within it is returned as it is, one outside it moved by
+/// the multiple of 2 pi that brings it in (std::remainder is exact); NaN and infinities give NaN.
+/// Every pose the filters compose goes through here, so it must not cost a sine, a cosine and an
+/// arc tangent (what atan2(sin a, cos a) takes, and it rounds an angle already in range).
+inline double wrapAngle(double a) {
+    if (a > -M_PI && a <= M_PI) return a;
+    const double r = std::remainder(a, 2.0 * M_PI);  // [-pi, pi]
+    return r <= -M_PI ? r + 2.0 * M_PI : r;
+}
 
 /// A planar pose (metres, radians), with the SE(2) operators of ALGORITHM.md section 0.
 struct Pose2 {
