@@ -37,6 +37,34 @@ TEST(PathNode, VeryLongChainIsDestroyedWithoutRecursion) {
     SUCCEED();
 }
 
+TEST(SystematicResampler, ApplyIndicesGivesEverySlotItsSourceInAnyOrder) {
+    // Sources used several times, once, or not at all, in no particular order (the last use of
+    // a source takes it by move, the others copy it).
+    const std::vector<std::size_t> idx = {2, 0, 2, 4, 0, 2};
+    std::vector<Particle> ps(6, Particle(0.05));
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        ps[i].pose = {double(i), 1.0, 0.1};
+        ps[i].ancestor = 10 + i;
+        ps[i].log_weight = -double(i);
+        ps[i].map.addLogOdds(int(i), 3, 1.0, 5.0);
+        ps[i].path = std::make_shared<const PathNode>(TimedPose{double(i), ps[i].pose}, nullptr);
+    }
+    const std::vector<Particle> sources = ps;
+    SystematicResampler::applyIndices(ps, idx);
+    ASSERT_EQ(ps.size(), idx.size());
+    for (std::size_t j = 0; j < idx.size(); ++j) {
+        const Particle& src = sources[idx[j]];
+        EXPECT_EQ(ps[j].pose.x, src.pose.x) << "slot " << j;
+        EXPECT_EQ(ps[j].ancestor, src.ancestor) << "slot " << j;
+        EXPECT_EQ(ps[j].path, src.path) << "slot " << j << " shares its source's path";
+        EXPECT_TRUE(ps[j].map.sharesTileWith(src.map, int(idx[j]), 3))
+            << "slot " << j << " shares its source's tiles";
+        EXPECT_EQ(ps[j].map.contentId(), src.map.contentId()) << "slot " << j;
+        EXPECT_EQ(ps[j].log_weight, 0.0);
+        EXPECT_EQ(ps[j].origin, idx[j] == j ? ParticleOrigin::Proposal : ParticleOrigin::Copy);
+    }
+}
+
 TEST(SystematicResampler, KeepsNAndCopiesOnlyExistingParticles) {
     const std::size_t n = 20;
     std::vector<Particle> ps(n, Particle(0.05));

@@ -13,10 +13,17 @@ void MotionProposal::propose(const StepContext& ctx, Particle& p, Random& rng) c
 
 void SystematicResampler::applyIndices(std::vector<Particle>& particles,
                                        const std::vector<std::size_t>& idx) {
+    // A source's last copy takes it by move: only the duplicates copy (tile pointers, path).
+    std::vector<std::size_t> last(particles.size(), idx.size());
+    for (std::size_t j = 0; j < idx.size(); ++j) last[idx[j]] = j;
     std::vector<Particle> next;
     next.reserve(idx.size());
     for (std::size_t j = 0; j < idx.size(); ++j) {
-        next.push_back(particles[idx[j]]);  // keeps the source's ancestor
+        // Either keeps the source's ancestor.
+        if (last[idx[j]] == j)
+            next.push_back(std::move(particles[idx[j]]));
+        else
+            next.push_back(particles[idx[j]]);
         Particle& q = next.back();
         q.origin = idx[j] == j ? q.origin : ParticleOrigin::Copy;
         q.log_weight = 0.0;

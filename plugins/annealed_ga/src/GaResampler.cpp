@@ -90,7 +90,9 @@ void GaResampler::runModeP(const filter::StepContext& ctx, std::vector<Particle>
         return classes.high[std::min<std::size_t>(it - cum.begin(), cum.size() - 1)];
     };
 
-    const std::vector<Particle> parents = particles;  // H and M are never written below
+    // Only the slots of L are written below, each after it was last read: parents (of H) and
+    // the L particle's own pose are read in place.
+    const std::vector<Particle>& parents = particles;
     std::vector<double> new_log_w(ell);
     std::size_t crossovers = 0, mutations = 0;
     for (std::size_t i : classes.low) {
