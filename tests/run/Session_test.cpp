@@ -232,53 +232,6 @@ TEST(Session, FinishAndReleaseWritesWhatFinishWrites) {
     EXPECT_EQ(outputs[0].size(), outputs[1].size());
 }
 
-/// The files finish() writes after 120 steps of aces with `threads`, report.json aside; with
-/// `figure_blocked`, map-figure.png is a folder, so that file cannot be written.
-std::map<std::string, std::string> finishedFiles(const std::string& threads, bool figure_blocked,
-                                                 std::string& error) {
-    test::TempDir out;
-    run::MapConfig c = config("annealed-ga", 4);
-    c.applySet("threads=" + threads);
-    auto s = run::Session::openLog(kAces, c, registry());
-    for (int i = 0; i < 120; ++i) EXPECT_TRUE(s->step());
-    if (figure_blocked) std::filesystem::create_directories(out.path() + "/map-figure.png/x");
-    try {
-        s->finish(out.path());
-    } catch (const IoError& e) {
-        error = e.what();
-    }
-    std::map<std::string, std::string> files;
-    for (const auto& f : std::filesystem::directory_iterator(out.path()))
-        if (f.is_regular_file() && f.path().filename() != "report.json")
-            files[f.path().filename().string()] = test::readFile(f.path());
-    return files;
-}
-
-TEST(Session, TheFigureDrawnBesideTheOtherFilesLeavesEveryFileTheSame) {
-    // threads=2 draws map-figure.png on a thread of its own while the other files are written.
-    std::string error;
-    const auto one = finishedFiles("1", false, error);
-    const auto two = finishedFiles("2", false, error);
-    EXPECT_TRUE(error.empty()) << error;
-    ASSERT_TRUE(one.count("map-figure.png"));
-    ASSERT_TRUE(one.count("trajectory.txt"));
-    EXPECT_EQ(one.size(), two.size());
-    for (const auto& [name, bytes] : one) {
-        ASSERT_EQ(two.count(name), 1u) << name;
-        EXPECT_TRUE(two.at(name) == bytes) << name << " differs";
-    }
-    // A figure that cannot be written is the error, whichever thread drew it, and every other
-    // file is written all the same.
-    for (const char* threads : {"1", "2"}) {
-        std::string figure_error;
-        const auto written = finishedFiles(threads, true, figure_error);
-        EXPECT_NE(figure_error.find("map-figure.png"), std::string::npos)
-            << "threads=" << threads << ": " << figure_error;
-        EXPECT_EQ(written.size(), one.size() - 1) << "threads=" << threads;
-        for (const auto& [name, bytes] : written) EXPECT_TRUE(one.at(name) == bytes) << name;
-    }
-}
-
 TEST(Session, FinishWithoutAStepNamesTheInput) {
     test::TempDir out;
     run::Session s(std::make_unique<ListSource>(std::deque<io::Step>{}), "empty.rawlog",

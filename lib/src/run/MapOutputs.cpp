@@ -9,10 +9,8 @@
 #include <rbpf/run/MapOutputs.h>
 
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <fstream>
-#include <future>
 
 namespace rbpf::run {
 
@@ -52,8 +50,7 @@ void writeFigure(const std::string& path, const filter::Snapshot& final_state,
 }  // namespace
 
 void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state,
-                     const RunRecord& record, const MapConfig& config, const std::string& input,
-                     unsigned threads) {
+                     const RunRecord& record, const MapConfig& config, const std::string& input) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir))
@@ -61,45 +58,22 @@ void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state
     const auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
 
     if (!final_state.map) throw RuntimeError("the engine's final snapshot has no map");
-    const auto figure = [&] { writeFigure(file("map-figure.png"), final_state, config, input); };
-    // Every file is attempted; the error of the first in the documented order is thrown.
-    std::exception_ptr before_figure, figure_error, after_figure;
-    const auto attempt = [](std::exception_ptr& error, const auto& write) {
-        try {
-            write();
-        } catch (...) {
-            if (!error) error = std::current_exception();
-        }
-    };
-    std::future<void> drawn;
-    if (threads > 1) drawn = std::async(std::launch::async, figure);
-    attempt(before_figure, [&] { exporter::writeMapPng(*final_state.map, file("map.png")); });
-    attempt(before_figure, [&] {
-        exporter::writeMapPgmYaml(*final_state.map, file("map.pgm"), file("map.yaml"));
-    });
-    if (config.write_octomap)
-        attempt(before_figure, [&] {
-            exporter::OctomapParams octo;
-            octo.column_height = config.octomap_height;
-            exporter::writeOctomap(*final_state.map, file("map.bt"), octo);
-        });
-    attempt(before_figure, [&] { exporter::writeGridmap(*final_state.map, file("map.gridmap")); });
-    if (!drawn.valid()) attempt(figure_error, figure);
+    exporter::writeMapPng(*final_state.map, file("map.png"));
+    exporter::writeMapPgmYaml(*final_state.map, file("map.pgm"), file("map.yaml"));
+    if (config.write_octomap) {
+        exporter::OctomapParams octo;
+        octo.column_height = config.octomap_height;
+        exporter::writeOctomap(*final_state.map, file("map.bt"), octo);
+    }
+    exporter::writeGridmap(*final_state.map, file("map.gridmap"));
+    writeFigure(file("map-figure.png"), final_state, config, input);
     // The final path pairs with the scans when it has one pose per step (every filter's does).
     if (final_state.best_path.size() == record.observations.size())
-        attempt(after_figure, [&] {
-            exporter::writeSimplemap(final_state.best_path, record.observations,
-                                     file("map.simplemap"));
-        });
-    attempt(after_figure, [&] {
-        exporter::writeTrajectory(file("trajectory.txt"), final_state.best_path);
-        exporter::writeTum(file("trajectory.tum"), final_state.best_path);
-        exporter::writeTrajectory(file("trajectory-online.txt"), record.online);
-        exporter::writeTrajectory(file("odometry.txt"), record.odometry);
-    });
-    if (drawn.valid()) attempt(figure_error, [&] { drawn.get(); });
-    for (const std::exception_ptr& e : {before_figure, figure_error, after_figure})
-        if (e) std::rethrow_exception(e);
+        exporter::writeSimplemap(final_state.best_path, record.observations, file("map.simplemap"));
+    exporter::writeTrajectory(file("trajectory.txt"), final_state.best_path);
+    exporter::writeTum(file("trajectory.tum"), final_state.best_path);
+    exporter::writeTrajectory(file("trajectory-online.txt"), record.online);
+    exporter::writeTrajectory(file("odometry.txt"), record.odometry);
 }
 
 }  // namespace rbpf::run

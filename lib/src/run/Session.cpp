@@ -2,7 +2,6 @@
 
 #include <rbpf/core/BinaryStream.h>
 #include <rbpf/core/Errors.h>
-#include <rbpf/core/ThreadPool.h>
 #include <rbpf/io/LogSummary.h>
 #include <rbpf/plugin/FilterRegistry.h>
 #include <rbpf/run/MapOutputs.h>
@@ -337,13 +336,7 @@ void Session::finish(const std::string& dir, bool release_filter) {
         runner_->releaseEngine();
         malloc_trim(0);
     }
-    // The run's thread count (a filter's `threads` parameter, 0: the cores) also draws the
-    // figure beside the other files.
-    const auto threads = params_.values().find("threads");
-    writeMapOutputs(dir, *final_state, runner_->record(), config_, input_,
-                    threads == params_.values().end()
-                        ? 1u
-                        : ThreadPool::resolve(static_cast<unsigned>(params_.getInt("threads"))));
+    writeMapOutputs(dir, *final_state, runner_->record(), config_, input_);
 
     ReportInputs report;
     report.input = input_;

@@ -13,12 +13,9 @@ namespace rbpf::run {
 /// map-figure.png (titled with `input`'s file name, with config.reference when given),
 /// trajectory.txt, trajectory.tum, trajectory-online.txt, odometry.txt. report.json is written
 /// separately (buildReportJson). Throws IoError naming the file that cannot be written or the
-/// reference that cannot be read. `threads` > 1: map-figure.png, the costliest, is drawn on a
-/// thread of its own while the other files are written (every file is written either way;
-/// the first error in the order above is thrown).
+/// reference that cannot be read.
 void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state,
-                     const RunRecord& record, const MapConfig& config, const std::string& input,
-                     unsigned threads = 1);
+                     const RunRecord& record, const MapConfig& config, const std::string& input);
 
 /// Writes `text` to `path`, throwing IoError naming it on failure.
 void writeTextFile(const std::string& path, const std::string& text);
