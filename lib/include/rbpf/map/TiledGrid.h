@@ -35,6 +35,11 @@ class TiledGrid {
     static constexpr double kScale = 1000.0;
 
     struct Tile {
+        /// Unused: tiles are made by std::make_shared, which puts the reference counts just
+        /// before the tile, and those counts are written whenever a particle copy takes or drops
+        /// the tile. These bytes keep the counts off the cache lines of the cells, which other
+        /// threads are reading meanwhile (docs/PERFORMANCE.md, "False sharing").
+        std::array<std::uint8_t, 48> counts_apart{};
         std::array<std::int16_t, kTileSize * kTileSize> cells{};
         /// Bit x of occupied[y]: cell (x, y) of the tile is occupied (log-odds > 0). Kept by
         /// set(), so the likelihood field tests a row of 32 cells with one load.
@@ -50,6 +55,9 @@ class TiledGrid {
         /// Makes `occupied` that of `cells` (after the cells were filled directly).
         void rebuildOccupied();
     };
+    // With the 16 bytes of counts before it, a tile's cells start a cache line of 64 bytes or
+    // more after the line the counts lie on begins.
+    static_assert(sizeof(Tile::counts_apart) + 16 >= 64);
 
     /// A grid that would grow wider or taller than `max_extent` metres (<= 0: no limit) throws
     /// RuntimeError instead, before allocating.
