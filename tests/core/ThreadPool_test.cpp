@@ -1,5 +1,6 @@
-// core/ThreadPool: every index is called once per forEach, on as many threads as asked, the pool
-// is reused across calls, and a throwing call gives the exception of the lowest index.
+// core/ThreadPool: every index is called once per forEach, on as many threads as asked, each
+// thread first on its own run of indices, the pool is reused across calls, and a throwing call
+// gives the exception of the lowest index.
 #include <rbpf/core/ThreadPool.h>
 
 #include <gtest/gtest.h>
@@ -50,6 +51,31 @@ TEST(ThreadPool, WorkersRunBesideTheCaller) {
     });
     EXPECT_TRUE(ran_elsewhere);
     EXPECT_TRUE(other);
+}
+
+TEST(ThreadPool, EachThreadTakesItsOwnRunOfIndicesFirst) {
+    // Two threads, four indices: the caller's run is {0, 1}, the worker's {2, 3}. Index 0 waits
+    // until 2 has started and 2 until 1 has: only the caller can then run 1, and the worker 2
+    // (a pool handing out the next free index gives 1 to the worker while 0 waits).
+    ThreadPool pool(2);
+    const auto caller = std::this_thread::get_id();
+    for (int call = 0; call < 20; ++call) {
+        std::vector<std::atomic<bool>> started(4);
+        std::vector<std::thread::id> ran(4);
+        const auto waitFor = [&](std::size_t i) {
+            for (int k = 0; k < 2000 && !started[i]; ++k)
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        };
+        pool.forEach(4, [&](std::size_t i) {
+            ran[i] = std::this_thread::get_id();
+            started[i] = true;
+            if (i == 0) waitFor(2);
+            if (i == 2) waitFor(1);
+        });
+        EXPECT_EQ(ran[0], caller) << "call " << call;
+        EXPECT_EQ(ran[1], caller) << "call " << call;
+        EXPECT_NE(ran[2], caller) << "call " << call;
+    }
 }
 
 TEST(ThreadPool, RethrowsTheExceptionOfTheLowestIndexAndStaysUsable) {

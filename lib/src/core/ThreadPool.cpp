@@ -9,10 +9,10 @@ unsigned ThreadPool::resolve(unsigned threads) {
     return std::max(1u, std::thread::hardware_concurrency());
 }
 
-ThreadPool::ThreadPool(unsigned threads) {
+ThreadPool::ThreadPool(unsigned threads) : runs_(resolve(threads)) {
     const unsigned total = resolve(threads);
     workers_.reserve(total - 1);
-    for (unsigned i = 1; i < total; ++i) workers_.emplace_back([this] { work(); });
+    for (unsigned t = 1; t < total; ++t) workers_.emplace_back([this, t] { work(t); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -24,27 +24,27 @@ ThreadPool::~ThreadPool() {
     for (auto& w : workers_) w.join();
 }
 
-void ThreadPool::runIndices() {
-    for (;;) {
-        std::size_t i = 0;
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (next_ >= n_) return;
-            i = next_++;
-        }
-        try {
-            (*fn_)(i);
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (!error_ || i < error_index_) {
-                error_ = std::current_exception();
-                error_index_ = i;
+void ThreadPool::runIndices(unsigned t) {
+    const auto count = static_cast<unsigned>(runs_.size());
+    for (unsigned k = 0; k < count; ++k) {
+        Run& run = runs_[(t + k) % count];
+        for (;;) {
+            const std::size_t i = run.next.fetch_add(1, std::memory_order_relaxed);
+            if (i >= run.end) break;
+            try {
+                (*fn_)(i);
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(mutex_);
+                if (!error_ || i < error_index_) {
+                    error_ = std::current_exception();
+                    error_index_ = i;
+                }
             }
         }
     }
 }
 
-void ThreadPool::work() {
+void ThreadPool::work(unsigned t) {
     std::size_t seen = 0;
     for (;;) {
         {
@@ -53,7 +53,7 @@ void ThreadPool::work() {
             if (stopping_) return;
             seen = generation_;
         }
-        runIndices();
+        runIndices(t);
         {
             std::lock_guard<std::mutex> lock(mutex_);
             --running_;
@@ -70,14 +70,17 @@ void ThreadPool::forEach(std::size_t n, const std::function<void(std::size_t)>& 
     {
         std::lock_guard<std::mutex> lock(mutex_);
         fn_ = &fn;
-        n_ = n;
-        next_ = 0;
+        const std::size_t count = runs_.size();
+        for (std::size_t t = 0; t < count; ++t) {
+            runs_[t].next.store(n * t / count, std::memory_order_relaxed);
+            runs_[t].end = n * (t + 1) / count;
+        }
         error_ = nullptr;
         running_ = workers_.size();
         ++generation_;
     }
     start_.notify_all();
-    runIndices();
+    runIndices(0);
     std::exception_ptr error;
     {
         std::unique_lock<std::mutex> lock(mutex_);
