@@ -41,7 +41,7 @@ TEST(BenchInterruptCli, SigintKeepsTheFinishedRunsAndReportsThem) {
         ::_exit(127);
     }
     // Until the first run has finished (its report.json), then 2 s into the second (each takes
-    // about 14 s), interrupt.
+    // about 5 s on one thread), interrupt.
     const auto first =
         std::filesystem::path(out) / "runs" / "intel" / "ga" / "N30" / "s1" / "report.json";
     const int polls = static_cast<int>(600 * kTimingSlack);  // 60 s (x10 under the sanitizers)

@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -46,6 +47,35 @@ pid_t startMap(const std::string& out, const std::string& log, const char* parti
     return pid;
 }
 
+// Waits until process `pid` has used `seconds` of CPU time (user and system, from /proc), or it
+// ended, or 60 s passed: a signal sent then finds the run under way whatever the machine's speed.
+void waitForCpu(pid_t pid, double seconds) {
+    const double tick = static_cast<double>(::sysconf(_SC_CLK_TCK));
+    for (int i = 0; i < 3000; ++i) {
+        std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+        std::string stat;
+        if (!std::getline(in, stat)) return;
+        // Fields after the command name (which ends with the last ')'): state is field 3,
+        // utime and stime fields 14 and 15.
+        std::istringstream rest(stat.substr(stat.rfind(')') + 2));
+        std::string field;
+        double utime = 0.0, stime = 0.0;
+        for (int f = 3; f <= 15 && rest >> field; ++f) {
+            if (f == 3 && field == "Z") return;
+            if (f == 14) utime = std::stod(field);
+            if (f == 15) stime = std::stod(field);
+        }
+        if ((utime + stime) / tick >= seconds) return;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+}
+
+// Waits until `path` exists, or 60 s passed.
+void waitForFile(const std::string& path) {
+    for (int i = 0; i < 3000 && !std::filesystem::exists(path); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+}
+
 // Waits up to 60 s for `pid`; its wait status, or -1 (then it is killed).
 int reap(pid_t pid) {
     int status = 0;
@@ -65,7 +95,7 @@ TEST(MapInterruptCli, SigtermWritesWhatWasMappedAndSaysSo) {
     const std::string out = dir.file("intel");
     const pid_t pid = startMap(out, dir.file("stderr"));
     ASSERT_GT(pid, 0);
-    std::this_thread::sleep_for(std::chrono::seconds(3));
+    waitForCpu(pid, 1.0);  // of about 5 s the whole run takes
     ::kill(pid, SIGTERM);
     const int status = reap(pid);
     const std::string err = rbpf::test::readFile(dir.file("stderr"));
@@ -79,8 +109,9 @@ TEST(MapInterruptCli, SigtermWritesWhatWasMappedAndSaysSo) {
     const auto report = nlohmann::json::parse(rbpf::test::readFile(out + "/report.json"));
     EXPECT_EQ(report["stop_reason"], "interrupted (SIGTERM)");
     const std::size_t steps = report["totals"]["steps"].get<std::size_t>();
-    std::printf("intel, 30 particles, SIGTERM after 3 s: %zu of 910 scans mapped and written\n",
-                steps);
+    std::printf(
+        "intel, 30 particles, SIGTERM after 1 s of CPU: %zu of 910 scans mapped and written\n",
+        steps);
     EXPECT_GT(steps, 5u);
     EXPECT_LT(steps, 910u);
     EXPECT_EQ(rbpf::test::countDataLines(out + "/trajectory-online.txt"), steps);
@@ -92,7 +123,7 @@ TEST(MapInterruptCli, ASecondSignalStopsAtOnce) {
     const std::string out = dir.file("intel");
     const pid_t pid = startMap(out, dir.file("stderr"));
     ASSERT_GT(pid, 0);
-    std::this_thread::sleep_for(std::chrono::seconds(2));
+    waitForCpu(pid, 1.0);
     ::kill(pid, SIGINT);
     ::kill(pid, SIGTERM);  // while the first is still being handled
     const int status = reap(pid);
@@ -114,7 +145,7 @@ TEST(MapInterruptCli, ACheckpointedRunStoppedBySigtermResumesToTheUninterruptedT
     const std::string session = dir.file("intel.rbpfs"), part = dir.file("part");
     const pid_t pid = startMap(part, dir.file("stderr"), "8", session);
     ASSERT_GT(pid, 0);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    waitForFile(session);  // the first checkpoint, at scan 100 of 910
     ::kill(pid, SIGTERM);
     const int status = reap(pid);
     const std::string err = rbpf::test::readFile(dir.file("stderr"));
