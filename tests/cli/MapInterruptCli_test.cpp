@@ -3,6 +3,7 @@
 // (of either kind) ends the process at once. A log cut short: what was read before the cut is
 // mapped, exit 5.
 #include "Datasets.h"
+#include "Eventually.h"
 #include "ReadFile.h"
 #include "RunCommand.h"
 #include "TempDir.h"
@@ -47,33 +48,32 @@ pid_t startMap(const std::string& out, const std::string& log, const char* parti
     return pid;
 }
 
-// Waits until process `pid` has used `seconds` of CPU time (user and system, from /proc), or it
-// ended, or 60 s passed: a signal sent then finds the run under way whatever the machine's speed.
-void waitForCpu(pid_t pid, double seconds) {
-    const double tick = static_cast<double>(::sysconf(_SC_CLK_TCK));
-    for (int i = 0; i < 3000; ++i) {
-        std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-        std::string stat;
-        if (!std::getline(in, stat)) return;
-        // Fields after the command name (which ends with the last ')'): state is field 3,
-        // utime and stime fields 14 and 15.
-        std::istringstream rest(stat.substr(stat.rfind(')') + 2));
-        std::string field;
-        double utime = 0.0, stime = 0.0;
-        for (int f = 3; f <= 15 && rest >> field; ++f) {
-            if (f == 3 && field == "Z") return;
-            if (f == 14) utime = std::stod(field);
-            if (f == 15) stime = std::stod(field);
-        }
-        if ((utime + stime) / tick >= seconds) return;
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+// CPU seconds (user and system, from /proc) process `pid` has used; -1 once it has ended.
+double cpuSeconds(pid_t pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+    std::string stat;
+    if (!std::getline(in, stat)) return -1.0;
+    // Fields after the command name (which ends with the last ')'): state is field 3, utime and
+    // stime fields 14 and 15.
+    std::istringstream rest(stat.substr(stat.rfind(')') + 2));
+    std::string field;
+    double ticks = 0.0;
+    for (int f = 3; f <= 15 && rest >> field; ++f) {
+        if (f == 3 && field == "Z") return -1.0;
+        if (f == 14 || f == 15) ticks += std::stod(field);
     }
+    return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
-// Waits until `path` exists, or 60 s passed.
-void waitForFile(const std::string& path) {
-    for (int i = 0; i < 3000 && !std::filesystem::exists(path); ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+// Until process `pid` has used `seconds` of CPU, or has ended: a signal sent then finds the run
+// under way whatever the machine's speed. False when 60 s passed first.
+bool underWay(pid_t pid, double seconds) {
+    return rbpf::test::eventually(
+        [&] {
+            const double used = cpuSeconds(pid);
+            return used < 0.0 || used >= seconds;
+        },
+        60.0);
 }
 
 // Waits up to 60 s for `pid`; its wait status, or -1 (then it is killed).
@@ -95,7 +95,7 @@ TEST(MapInterruptCli, SigtermWritesWhatWasMappedAndSaysSo) {
     const std::string out = dir.file("intel");
     const pid_t pid = startMap(out, dir.file("stderr"));
     ASSERT_GT(pid, 0);
-    waitForCpu(pid, 1.0);  // of about 5 s the whole run takes
+    EXPECT_TRUE(underWay(pid, 1.0));  // of about 5 s the whole run takes
     ::kill(pid, SIGTERM);
     const int status = reap(pid);
     const std::string err = rbpf::test::readFile(dir.file("stderr"));
@@ -123,7 +123,7 @@ TEST(MapInterruptCli, ASecondSignalStopsAtOnce) {
     const std::string out = dir.file("intel");
     const pid_t pid = startMap(out, dir.file("stderr"));
     ASSERT_GT(pid, 0);
-    waitForCpu(pid, 1.0);
+    EXPECT_TRUE(underWay(pid, 1.0));
     ::kill(pid, SIGINT);
     ::kill(pid, SIGTERM);  // while the first is still being handled
     const int status = reap(pid);
@@ -145,7 +145,8 @@ TEST(MapInterruptCli, ACheckpointedRunStoppedBySigtermResumesToTheUninterruptedT
     const std::string session = dir.file("intel.rbpfs"), part = dir.file("part");
     const pid_t pid = startMap(part, dir.file("stderr"), "8", session);
     ASSERT_GT(pid, 0);
-    waitForFile(session);  // the first checkpoint, at scan 100 of 910
+    // The first checkpoint, at scan 100 of 910.
+    EXPECT_TRUE(rbpf::test::eventually([&] { return std::filesystem::exists(session); }, 60.0));
     ::kill(pid, SIGTERM);
     const int status = reap(pid);
     const std::string err = rbpf::test::readFile(dir.file("stderr"));
