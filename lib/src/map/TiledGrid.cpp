@@ -91,19 +91,8 @@ std::uint64_t TiledGrid::newContentId() {
 TiledGrid::TiledGrid(double resolution, double max_extent)
     : resolution_(resolution), inv_resolution_(1.0 / resolution), max_extent_(max_extent) {}
 
-TiledGrid::TiledGrid(TiledGrid&& other) noexcept
-    : resolution_(other.resolution_),
-      inv_resolution_(other.inv_resolution_),
-      max_extent_(other.max_extent_),
-      content_id_(other.content_id_),
-      tx0_(other.tx0_),
-      ty0_(other.ty0_),
-      ntx_(other.ntx_),
-      nty_(other.nty_),
-      tiles_(std::move(other.tiles_)) {
-    other.tiles_.clear();
-    other.tx0_ = other.ty0_ = other.ntx_ = other.nty_ = 0;
-    other.content_id_ = newContentId();
+TiledGrid::TiledGrid(TiledGrid&& other) noexcept : TiledGrid(other.resolution_, other.max_extent_) {
+    *this = std::move(other);
 }
 
 TiledGrid& TiledGrid::operator=(TiledGrid&& other) noexcept {
