@@ -378,11 +378,10 @@ std::vector<RunResult> runBenchmark(const BenchSpec& spec, const BenchOptions& o
     if (options.rescore_only) {
         for (const Job& job : pending) {
             RunResult& r = results[job.index];
-            const bool peer = job.peer;
-            if (!fs::exists(fs::path(r.dir) / (peer ? "peer.json" : "report.json"))) continue;
+            if (!fs::exists(fs::path(r.dir) / (job.peer ? "peer.json" : "report.json"))) continue;
             r.error.clear();
             r.exit_code = 0;
-            peer ? scorePeerRun(r, *job.dataset) : scoreRun(r, *job.dataset);
+            job.peer ? scorePeerRun(r, *job.dataset) : scoreRun(r, *job.dataset);
         }
         return results;
     }

@@ -10,7 +10,7 @@ unsigned ThreadPool::resolve(unsigned threads) {
 }
 
 ThreadPool::ThreadPool(unsigned threads) : runs_(resolve(threads)) {
-    const unsigned total = resolve(threads);
+    const auto total = static_cast<unsigned>(runs_.size());
     workers_.reserve(total - 1);
     for (unsigned t = 1; t < total; ++t) workers_.emplace_back([this, t] { work(t); });
 }
