@@ -11,14 +11,14 @@ target_include_directories(rbpf_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rbpf_core
   PUBLIC mrpt::maps mrpt::obs mrpt::poses mrpt::containers mrpt::system Eigen3::Eigen
-  PRIVATE mrpt::io ${OpenCV_LIBS} octomap ZLIB::ZLIB PkgConfig::FYAML nlohmann_json::nlohmann_json
+  PRIVATE mrpt::io ${OpenCV_LIBS} ZLIB::ZLIB PkgConfig::FYAML nlohmann_json::nlohmann_json
           ${CMAKE_DL_LIBS})
 # Calls inside the library go straight to their functions (inlined where worth it), not through
 # the PLT as symbol interposition would need: the likelihood's search is called from its loop.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(rbpf_core PRIVATE -fno-semantic-interposition)
 endif()
-target_include_directories(rbpf_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+target_include_directories(rbpf_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(rbpf_core PRIVATE
   RBPF_VERSION="${PROJECT_VERSION}"
   RBPF_PLUGIN_SUBDIR="${RBPF_PLUGIN_SUBDIR}")

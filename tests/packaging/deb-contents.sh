@@ -13,7 +13,7 @@ info=$(dpkg-deb --info "$deb")
 contents=$(dpkg-deb --contents "$deb")
 echo "$info" | grep -q "Package: rbpf-studio" || fail "package name: $info"
 depends=$(echo "$info" | grep "Depends:" || true)
-for lib in libmrpt-maps libqt5widgets5 libopencv-core liboctomap libfyaml; do
+for lib in libmrpt-maps libqt5widgets5 libopencv-core libfyaml zlib1g; do
   echo "$depends" | grep -q "$lib" || fail "no dependency on $lib: $depends"
 done
 for f in ./usr/bin/rbpf ./usr/bin/rbpf-studio ./usr/libexec/rbpf-tools ./usr/libexec/rbpf-live \

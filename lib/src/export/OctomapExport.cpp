@@ -2,13 +2,170 @@
 #include <rbpf/export/OctomapExport.h>
 
 #include <mrpt/maps/COccupancyGridMap2D.h>
-#include <octomap/OcTree.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <sstream>
+#include <vector>
+
+// The .bt file is written straight from the 2D image, without building an octomap::OcTree: a
+// tree holding one voxel per free cell of freiburg-campus's 25 million took about 730 MB, while
+// the file is a few MB. What is written is the tree OctoMap's writeBinary would write for the
+// same voxels (its maximum-likelihood, pruned form; tests/export/OctomapExport_test.cpp builds
+// that tree and compares the bytes): in pre-order, two bytes per inner node, two bits per child
+// (0 none, 1 free leaf, 2 occupied leaf, 3 inner node) for children 0..7, child i holding the
+// upper half in x if bit 0 of i is set, in y for bit 1, in z for bit 2. A node is a leaf when
+// every voxel in its cube is known and in the same state (what pruning leaves).
 
 namespace rbpf::exporter {
+
+namespace {
+
+constexpr int kTreeDepth = 16;  // OctoMap's: keys 0 .. 2^16 - 1 on each axis
+constexpr int kKeyCount = 1 << kTreeDepth;
+constexpr int kKeyOfZero = kKeyCount / 2;  // the key of the voxel with its corner at 0
+
+constexpr std::uint8_t kHasUnknown = 1;
+constexpr std::uint8_t kHasFree = 2;
+constexpr std::uint8_t kHasOccupied = 4;
+
+enum Code : unsigned { kNone = 0, kFreeLeaf = 1, kOccupiedLeaf = 2, kInner = 3 };
+
+/// OctoMap's key of a coordinate: the voxel index counted from kKeyOfZero.
+long keyOf(double coordinate, double resolution) {
+    return static_cast<long>(std::floor(coordinate * (1.0 / resolution))) + kKeyOfZero;
+}
+
+/// Which states the map's columns take in each aligned square of keys, for squares of side
+/// 2^level, level 0 (one column, read from the image) to kTreeDepth (every key).
+class ColumnStates {
+   public:
+    ColumnStates(const GreyImage& image, long key_x0, long key_y0) : image_(image) {
+        levels_.resize(kTreeDepth + 1);
+        levels_[0] = {key_x0, key_y0, image.width, image.height, {}};
+        for (int level = 1; level <= kTreeDepth; ++level) {
+            const Level& below = levels_[static_cast<std::size_t>(level - 1)];
+            Level& l = levels_[static_cast<std::size_t>(level)];
+            l.x0 = below.x0 >> 1;
+            l.y0 = below.y0 >> 1;
+            l.width = static_cast<int>(((below.x0 + below.width - 1) >> 1) - l.x0 + 1);
+            l.height = static_cast<int>(((below.y0 + below.height - 1) >> 1) - l.y0 + 1);
+            l.states.resize(static_cast<std::size_t>(l.width) * static_cast<std::size_t>(l.height));
+            for (int by = 0; by < l.height; ++by)
+                for (int bx = 0; bx < l.width; ++bx) {
+                    const long x = (l.x0 + bx) * 2;
+                    const long y = (l.y0 + by) * 2;
+                    l.states[static_cast<std::size_t>(by) * static_cast<std::size_t>(l.width) +
+                             static_cast<std::size_t>(bx)] =
+                        static_cast<std::uint8_t>(at(level - 1, x, y) | at(level - 1, x + 1, y) |
+                                                  at(level - 1, x, y + 1) |
+                                                  at(level - 1, x + 1, y + 1));
+                }
+        }
+    }
+
+    /// The states in the square of side 2^level whose smallest keys are (kx, ky).
+    std::uint8_t of(int level, long kx, long ky) const {
+        return at(level, kx >> level, ky >> level);
+    }
+
+   private:
+    struct Level {
+        long x0 = 0, y0 = 0;  // the first square's index on each axis
+        int width = 0, height = 0;
+        std::vector<std::uint8_t> states;
+    };
+
+    // The states of square (bx, by) of `level`, in squares of that level.
+    std::uint8_t at(int level, long bx, long by) const {
+        const Level& l = levels_[static_cast<std::size_t>(level)];
+        const long ix = bx - l.x0;
+        const long iy = by - l.y0;
+        if (ix < 0 || iy < 0 || ix >= l.width || iy >= l.height) return kHasUnknown;
+        if (level > 0)
+            return l.states[static_cast<std::size_t>(iy) * static_cast<std::size_t>(l.width) +
+                            static_cast<std::size_t>(ix)];
+        // Image row 0 is the largest y.
+        const std::uint8_t grey =
+            image_.at(image_.height - 1 - static_cast<int>(iy), static_cast<int>(ix));
+        if (grey == kGreyFree) return kHasFree;
+        if (grey == kGreyOccupied) return kHasOccupied;
+        return kHasUnknown;
+    }
+
+    const GreyImage& image_;
+    std::vector<Level> levels_;
+};
+
+/// The tree's nodes in OctoMap's binary order, from the column states: a free column is one
+/// free voxel at key z_floor, an occupied one `layers` occupied voxels from z_floor up.
+class TreeWriter {
+   public:
+    TreeWriter(const ColumnStates& columns, long z_floor, long layers)
+        : columns_(columns), z_floor_(z_floor), z_top_(z_floor + layers) {}
+
+    /// The whole tree; nodes() counts them, the root included.
+    std::string write() {
+        data_.clear();
+        nodes_ = 0;
+        if (code(kTreeDepth, 0, 0, 0) == kNone) return data_;
+        nodes_ = 1;
+        writeInner(kTreeDepth, 0, 0, 0);
+        return data_;
+    }
+    std::size_t nodes() const { return nodes_; }
+
+   private:
+    // The node of side 2^level with smallest keys (kx, ky, kz).
+    Code code(int level, long kx, long ky, long kz) const {
+        const long side = 1L << level;
+        const std::uint8_t states = columns_.of(level, kx, ky);
+        const bool floor = kz <= z_floor_ && z_floor_ < kz + side;
+        const long upper = std::max(0L, std::min(kz + side, z_top_) - std::max(kz, z_floor_ + 1));
+        bool unknown = side - (floor ? 1 : 0) - upper > 0;  // layers no column reaches
+        bool free = false;
+        bool occupied = false;
+        if (floor) {
+            unknown = unknown || (states & kHasUnknown);
+            free = states & kHasFree;
+            occupied = states & kHasOccupied;
+        }
+        if (upper > 0) {
+            unknown = unknown || (states & (kHasUnknown | kHasFree));
+            occupied = occupied || (states & kHasOccupied);
+        }
+        if (!free && !occupied) return kNone;
+        if (!unknown && free != occupied) return free ? kFreeLeaf : kOccupiedLeaf;
+        return kInner;
+    }
+
+    void writeInner(int level, long kx, long ky, long kz) {
+        const long half = 1L << (level - 1);
+        Code children[8];
+        unsigned bits = 0;
+        for (unsigned i = 0; i < 8; ++i) {
+            children[i] = code(level - 1, kx + (i & 1) * half, ky + ((i >> 1) & 1) * half,
+                               kz + ((i >> 2) & 1) * half);
+            bits |= static_cast<unsigned>(children[i]) << (2 * i);
+            if (children[i] != kNone) ++nodes_;
+        }
+        data_.push_back(static_cast<char>(bits & 0xffU));
+        data_.push_back(static_cast<char>(bits >> 8));
+        for (unsigned i = 0; i < 8; ++i)
+            if (children[i] == kInner)
+                writeInner(level - 1, kx + (i & 1) * half, ky + ((i >> 1) & 1) * half,
+                           kz + ((i >> 2) & 1) * half);
+    }
+
+    const ColumnStates& columns_;
+    long z_floor_, z_top_;
+    std::string data_;
+    std::size_t nodes_ = 0;
+};
+
+}  // namespace
 
 void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path,
                   const OctomapParams& params) {
@@ -17,32 +174,35 @@ void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string
     // Reuse the image classification so map.png and map.bt agree cell for cell.
     const GreyImage image = rasterizeMap(grid, params.thresholds);
     const double res = static_cast<double>(grid.getResolution());
-    octomap::OcTree tree(res);
-    const float occupied_logodds = tree.getClampingThresMaxLog();
-    const float free_logodds = tree.getClampingThresMinLog();
-    const int layers = std::max(1, static_cast<int>(std::lround(params.column_height / res)));
+    const double layers_wanted = std::max(1.0, std::round(params.column_height / res));
+    if (layers_wanted > kKeyCount / 2)
+        throw ConfigError("octomap.column_height: " + std::to_string(params.column_height) +
+                          " m is more voxels of " + std::to_string(res) +
+                          " m than an OctoMap holds above the floor");
+    const long layers = static_cast<long>(layers_wanted);
+    // Voxel centres at cell centres in x and y and at (k + 0.5) * res in z keep every point inside
+    // its own voxel; one voxel per cell, keys counted from the first cell's.
+    const long kx0 = keyOf(static_cast<double>(grid.idx2x(0)), res);
+    const long ky0 = keyOf(static_cast<double>(grid.idx2y(0)), res);
+    if (kx0 < 0 || ky0 < 0 || kx0 + image.width > kKeyCount || ky0 + image.height > kKeyCount)
+        throw IoError::at(path, 0,
+                          "the map does not fit in an OctoMap at its resolution (" +
+                              std::to_string(kKeyCount) + " voxels a side)");
+    const ColumnStates columns(image, kx0, ky0);
+    TreeWriter tree(columns, keyOf(0.5 * res, res), layers);
+    const std::string data = tree.write();
 
-    for (int row = 0; row < image.height; ++row) {
-        const int cy = image.height - 1 - row;
-        const double y = static_cast<double>(grid.idx2y(static_cast<std::size_t>(cy)));
-        for (int cx = 0; cx < image.width; ++cx) {
-            const std::uint8_t grey = image.at(row, cx);
-            if (grey == kGreyUnknown) continue;
-            const double x = static_cast<double>(grid.idx2x(static_cast<std::size_t>(cx)));
-            // Voxel centres at (k + 0.5) * res keep every point inside its own voxel.
-            if (grey == kGreyFree) {
-                tree.setNodeValue(x, y, 0.5 * res, free_logodds, true);
-                continue;
-            }
-            for (int k = 0; k < layers; ++k)
-                tree.setNodeValue(x, y, (k + 0.5) * res, occupied_logodds, true);
-        }
-    }
-    tree.updateInnerOccupancy();
-    // Open the stream here: OctoMap's own file overload reports failures on stderr.
     std::ofstream out(path, std::ios::binary);
     if (!out) throw IoError::at(path, 0, "cannot write file");
-    if (!tree.writeBinary(out) || !out.flush()) throw IoError::at(path, 0, "write failed");
+    // OctoMap's header; its reader wants the first line as it is.
+    out << "# Octomap OcTree binary file\n"
+           "# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+           "id OcTree\n"
+        << "size " << tree.nodes() << "\n"
+        << "res " << res << "\n"
+        << "data\n";
+    out.write(data.data(), static_cast<std::streamsize>(data.size()));
+    if (!out.flush()) throw IoError::at(path, 0, "write failed");
 }
 
 }  // namespace rbpf::exporter

@@ -18,8 +18,11 @@ struct OctomapParams {
     MapImageParams thresholds;   ///< the same occupied/free classification as the images
 };
 
-/// Writes `path` as a binary OctoMap (.bt, octomap::OcTree::writeBinary). Throws ConfigError for a
-/// non-positive or non-finite column_height, IoError naming `path` when it cannot be written.
+/// Writes `path` as a binary OctoMap (.bt): the file octomap::OcTree::writeBinary writes for these
+/// voxels, made without building the tree (its memory grows with the cells; the file's with the
+/// nodes left after pruning). Throws ConfigError for a non-positive or non-finite column_height or
+/// one of more voxels than the tree holds, IoError naming `path` when it cannot be written or the
+/// map reaches beyond OctoMap's 65536 voxels a side.
 void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path,
                   const OctomapParams& params = {});
 
