@@ -401,3 +401,52 @@ TEST(RbpfEngine, RefinedSkippedScansMovePosesButNotWeightsOrTheFilter) {
         EXPECT_EQ(a[k].pose.theta, b[k].pose.theta) << "step " << k;
     }
 }
+
+TEST(BasicEngine, ResampledCopiesTakeOneInsertAndHoldTheCellsTheirOwnWouldGive) {
+    const Recording run = simulate();
+    EngineConfig c = config(3, 20);
+    c.params.setFromText("threads", "2", "threads");
+    const RbpfParams params = fromParamSet(c.params);
+    auto engine = makeBasicEngine(c);
+    auto* rbpf_engine = dynamic_cast<RbpfEngine*>(engine.get());
+    ASSERT_NE(rbpf_engine, nullptr);
+    std::size_t copies_checked = 0;
+    for (const auto& step : run.steps) {
+        const std::vector<Particle> before = rbpf_engine->particles();
+        const StepStats stats = engine->process(step);
+        if (stats.flags & StepStats::kSkipped) continue;
+        const auto& after = rbpf_engine->particles();
+        for (std::size_t i = 0; i < after.size(); ++i) {
+            // Each particle's map is its ancestor's map with this scan inserted at its pose.
+            rbpf::map::TiledGrid expected = before[after[i].ancestor].map;
+            double usable = 0.0;
+            for (const double r :
+                 {params.max_usable_range, static_cast<double>(step.scan.max_usable_range),
+                  static_cast<double>(step.scan.max_range)})
+                if (r > 0.0) usable = usable > 0.0 ? std::min(usable, r) : r;
+            expected.insertScan(after[i].pose, step.scan.sensor_pose, step.scan.ranges,
+                                step.scan.valid, step.scan.angle_min, step.scan.angle_increment,
+                                usable, step.scan.max_range, params.occupancy);
+            int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+            ASSERT_TRUE(expected.bounds(x0, y0, x1, y1));
+            bool same = true;
+            for (int y = y0 - 32; y < y1 + 32 && same; ++y)
+                for (int x = x0 - 32; x < x1 + 32 && same; ++x)
+                    same = expected.raw(x, y) == after[i].map.raw(x, y);
+            EXPECT_TRUE(same) << "step " << step.index << ", particle " << i;
+            // Copies of one ancestor at one pose: one insert, whose tiles they share.
+            for (std::size_t j = 0; j < i; ++j)
+                if (after[j].ancestor == after[i].ancestor && after[j].pose.x == after[i].pose.x &&
+                    after[j].pose.y == after[i].pose.y &&
+                    after[j].pose.theta == after[i].pose.theta) {
+                    EXPECT_EQ(after[j].map.contentId(), after[i].map.contentId());
+                    const int cx = after[i].map.cellX(after[i].pose.x);
+                    const int cy = after[i].map.cellY(after[i].pose.y);
+                    EXPECT_TRUE(after[i].map.sharesTileWith(after[j].map, cx, cy));
+                    ++copies_checked;
+                    break;
+                }
+        }
+    }
+    EXPECT_GT(copies_checked, 20u) << "the basic filter's resampling makes copies";
+}

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <tuple>
 #include <unordered_set>
 
 namespace rbpf::filter {
@@ -22,6 +23,34 @@ bool hasValidBeam(const io::Scan& scan) {
     for (std::size_t k = 0; k < scan.size() && k < scan.valid.size(); ++k)
         if (scan.valid[k]) return true;
     return false;
+}
+
+/// For each particle, the particle whose scan insert it can take instead of its own: the first
+/// (lowest index) of those with the same map content and the same pose, itself when it is the
+/// first. Resampling's copies are such particles: inserting the same scan at the same pose into
+/// the same cells gives the same cells.
+std::vector<std::size_t> insertSources(const std::vector<Particle>& particles) {
+    const auto key = [&](std::size_t i) {
+        const Particle& p = particles[i];
+        return std::make_tuple(p.map.contentId(), p.pose.x, p.pose.y, p.pose.theta, i);
+    };
+    std::vector<std::size_t> order(particles.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    std::vector<std::size_t> source(particles.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::size_t i = order[k];
+        source[i] = i;
+        if (k == 0) continue;
+        const std::size_t prev = order[k - 1];
+        const Particle& a = particles[prev];
+        const Particle& b = particles[i];
+        if (a.map.contentId() == b.map.contentId() && a.pose.x == b.pose.x &&
+            a.pose.y == b.pose.y && a.pose.theta == b.pose.theta)
+            source[i] = source[prev];
+    }
+    return source;
 }
 
 }  // namespace
@@ -58,13 +87,17 @@ double RbpfEngine::usableRange(const io::Scan& scan) const {
 }
 
 void RbpfEngine::forEachParticle(const std::function<void(std::size_t)>& fn) {
+    forEachIndex(n_, fn);
+}
+
+void RbpfEngine::forEachIndex(std::size_t n, const std::function<void(std::size_t)>& fn) {
     // Every particle's work depends only on its own state and random stream: the results are
     // the same for any thread count and any order.
     if (!pool_) {
-        for (std::size_t i = 0; i < n_; ++i) fn(i);
+        for (std::size_t i = 0; i < n; ++i) fn(i);
         return;
     }
-    pool_->forEach(n_, fn);
+    pool_->forEach(n, fn);
 }
 
 Pose2 RbpfEngine::displayPose(std::size_t i) const {
@@ -93,11 +126,20 @@ std::size_t RbpfEngine::pickBest(std::size_t reference) const {
 void RbpfEngine::insertScan(const io::Step& step) {
     const io::Scan& s = step.scan;
     const double usable = usableRange(s);
-    forEachParticle([&](std::size_t i) {
-        Particle& p = particles_[i];
+    // The scan goes into one particle of each group with the same map and pose; the others of
+    // the group take its map (its cells, sharing its tiles) instead of repeating the insert.
+    const std::vector<std::size_t> source = insertSources(particles_);
+    std::vector<std::size_t> inserting;
+    inserting.reserve(n_);
+    for (std::size_t i = 0; i < n_; ++i)
+        if (source[i] == i) inserting.push_back(i);
+    forEachIndex(inserting.size(), [&](std::size_t k) {
+        Particle& p = particles_[inserting[k]];
         p.map.insertScan(p.pose, s.sensor_pose, s.ranges, s.valid, s.angle_min, s.angle_increment,
                          usable, s.max_range, params_.occupancy);
     });
+    for (std::size_t i = 0; i < n_; ++i)
+        if (source[i] != i) particles_[i].map = particles_[source[i]].map;
 }
 
 void RbpfEngine::initialise(const io::Step& step, StepStats& stats) {

@@ -73,6 +73,8 @@ class RbpfEngine : public Engine {
     void insertScan(const io::Step& step);
     double usableRange(const io::Scan& scan) const;
     void forEachParticle(const std::function<void(std::size_t)>& fn);
+    /// fn(0) .. fn(n - 1), on the pool when there is one.
+    void forEachIndex(std::size_t n, const std::function<void(std::size_t)>& fn);
     void appendPaths(double t);
     std::size_t pickBest(std::size_t reference) const;
 
