@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
+#include <set>
+#include <utility>
 #include <vector>
 
 using rbpf::Pose2;
@@ -98,6 +101,81 @@ TEST(TiledGrid, RayCastingDiagonalBeamIsConnected) {
     const int end = static_cast<int>(std::floor((0.025 + 2.0 * std::cos(M_PI / 4)) / kRes));
     EXPECT_TRUE(g.occupied(end, end));
     for (int c = 0; c < end; ++c) EXPECT_LT(g.raw(c, c), 0) << c;
+}
+
+TEST(TiledGrid, EveryBeamFreesTheCellsOfItsBresenhamLineAndMarksItsEnd) {
+    // Single beams in 720 directions and three lengths, from a sensor off the cell centres; the
+    // cells a beam changes are those of the 8-connected line walked step by step to its end.
+    const Pose2 robot{0.0131, -0.0217, 0.0};
+    for (const float range : {0.07f, 0.93f, 2.61f})
+        for (int k = 0; k < 720; ++k) {
+            const double a = -M_PI + k * (M_PI / 360.0);
+            TiledGrid g(kRes);
+            const std::vector<float> ranges{range};
+            const std::vector<unsigned char> valid{1};
+            g.insertScan({robot.x, robot.y, a}, Pose2{}, ranges, valid, 0.0, 0.01, 5.0, 10.0, {});
+            const int x0 = g.cellX(robot.x), y0 = g.cellY(robot.y);
+            const int x1 = g.cellX(robot.x + range * std::cos(a));
+            const int y1 = g.cellY(robot.y + range * std::sin(a));
+            std::set<std::pair<int, int>> line;
+            int x = x0, y = y0, err = std::abs(x1 - x0) - std::abs(y1 - y0);
+            while (!(x == x1 && y == y1)) {
+                line.insert({x, y});
+                const int e2 = 2 * err;
+                if (e2 >= -std::abs(y1 - y0)) {
+                    err -= std::abs(y1 - y0);
+                    x += x0 < x1 ? 1 : -1;
+                }
+                if (e2 <= std::abs(x1 - x0)) {
+                    err += std::abs(x1 - x0);
+                    y += y0 < y1 ? 1 : -1;
+                }
+            }
+            ASSERT_TRUE(g.occupied(x1, y1)) << "range " << range << ", direction " << k;
+            for (int cy = y0 - 60; cy <= y0 + 60; ++cy)
+                for (int cx = x0 - 60; cx <= x0 + 60; ++cx) {
+                    if (cx == x1 && cy == y1) continue;
+                    const bool on_line = line.count({cx, cy}) > 0;
+                    ASSERT_EQ(g.raw(cx, cy) < 0, on_line)
+                        << "cell (" << cx << ", " << cy << "), range " << range << ", direction "
+                        << k;
+                    if (!on_line) {
+                        ASSERT_EQ(g.raw(cx, cy), 0);
+                    }
+                }
+        }
+}
+
+TEST(TiledGrid, OccupiedBitsFollowTheCellsThroughScansThatFlipThem) {
+    // Scans from poses around a room, so cells go from free to occupied and back many times,
+    // also saturating; every tile's occupied bits must stay those of its cells.
+    TiledGrid g(kRes);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> pos(-1.0, 1.0), ang(-M_PI, M_PI), len(0.2, 3.0);
+    OccupancyUpdate update;
+    for (int scan = 0; scan < 300; ++scan) {
+        std::vector<float> ranges(90);
+        std::vector<unsigned char> valid(90, 1);
+        for (auto& r : ranges) r = static_cast<float>(len(rng));
+        g.insertScan({pos(rng), pos(rng), ang(rng)}, Pose2{}, ranges, valid, -M_PI / 2, M_PI / 90,
+                     5.0, 10.0, update);
+    }
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    ASSERT_TRUE(g.bounds(x0, y0, x1, y1));
+    long occupied = 0, free = 0;
+    for (int cy = y0; cy < y1; ++cy)
+        for (int cx = x0; cx < x1; ++cx) {
+            const TiledGrid::Tile* t = g.tileOf(cx, cy);
+            if (!t) continue;
+            const int i = TiledGrid::index(cx, cy);
+            const bool bit = (t->occupied[static_cast<std::size_t>(i >> TiledGrid::kTileBits)] >>
+                              (i & (TiledGrid::kTileSize - 1))) &
+                             1u;
+            ASSERT_EQ(bit, g.raw(cx, cy) > 0) << "cell (" << cx << ", " << cy << ")";
+            (g.raw(cx, cy) > 0 ? occupied : free) += g.raw(cx, cy) != 0 ? 1 : 0;
+        }
+    EXPECT_GT(occupied, 1000);
+    EXPECT_GT(free, 1000);
 }
 
 TEST(TiledGrid, LongAndNoReturnBeamsMarkFreeSpaceOnlyUpToUsableRange) {

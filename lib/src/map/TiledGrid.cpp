@@ -182,8 +182,8 @@ void TiledGrid::addLogOdds(int cx, int cy, double delta, double clamp) {
 
 void TiledGrid::castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss,
                         std::int16_t hit, std::int16_t clamp) {
-    // Bresenham line from the sensor cell to the end cell; the tile pointer is cached while the
-    // ray stays in one tile.
+    // Bresenham line from the sensor cell to the end cell: max(|dx|, |dy|) steps of one cell
+    // in x, y or both. The tile pointer is cached while the ray stays in one tile.
     const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
     const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
     int err = dx + dy;
@@ -198,16 +198,16 @@ void TiledGrid::castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int1
             cached_ty = ty;
         }
         const int i = index(cx, cy);
-        tile->set(i,
-                  static_cast<std::int16_t>(std::clamp(
-                      tile->cells[static_cast<std::size_t>(i)] + delta, -int{clamp}, int{clamp})));
+        std::int16_t& cell = tile->cells[static_cast<std::size_t>(i)];
+        const int before = cell;
+        const int after = std::clamp(before + delta, -int{clamp}, int{clamp});
+        cell = static_cast<std::int16_t>(after);
+        // The occupied bit (Tile::set's) changes only when the cell crosses 0, which few
+        // updates do: most rays' cells stay on one side.
+        if ((before > 0) != (after > 0))
+            tile->occupied[static_cast<std::size_t>(i >> kTileBits)] ^= 1u << (i & (kTileSize - 1));
     };
-    while (true) {
-        const bool at_end = (x == x1 && y == y1);
-        if (at_end) {
-            update(x, y, mark_end ? hit : miss);
-            return;
-        }
+    for (int steps = std::max(dx, -dy); steps > 0; --steps) {
         update(x, y, miss);
         const int e2 = 2 * err;
         if (e2 >= dy) {
@@ -219,6 +219,7 @@ void TiledGrid::castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int1
             y += sy;
         }
     }
+    update(x1, y1, mark_end ? hit : miss);
 }
 
 void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,
