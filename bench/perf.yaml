@@ -1,8 +1,8 @@
 # Cost of every filter at 8 and 30 particles: ms per scan, CPU seconds and peak resident memory
 # (report.md's "Cost and filter behaviour" table), with the accuracy beside them, one seed, one
 # run at a time so the runs do not share the cores; MRPT's rbpf-slam program (mrpt-apps) as the
-# peer, with the mrpt-rbpf filter's settings (bench/peers/rbpf-slam.ini). docs/PERFORMANCE.md
-# quotes it.
+# peer, with the mrpt-rbpf filter's settings (bench/peers/rbpf-slam.ini). The runs write every
+# output `rbpf map` writes by default, so the peak is a user's. docs/PERFORMANCE.md quotes it.
 # Run: rbpf bench bench/perf.yaml --out /tmp/perf -j 1 --quiet
 name: perf
 description: >-
@@ -26,4 +26,3 @@ filters:
     config: peers/rbpf-slam.ini
 particles: [8, 30]
 seeds: [1]
-map_args: [--set, output.octomap=false]

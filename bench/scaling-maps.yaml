@@ -15,4 +15,3 @@ filters:
     filter: annealed-ga
 particles: [8, 30]
 seeds: [1]
-map_args: [--set, output.octomap=false]

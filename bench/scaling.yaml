@@ -13,4 +13,3 @@ filters:
     filter: annealed-ga
 particles: [1, 8, 30, 100, 300]
 seeds: [1]
-map_args: [--set, output.octomap=false]

@@ -41,7 +41,7 @@ const std::vector<Metric>& metrics() {
         {"map_false_occupied", "false-occupied", &RunResult::map_false_occupied, 4},
         {"wall_s", "wall (s)", &RunResult::wall_s, 2},
         {"cpu_s", "CPU (s)", &RunResult::cpu_s, 2},
-        {"peak_rss_mb", "peak RSS (MB)", &RunResult::peak_rss_mb, 0},
+        {"peak_rss_mb", "peak RSS (MiB)", &RunResult::peak_rss_mb, 0},
         {"ms_per_scan", "ms/scan", &RunResult::ms_per_scan, 2},
         {"resampling_count", "resamplings", &RunResult::resampling_count, 1},
         {"ga_rounds", "GA rounds", &RunResult::ga_rounds, 1},
