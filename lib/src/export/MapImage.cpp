@@ -28,10 +28,22 @@ void writeImage(const GreyImage& image, const std::string& path) {
 
 }  // namespace
 
-GreyImage rasterizeMap(const mrpt::maps::COccupancyGridMap2D& grid, const MapImageParams& params) {
+void checkThresholds(const MapImageParams& params) {
     if (!(params.free_thresh >= 0.0 && params.free_thresh <= params.occupied_thresh &&
           params.occupied_thresh <= 1.0))
         throw ConfigError("map image thresholds: need 0 <= free_thresh <= occupied_thresh <= 1");
+}
+
+std::uint8_t greyOfCell(const mrpt::maps::COccupancyGridMap2D& grid, int cx, int cy,
+                        const MapImageParams& params) {
+    const double p_occ = 1.0 - static_cast<double>(grid.getCell(cx, cy));
+    if (p_occ > params.occupied_thresh) return kGreyOccupied;
+    if (p_occ < params.free_thresh) return kGreyFree;
+    return kGreyUnknown;
+}
+
+GreyImage rasterizeMap(const mrpt::maps::COccupancyGridMap2D& grid, const MapImageParams& params) {
+    checkThresholds(params);
     GreyImage image;
     image.width = static_cast<int>(grid.getSizeX());
     image.height = static_cast<int>(grid.getSizeY());
@@ -40,16 +52,9 @@ GreyImage rasterizeMap(const mrpt::maps::COccupancyGridMap2D& grid, const MapIma
     for (int cy = 0; cy < image.height; ++cy) {
         // North up: cell row cy (y increasing) lands on image row height-1-cy.
         const std::size_t row = static_cast<std::size_t>(image.height - 1 - cy);
-        for (int cx = 0; cx < image.width; ++cx) {
-            const double p_occ = 1.0 - static_cast<double>(grid.getCell(cx, cy));
-            std::uint8_t grey = kGreyUnknown;
-            if (p_occ > params.occupied_thresh)
-                grey = kGreyOccupied;
-            else if (p_occ < params.free_thresh)
-                grey = kGreyFree;
+        for (int cx = 0; cx < image.width; ++cx)
             image.pixels[row * static_cast<std::size_t>(image.width) +
-                         static_cast<std::size_t>(cx)] = grey;
-        }
+                         static_cast<std::size_t>(cx)] = greyOfCell(grid, cx, cy, params);
     }
     return image;
 }

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-#include <sstream>
+#include <ostream>
 #include <vector>
 
-// The .bt file is written straight from the 2D image, without building an octomap::OcTree: a
+// The .bt file is written straight from the grid, without building an octomap::OcTree: a
 // tree holding one voxel per free cell of freiburg-campus's 25 million took about 730 MB, while
 // the file is a few MB. What is written is the tree OctoMap's writeBinary would write for the
 // same voxels (its maximum-likelihood, pruned form; tests/export/OctomapExport_test.cpp builds
@@ -39,12 +39,27 @@ long keyOf(double coordinate, double resolution) {
 }
 
 /// Which states the map's columns take in each aligned square of keys, for squares of side
-/// 2^level, level 0 (one column, read from the image) to kTreeDepth (every key).
+/// 2^level, level 0 (one column: the cell's state, two bits each) to kTreeDepth (every key).
+/// About 0.6 bytes per cell.
 class ColumnStates {
    public:
-    ColumnStates(const GreyImage& image, long key_x0, long key_y0) : image_(image) {
+    ColumnStates(const mrpt::maps::COccupancyGridMap2D& grid, const MapImageParams& thresholds,
+                 long key_x0, long key_y0) {
+        const int width = static_cast<int>(grid.getSizeX());
+        const int height = static_cast<int>(grid.getSizeY());
         levels_.resize(kTreeDepth + 1);
-        levels_[0] = {key_x0, key_y0, image.width, image.height, {}};
+        levels_[0] = {key_x0, key_y0, width, height, {}};
+        cells_.assign((static_cast<std::size_t>(width) * static_cast<std::size_t>(height) + 3) / 4,
+                      0);
+        for (int cy = 0; cy < height; ++cy)
+            for (int cx = 0; cx < width; ++cx) {
+                const std::uint8_t grey = greyOfCell(grid, cx, cy, thresholds);
+                const unsigned state = grey == kGreyFree ? 1u : grey == kGreyOccupied ? 2u : 0u;
+                const std::size_t i =
+                    static_cast<std::size_t>(cy) * static_cast<std::size_t>(width) +
+                    static_cast<std::size_t>(cx);
+                cells_[i / 4] = static_cast<std::uint8_t>(cells_[i / 4] | (state << (2 * (i % 4))));
+            }
         for (int level = 1; level <= kTreeDepth; ++level) {
             const Level& below = levels_[static_cast<std::size_t>(level - 1)];
             Level& l = levels_[static_cast<std::size_t>(level)];
@@ -75,7 +90,7 @@ class ColumnStates {
     struct Level {
         long x0 = 0, y0 = 0;  // the first square's index on each axis
         int width = 0, height = 0;
-        std::vector<std::uint8_t> states;
+        std::vector<std::uint8_t> states;  // levels 1 and up
     };
 
     // The states of square (bx, by) of `level`, in squares of that level.
@@ -84,19 +99,14 @@ class ColumnStates {
         const long ix = bx - l.x0;
         const long iy = by - l.y0;
         if (ix < 0 || iy < 0 || ix >= l.width || iy >= l.height) return kHasUnknown;
-        if (level > 0)
-            return l.states[static_cast<std::size_t>(iy) * static_cast<std::size_t>(l.width) +
-                            static_cast<std::size_t>(ix)];
-        // Image row 0 is the largest y.
-        const std::uint8_t grey =
-            image_.at(image_.height - 1 - static_cast<int>(iy), static_cast<int>(ix));
-        if (grey == kGreyFree) return kHasFree;
-        if (grey == kGreyOccupied) return kHasOccupied;
-        return kHasUnknown;
+        const std::size_t i = static_cast<std::size_t>(iy) * static_cast<std::size_t>(l.width) +
+                              static_cast<std::size_t>(ix);
+        if (level > 0) return l.states[i];
+        return static_cast<std::uint8_t>(1u << ((cells_[i / 4] >> (2 * (i % 4))) & 3u));
     }
 
-    const GreyImage& image_;
     std::vector<Level> levels_;
+    std::vector<std::uint8_t> cells_;  // level 0: 0 unknown, 1 free, 2 occupied
 };
 
 /// The tree's nodes in OctoMap's binary order, from the column states: a free column is one
@@ -106,16 +116,14 @@ class TreeWriter {
     TreeWriter(const ColumnStates& columns, long z_floor, long layers)
         : columns_(columns), z_floor_(z_floor), z_top_(z_floor + layers) {}
 
-    /// The whole tree; nodes() counts them, the root included.
-    std::string write() {
-        data_.clear();
-        nodes_ = 0;
-        if (code(kTreeDepth, 0, 0, 0) == kNone) return data_;
-        nodes_ = 1;
-        writeInner(kTreeDepth, 0, 0, 0);
-        return data_;
+    /// The number of nodes of the tree, the root included (0 when nothing is known).
+    std::size_t count() const {
+        return code(kTreeDepth, 0, 0, 0) == kNone ? 0 : 1 + countBelow(kTreeDepth, 0, 0, 0);
     }
-    std::size_t nodes() const { return nodes_; }
+    /// Writes the tree's nodes to `out`, two bytes per inner node.
+    void write(std::ostream& out) const {
+        if (code(kTreeDepth, 0, 0, 0) != kNone) writeInner(out, kTreeDepth, 0, 0, 0);
+    }
 
    private:
     // The node of side 2^level with smallest keys (kx, ky, kz).
@@ -141,28 +149,44 @@ class TreeWriter {
         return kInner;
     }
 
-    void writeInner(int level, long kx, long ky, long kz) {
+    // The codes of the eight children of the inner node of side 2^level at (kx, ky, kz).
+    void children(int level, long kx, long ky, long kz, Code (&codes)[8]) const {
         const long half = 1L << (level - 1);
-        Code children[8];
-        unsigned bits = 0;
-        for (unsigned i = 0; i < 8; ++i) {
-            children[i] = code(level - 1, kx + (i & 1) * half, ky + ((i >> 1) & 1) * half,
-                               kz + ((i >> 2) & 1) * half);
-            bits |= static_cast<unsigned>(children[i]) << (2 * i);
-            if (children[i] != kNone) ++nodes_;
-        }
-        data_.push_back(static_cast<char>(bits & 0xffU));
-        data_.push_back(static_cast<char>(bits >> 8));
         for (unsigned i = 0; i < 8; ++i)
-            if (children[i] == kInner)
-                writeInner(level - 1, kx + (i & 1) * half, ky + ((i >> 1) & 1) * half,
+            codes[i] = code(level - 1, kx + (i & 1) * half, ky + ((i >> 1) & 1) * half,
+                            kz + ((i >> 2) & 1) * half);
+    }
+
+    std::size_t countBelow(int level, long kx, long ky, long kz) const {
+        Code codes[8];
+        children(level, kx, ky, kz, codes);
+        const long half = 1L << (level - 1);
+        std::size_t n = 0;
+        for (unsigned i = 0; i < 8; ++i) {
+            if (codes[i] != kNone) ++n;
+            if (codes[i] == kInner)
+                n += countBelow(level - 1, kx + (i & 1) * half, ky + ((i >> 1) & 1) * half,
+                                kz + ((i >> 2) & 1) * half);
+        }
+        return n;
+    }
+
+    void writeInner(std::ostream& out, int level, long kx, long ky, long kz) const {
+        Code codes[8];
+        children(level, kx, ky, kz, codes);
+        unsigned bits = 0;
+        for (unsigned i = 0; i < 8; ++i) bits |= static_cast<unsigned>(codes[i]) << (2 * i);
+        out.put(static_cast<char>(bits & 0xffU));
+        out.put(static_cast<char>(bits >> 8));
+        const long half = 1L << (level - 1);
+        for (unsigned i = 0; i < 8; ++i)
+            if (codes[i] == kInner)
+                writeInner(out, level - 1, kx + (i & 1) * half, ky + ((i >> 1) & 1) * half,
                            kz + ((i >> 2) & 1) * half);
     }
 
     const ColumnStates& columns_;
     long z_floor_, z_top_;
-    std::string data_;
-    std::size_t nodes_ = 0;
 };
 
 }  // namespace
@@ -171,8 +195,8 @@ void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string
                   const OctomapParams& params) {
     if (!(params.column_height > 0.0) || !std::isfinite(params.column_height))
         throw ConfigError("octomap.column_height: must be a positive number of metres");
-    // Reuse the image classification so map.png and map.bt agree cell for cell.
-    const GreyImage image = rasterizeMap(grid, params.thresholds);
+    // The images' classification (greyOfCell), so map.png and map.bt agree cell for cell.
+    checkThresholds(params.thresholds);
     const double res = static_cast<double>(grid.getResolution());
     const double layers_wanted = std::max(1.0, std::round(params.column_height / res));
     if (layers_wanted > kKeyCount / 2)
@@ -184,24 +208,25 @@ void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string
     // its own voxel; one voxel per cell, keys counted from the first cell's.
     const long kx0 = keyOf(static_cast<double>(grid.idx2x(0)), res);
     const long ky0 = keyOf(static_cast<double>(grid.idx2y(0)), res);
-    if (kx0 < 0 || ky0 < 0 || kx0 + image.width > kKeyCount || ky0 + image.height > kKeyCount)
+    if (kx0 < 0 || ky0 < 0 || kx0 + static_cast<long>(grid.getSizeX()) > kKeyCount ||
+        ky0 + static_cast<long>(grid.getSizeY()) > kKeyCount)
         throw IoError::at(path, 0,
                           "the map does not fit in an OctoMap at its resolution (" +
                               std::to_string(kKeyCount) + " voxels a side)");
-    const ColumnStates columns(image, kx0, ky0);
-    TreeWriter tree(columns, keyOf(0.5 * res, res), layers);
-    const std::string data = tree.write();
+    const ColumnStates columns(grid, params.thresholds, kx0, ky0);
+    const TreeWriter tree(columns, keyOf(0.5 * res, res), layers);
 
     std::ofstream out(path, std::ios::binary);
     if (!out) throw IoError::at(path, 0, "cannot write file");
-    // OctoMap's header; its reader wants the first line as it is.
+    // OctoMap's header; its reader wants the first line as it is. The node count comes first,
+    // so the tree is walked twice rather than held.
     out << "# Octomap OcTree binary file\n"
            "# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
            "id OcTree\n"
-        << "size " << tree.nodes() << "\n"
+        << "size " << tree.count() << "\n"
         << "res " << res << "\n"
         << "data\n";
-    out.write(data.data(), static_cast<std::streamsize>(data.size()));
+    tree.write(out);
     if (!out.flush()) throw IoError::at(path, 0, "write failed");
 }
 

@@ -35,7 +35,14 @@ struct GreyImage {
     }
 };
 
-/// The grid as trinary grey levels. Throws ConfigError when the thresholds are not
+/// Throws ConfigError when the thresholds are not 0 <= free_thresh <= occupied_thresh <= 1.
+void checkThresholds(const MapImageParams& params);
+
+/// The grey level of cell (cx, cy) of the grid, inside it (the thresholds are not checked).
+std::uint8_t greyOfCell(const mrpt::maps::COccupancyGridMap2D& grid, int cx, int cy,
+                        const MapImageParams& params);
+
+/// The grid as trinary grey levels, greyOfCell's. Throws ConfigError when the thresholds are not
 /// 0 <= free_thresh <= occupied_thresh <= 1.
 GreyImage rasterizeMap(const mrpt::maps::COccupancyGridMap2D& grid,
                        const MapImageParams& params = {});
