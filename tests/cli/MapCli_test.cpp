@@ -88,6 +88,27 @@ TEST(MapCli, BasicOnAcesWritesEveryOutputAndBeatsOdometry) {
     EXPECT_LT(filter.loop, odometry.loop);
 }
 
+// A file that cannot be written (here map.pgm and map.bt are folders already) is reported, by
+// name, with a non-zero exit; every other output is still written.
+TEST(MapCli, AFileThatCannotBeWrittenCostsNoOtherOutput) {
+    const TempDir dir;
+    const fs::path& out = dir.dir();
+    for (const char* blocked : {"map.pgm", "map.bt"}) {
+        fs::create_directories(out / blocked);
+        std::ofstream(out / blocked / "keep") << "x";
+    }
+    const auto r = runCommand(rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") +
+                              " --filter basic --particles 5 --quiet --out " + shellQuote(out));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find((out / "map.pgm").string()), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find((out / "map.bt").string()), std::string::npos) << r.output;
+    for (const char* f :
+         {"map.png", "map.gridmap", "map-figure.png", "map.simplemap", "trajectory.txt",
+          "trajectory.tum", "trajectory-online.txt", "odometry.txt", "report.json"})
+        EXPECT_TRUE(fs::is_regular_file(out / f) && fs::file_size(out / f) > 0) << f;
+    EXPECT_EQ(countDataLines(out / "trajectory.txt"), 440u);
+}
+
 TEST(MapCli, SameSeedSameTrajectoryBitForBit) {
     const TempDir dir;
     const fs::path a = dir.dir() / "a", b = dir.dir() / "b", c = dir.dir() / "c";

@@ -168,7 +168,8 @@ TEST(OctomapExport, BadParametersAndPaths) {
     params.column_height = 1e4;
     EXPECT_THROW(rbpf::exporter::writeOctomap(smallGrid(), dir.file("m.bt"), params),
                  rbpf::ConfigError);
-    // A map beyond OctoMap's 65536 voxels a side (3276.8 m at 0.1 m) is refused, not cut.
+    // A map beyond OctoMap's keys (32768 voxels either side of the origin: 3276.8 m at 0.1 m)
+    // is refused, not cut.
     const mrpt::maps::COccupancyGridMap2D far(3270.0f, 3290.0f, 0.0f, 1.0f, 0.1f);
     EXPECT_THROW(rbpf::exporter::writeOctomap(far, dir.file("far.bt")), rbpf::IoError);
 }

@@ -211,8 +211,9 @@ void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string
     if (kx0 < 0 || ky0 < 0 || kx0 + static_cast<long>(grid.getSizeX()) > kKeyCount ||
         ky0 + static_cast<long>(grid.getSizeY()) > kKeyCount)
         throw IoError::at(path, 0,
-                          "the map does not fit in an OctoMap at its resolution (" +
-                              std::to_string(kKeyCount) + " voxels a side)");
+                          "the map reaches farther from the origin than an OctoMap holds at " +
+                              std::to_string(res) + " m (" + std::to_string(kKeyOfZero) +
+                              " voxels either side)");
     const ColumnStates columns(grid, params.thresholds, kx0, ky0);
     const TreeWriter tree(columns, keyOf(0.5 * res, res), layers);
 

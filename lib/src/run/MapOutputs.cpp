@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 namespace rbpf::run {
 
@@ -58,22 +60,43 @@ void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state
     const auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
 
     if (!final_state.map) throw RuntimeError("the engine's final snapshot has no map");
-    exporter::writeMapPng(*final_state.map, file("map.png"));
-    exporter::writeMapPgmYaml(*final_state.map, file("map.pgm"), file("map.yaml"));
-    if (config.write_octomap) {
-        exporter::OctomapParams octo;
-        octo.column_height = config.octomap_height;
-        exporter::writeOctomap(*final_state.map, file("map.bt"), octo);
-    }
-    exporter::writeGridmap(*final_state.map, file("map.gridmap"));
-    writeFigure(file("map-figure.png"), final_state, config, input);
+    // Every file is tried: one that cannot be written (a map too large for OctoMap's key range, a
+    // full disk part-way) does not cost the others; the failures are reported together.
+    std::vector<std::string> failures;
+    const auto attempt = [&](const auto& write) {
+        try {
+            write();
+        } catch (const IoError& e) {
+            failures.push_back(e.what());
+        } catch (const ConfigError& e) {
+            failures.push_back(e.what());
+        }
+    };
+    const auto& grid = *final_state.map;
+    attempt([&] { exporter::writeMapPng(grid, file("map.png")); });
+    attempt([&] { exporter::writeMapPgmYaml(grid, file("map.pgm"), file("map.yaml")); });
+    if (config.write_octomap)
+        attempt([&] {
+            exporter::OctomapParams octo;
+            octo.column_height = config.octomap_height;
+            exporter::writeOctomap(grid, file("map.bt"), octo);
+        });
+    attempt([&] { exporter::writeGridmap(grid, file("map.gridmap")); });
+    attempt([&] { writeFigure(file("map-figure.png"), final_state, config, input); });
     // The final path pairs with the scans when it has one pose per step (every filter's does).
     if (final_state.best_path.size() == record.observations.size())
-        exporter::writeSimplemap(final_state.best_path, record.observations, file("map.simplemap"));
-    exporter::writeTrajectory(file("trajectory.txt"), final_state.best_path);
-    exporter::writeTum(file("trajectory.tum"), final_state.best_path);
-    exporter::writeTrajectory(file("trajectory-online.txt"), record.online);
-    exporter::writeTrajectory(file("odometry.txt"), record.odometry);
+        attempt([&] {
+            exporter::writeSimplemap(final_state.best_path, record.observations,
+                                     file("map.simplemap"));
+        });
+    attempt([&] { exporter::writeTrajectory(file("trajectory.txt"), final_state.best_path); });
+    attempt([&] { exporter::writeTum(file("trajectory.tum"), final_state.best_path); });
+    attempt([&] { exporter::writeTrajectory(file("trajectory-online.txt"), record.online); });
+    attempt([&] { exporter::writeTrajectory(file("odometry.txt"), record.odometry); });
+    if (failures.empty()) return;
+    std::string message = failures.front();
+    for (std::size_t i = 1; i < failures.size(); ++i) message += "; " + failures[i];
+    throw IoError(message);
 }
 
 }  // namespace rbpf::run

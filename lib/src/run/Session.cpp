@@ -336,7 +336,14 @@ void Session::finish(const std::string& dir, bool release_filter) {
         runner_->releaseEngine();
         malloc_trim(0);
     }
-    writeMapOutputs(dir, *final_state, runner_->record(), config_, input_);
+    // A map file that cannot be written does not cost the report or the extension's files
+    // (a live run's recording): they are written, then the failure is reported.
+    std::string outputs_error;
+    try {
+        writeMapOutputs(dir, *final_state, runner_->record(), config_, input_);
+    } catch (const IoError& e) {
+        outputs_error = e.what();
+    }
 
     ReportInputs report;
     report.input = input_;
@@ -349,8 +356,15 @@ void Session::finish(const std::string& dir, bool release_filter) {
     report.stop_reason = stopReason();
     report.resumed_from = resumed_from_;
     report.resumed_at = resumed_at_;
-    writeTextFile((std::filesystem::path(dir) / "report.json").string(), buildReportJson(report));
+    try {
+        writeTextFile((std::filesystem::path(dir) / "report.json").string(),
+                      buildReportJson(report));
+    } catch (const IoError& e) {
+        if (outputs_error.empty()) throw;
+        outputs_error += "; " + std::string(e.what());
+    }
     if (extension_) extension_->finish(dir, *this);
+    if (!outputs_error.empty()) throw IoError(outputs_error);
 }
 
 }  // namespace rbpf::run

@@ -22,7 +22,7 @@ struct OctomapParams {
 /// voxels, made without building the tree (its memory grows with the cells; the file's with the
 /// nodes left after pruning). Throws ConfigError for a non-positive or non-finite column_height or
 /// one of more voxels than the tree holds, IoError naming `path` when it cannot be written or the
-/// map reaches beyond OctoMap's 65536 voxels a side.
+/// map reaches beyond OctoMap's key range (32768 voxels either side of the origin).
 void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path,
                   const OctomapParams& params = {});
 

@@ -12,8 +12,8 @@ namespace rbpf::run {
 /// map.bt (when config.write_octomap), map.gridmap and map.simplemap (MRPT's own files),
 /// map-figure.png (titled with `input`'s file name, with config.reference when given),
 /// trajectory.txt, trajectory.tum, trajectory-online.txt, odometry.txt. report.json is written
-/// separately (buildReportJson). Throws IoError naming the file that cannot be written or the
-/// reference that cannot be read.
+/// separately (buildReportJson). Every file is tried; then throws IoError naming each file that
+/// could not be written (or the reference that could not be read), one message after another.
 void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state,
                      const RunRecord& record, const MapConfig& config, const std::string& input);
 
