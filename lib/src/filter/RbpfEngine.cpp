@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <exception>
 #include <limits>
 #include <tuple>
@@ -25,30 +27,32 @@ bool hasValidBeam(const io::Scan& scan) {
     return false;
 }
 
+/// The bits of a double: a total order, NaN included, for sorting.
+std::uint64_t bitsOf(double v) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+}
+
 /// For each particle, the particle whose scan insert it can take instead of its own: the first
-/// (lowest index) of those with the same map content and the same pose, itself when it is the
-/// first. Resampling's copies are such particles: inserting the same scan at the same pose into
-/// the same cells gives the same cells.
+/// (lowest index) of those with the same map content and the same pose (bit for bit), itself
+/// when it is the first. Resampling's copies are such particles: inserting the same scan at the
+/// same pose into the same cells gives the same cells.
 std::vector<std::size_t> insertSources(const std::vector<Particle>& particles) {
     const auto key = [&](std::size_t i) {
         const Particle& p = particles[i];
-        return std::make_tuple(p.map.contentId(), p.pose.x, p.pose.y, p.pose.theta, i);
+        return std::make_tuple(p.map.contentId(), bitsOf(p.pose.x), bitsOf(p.pose.y),
+                               bitsOf(p.pose.theta));
     };
     std::vector<std::size_t> order(particles.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return std::make_tuple(key(a), a) < std::make_tuple(key(b), b);
+    });
     std::vector<std::size_t> source(particles.size());
     for (std::size_t k = 0; k < order.size(); ++k) {
         const std::size_t i = order[k];
-        source[i] = i;
-        if (k == 0) continue;
-        const std::size_t prev = order[k - 1];
-        const Particle& a = particles[prev];
-        const Particle& b = particles[i];
-        if (a.map.contentId() == b.map.contentId() && a.pose.x == b.pose.x &&
-            a.pose.y == b.pose.y && a.pose.theta == b.pose.theta)
-            source[i] = source[prev];
+        source[i] = k > 0 && key(order[k - 1]) == key(i) ? source[order[k - 1]] : i;
     }
     return source;
 }
