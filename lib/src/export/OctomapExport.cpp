@@ -194,13 +194,13 @@ class TreeWriter {
 void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path,
                   const OctomapParams& params) {
     if (!(params.column_height > 0.0) || !std::isfinite(params.column_height))
-        throw ConfigError("octomap.column_height: must be a positive number of metres");
+        throw ConfigError("output.octomap_height: must be a positive number of metres");
     // The images' classification (greyOfCell), so map.png and map.bt agree cell for cell.
     checkThresholds(params.thresholds);
     const double res = static_cast<double>(grid.getResolution());
     const double layers_wanted = std::max(1.0, std::round(params.column_height / res));
     if (layers_wanted > kKeyCount / 2)
-        throw ConfigError("octomap.column_height: " + std::to_string(params.column_height) +
+        throw ConfigError("output.octomap_height: " + std::to_string(params.column_height) +
                           " m is more voxels of " + std::to_string(res) +
                           " m than an OctoMap holds above the floor");
     const long layers = static_cast<long>(layers_wanted);
