@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <mrpt/containers/yaml.h>
 
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -90,4 +91,34 @@ TEST(MapImage, UnwritablePathsAreIoErrors) {
     TempDir dir;
     EXPECT_THROW(writeMapPgmYaml(grid, dir.file("map.pgm"), "/nonexistent-dir/map.yaml"),
                  rbpf::IoError);
+}
+
+TEST(MapImage, EveryCellValueGetsTheGreyOfItsProbability) {
+    // One cell per value the cell type holds, in rows of 256: the image's grey must be the one
+    // the cell's probability (MRPT's getCell) gives under the thresholds.
+    using Cell = mrpt::maps::COccupancyGridMap2D::cellType;
+    const int lowest = std::numeric_limits<Cell>::min(), highest = std::numeric_limits<Cell>::max();
+    const int values = highest - lowest + 1, rows = (values + 255) / 256;
+    mrpt::maps::COccupancyGridMap2D grid(0.0f, 25.6f, 0.0f, 0.1f * static_cast<float>(rows), 0.1f);
+    ASSERT_EQ(grid.getSizeX(), 256u);
+    ASSERT_EQ(static_cast<int>(grid.getSizeY()), rows);
+    for (int v = lowest; v <= highest; ++v)
+        grid.getRow((v - lowest) / 256)[(v - lowest) % 256] = static_cast<Cell>(v);
+    MapImageParams params;
+    params.occupied_thresh = 0.6;
+    params.free_thresh = 0.3;
+    const GreyImage image = rasterizeMap(grid, params);
+    int occupied = 0, free = 0, unknown = 0;
+    for (int v = lowest; v <= highest; ++v) {
+        const int cx = (v - lowest) % 256, cy = (v - lowest) / 256;
+        const double p_occ = 1.0 - static_cast<double>(grid.getCell(cx, cy));
+        const std::uint8_t expected = p_occ > 0.6   ? kGreyOccupied
+                                      : p_occ < 0.3 ? kGreyFree
+                                                    : kGreyUnknown;
+        ASSERT_EQ(image.at(rows - 1 - cy, cx), expected) << "cell value " << v;
+        (expected == kGreyOccupied ? occupied : expected == kGreyFree ? free : unknown) += 1;
+    }
+    EXPECT_GT(occupied, 0);
+    EXPECT_GT(free, 0);
+    EXPECT_GT(unknown, 0);
 }

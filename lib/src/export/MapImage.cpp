@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -28,34 +29,48 @@ void writeImage(const GreyImage& image, const std::string& path) {
 
 }  // namespace
 
-void checkThresholds(const MapImageParams& params) {
+CellGreys::CellGreys(const MapImageParams& params) {
     if (!(params.free_thresh >= 0.0 && params.free_thresh <= params.occupied_thresh &&
           params.occupied_thresh <= 1.0))
         throw ConfigError("map image thresholds: need 0 <= free_thresh <= occupied_thresh <= 1");
+    using Cell = mrpt::maps::COccupancyGridMap2D::cellType;
+    constexpr int lowest = std::numeric_limits<Cell>::min();
+    constexpr int highest = std::numeric_limits<Cell>::max();
+    grey_.resize(static_cast<std::size_t>(highest - lowest + 1));
+    for (int v = lowest; v <= highest; ++v) {
+        // MRPT stores the probability of being free: p_occ = 1 - getCell().
+        const double p_occ =
+            1.0 - static_cast<double>(mrpt::maps::COccupancyGridMap2D::l2p(static_cast<Cell>(v)));
+        std::uint8_t grey = kGreyUnknown;
+        if (p_occ > params.occupied_thresh)
+            grey = kGreyOccupied;
+        else if (p_occ < params.free_thresh)
+            grey = kGreyFree;
+        grey_[static_cast<std::size_t>(v - lowest)] = grey;
+    }
 }
 
-std::uint8_t greyOfCell(const mrpt::maps::COccupancyGridMap2D& grid, int cx, int cy,
-                        const MapImageParams& params) {
-    const double p_occ = 1.0 - static_cast<double>(grid.getCell(cx, cy));
-    if (p_occ > params.occupied_thresh) return kGreyOccupied;
-    if (p_occ < params.free_thresh) return kGreyFree;
-    return kGreyUnknown;
+void CellGreys::row(const mrpt::maps::COccupancyGridMap2D& grid, int cy, std::uint8_t* out) const {
+    using Cell = mrpt::maps::COccupancyGridMap2D::cellType;
+    constexpr int lowest = std::numeric_limits<Cell>::min();
+    const Cell* cells = grid.getRow(cy);
+    const int width = static_cast<int>(grid.getSizeX());
+    for (int cx = 0; cx < width; ++cx)
+        out[cx] = grey_[static_cast<std::size_t>(static_cast<int>(cells[cx]) - lowest)];
 }
 
 GreyImage rasterizeMap(const mrpt::maps::COccupancyGridMap2D& grid, const MapImageParams& params) {
-    checkThresholds(params);
+    const CellGreys greys(params);
     GreyImage image;
     image.width = static_cast<int>(grid.getSizeX());
     image.height = static_cast<int>(grid.getSizeY());
     image.pixels.resize(static_cast<std::size_t>(image.width) *
                         static_cast<std::size_t>(image.height));
-    for (int cy = 0; cy < image.height; ++cy) {
-        // North up: cell row cy (y increasing) lands on image row height-1-cy.
-        const std::size_t row = static_cast<std::size_t>(image.height - 1 - cy);
-        for (int cx = 0; cx < image.width; ++cx)
-            image.pixels[row * static_cast<std::size_t>(image.width) +
-                         static_cast<std::size_t>(cx)] = greyOfCell(grid, cx, cy, params);
-    }
+    // North up: cell row cy (y increasing) lands on image row height-1-cy.
+    for (int cy = 0; cy < image.height; ++cy)
+        greys.row(grid, cy,
+                  image.pixels.data() + static_cast<std::size_t>(image.height - 1 - cy) *
+                                            static_cast<std::size_t>(image.width));
     return image;
 }
 

@@ -43,23 +43,26 @@ long keyOf(double coordinate, double resolution) {
 /// About 0.6 bytes per cell.
 class ColumnStates {
    public:
-    ColumnStates(const mrpt::maps::COccupancyGridMap2D& grid, const MapImageParams& thresholds,
-                 long key_x0, long key_y0) {
+    ColumnStates(const mrpt::maps::COccupancyGridMap2D& grid, const CellGreys& greys, long key_x0,
+                 long key_y0) {
         const int width = static_cast<int>(grid.getSizeX());
         const int height = static_cast<int>(grid.getSizeY());
         levels_.resize(kTreeDepth + 1);
         levels_[0] = {key_x0, key_y0, width, height, {}};
         cells_.assign((static_cast<std::size_t>(width) * static_cast<std::size_t>(height) + 3) / 4,
                       0);
-        for (int cy = 0; cy < height; ++cy)
+        std::vector<std::uint8_t> row(static_cast<std::size_t>(width));
+        for (int cy = 0; cy < height; ++cy) {
+            greys.row(grid, cy, row.data());
             for (int cx = 0; cx < width; ++cx) {
-                const std::uint8_t grey = greyOfCell(grid, cx, cy, thresholds);
+                const std::uint8_t grey = row[static_cast<std::size_t>(cx)];
                 const unsigned state = grey == kGreyFree ? 1u : grey == kGreyOccupied ? 2u : 0u;
                 const std::size_t i =
                     static_cast<std::size_t>(cy) * static_cast<std::size_t>(width) +
                     static_cast<std::size_t>(cx);
                 cells_[i / 4] = static_cast<std::uint8_t>(cells_[i / 4] | (state << (2 * (i % 4))));
             }
+        }
         for (int level = 1; level <= kTreeDepth; ++level) {
             const Level& below = levels_[static_cast<std::size_t>(level - 1)];
             Level& l = levels_[static_cast<std::size_t>(level)];
@@ -195,8 +198,8 @@ void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string
                   const OctomapParams& params) {
     if (!(params.column_height > 0.0) || !std::isfinite(params.column_height))
         throw ConfigError("output.octomap_height: must be a positive number of metres");
-    // The images' classification (greyOfCell), so map.png and map.bt agree cell for cell.
-    checkThresholds(params.thresholds);
+    // The images' classification, so map.png and map.bt agree cell for cell.
+    const CellGreys greys(params.thresholds);
     const double res = static_cast<double>(grid.getResolution());
     const double layers_wanted = std::max(1.0, std::round(params.column_height / res));
     if (layers_wanted > kKeyCount / 2)
@@ -214,7 +217,7 @@ void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string
                           "the map reaches farther from the origin than an OctoMap holds at " +
                               std::to_string(res) + " m (" + std::to_string(kKeyOfZero) +
                               " voxels either side)");
-    const ColumnStates columns(grid, params.thresholds, kx0, ky0);
+    const ColumnStates columns(grid, greys, kx0, ky0);
     const TreeWriter tree(columns, keyOf(0.5 * res, res), layers);
 
     std::ofstream out(path, std::ios::binary);

@@ -35,14 +35,20 @@ struct GreyImage {
     }
 };
 
-/// Throws ConfigError when the thresholds are not 0 <= free_thresh <= occupied_thresh <= 1.
-void checkThresholds(const MapImageParams& params);
+/// The grey level of every value a cell of MRPT's grid can hold, computed once: MRPT's own
+/// conversion of the value to a probability, then the thresholds. Throws ConfigError when the
+/// thresholds are not 0 <= free_thresh <= occupied_thresh <= 1.
+class CellGreys {
+   public:
+    explicit CellGreys(const MapImageParams& params = {});
+    /// The grey levels of the cells of row cy (y increasing) of `grid`, into out[0 .. size x).
+    void row(const mrpt::maps::COccupancyGridMap2D& grid, int cy, std::uint8_t* out) const;
 
-/// The grey level of cell (cx, cy) of the grid, inside it (the thresholds are not checked).
-std::uint8_t greyOfCell(const mrpt::maps::COccupancyGridMap2D& grid, int cx, int cy,
-                        const MapImageParams& params);
+   private:
+    std::vector<std::uint8_t> grey_;  ///< by the cell's value minus the cell type's lowest
+};
 
-/// The grid as trinary grey levels, greyOfCell's. Throws ConfigError when the thresholds are not
+/// The grid as trinary grey levels (CellGreys'). Throws ConfigError when the thresholds are not
 /// 0 <= free_thresh <= occupied_thresh <= 1.
 GreyImage rasterizeMap(const mrpt::maps::COccupancyGridMap2D& grid,
                        const MapImageParams& params = {});
