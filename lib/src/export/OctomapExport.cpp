@@ -121,20 +121,31 @@ class TreeWriter {
 
     /// The number of nodes of the tree, the root included (0 when nothing is known).
     std::size_t count() const {
-        return code(kTreeDepth, 0, 0, 0) == kNone ? 0 : 1 + countBelow(kTreeDepth, 0, 0, 0);
+        return code(kTreeDepth, {0, 0, 0}) == kNone ? 0 : 1 + walk(nullptr, kTreeDepth, {0, 0, 0});
     }
     /// Writes the tree's nodes to `out`, two bytes per inner node.
     void write(std::ostream& out) const {
-        if (code(kTreeDepth, 0, 0, 0) != kNone) writeInner(out, kTreeDepth, 0, 0, 0);
+        if (code(kTreeDepth, {0, 0, 0}) != kNone) walk(&out, kTreeDepth, {0, 0, 0});
     }
 
    private:
-    // The node of side 2^level with smallest keys (kx, ky, kz).
-    Code code(int level, long kx, long ky, long kz) const {
+    struct Corner {
+        long x, y, z;  ///< a node's smallest keys
+    };
+
+    // Child i of the node of side 2^level at c: the upper half in x for bit 0 of i, y bit 1, z
+    // bit 2.
+    static Corner child(const Corner& c, int level, unsigned i) {
+        const long half = 1L << (level - 1);
+        return {c.x + (i & 1) * half, c.y + ((i >> 1) & 1) * half, c.z + ((i >> 2) & 1) * half};
+    }
+
+    // The node of side 2^level at c.
+    Code code(int level, const Corner& c) const {
         const long side = 1L << level;
-        const std::uint8_t states = columns_.of(level, kx, ky);
-        const bool floor = kz <= z_floor_ && z_floor_ < kz + side;
-        const long upper = std::max(0L, std::min(kz + side, z_top_) - std::max(kz, z_floor_ + 1));
+        const std::uint8_t states = columns_.of(level, c.x, c.y);
+        const bool floor = c.z <= z_floor_ && z_floor_ < c.z + side;
+        const long upper = std::max(0L, std::min(c.z + side, z_top_) - std::max(c.z, z_floor_ + 1));
         bool unknown = side - (floor ? 1 : 0) - upper > 0;  // layers no column reaches
         bool free = false;
         bool occupied = false;
@@ -152,40 +163,25 @@ class TreeWriter {
         return kInner;
     }
 
-    // The codes of the eight children of the inner node of side 2^level at (kx, ky, kz).
-    void children(int level, long kx, long ky, long kz, Code (&codes)[8]) const {
-        const long half = 1L << (level - 1);
-        for (unsigned i = 0; i < 8; ++i)
-            codes[i] = code(level - 1, kx + (i & 1) * half, ky + ((i >> 1) & 1) * half,
-                            kz + ((i >> 2) & 1) * half);
-    }
-
-    std::size_t countBelow(int level, long kx, long ky, long kz) const {
+    // The inner node of side 2^level at c, in pre-order: its two bytes and its inner children's,
+    // written to *out when there is one. Returns the number of nodes below it.
+    std::size_t walk(std::ostream* out, int level, const Corner& c) const {
         Code codes[8];
-        children(level, kx, ky, kz, codes);
-        const long half = 1L << (level - 1);
-        std::size_t n = 0;
-        for (unsigned i = 0; i < 8; ++i) {
-            if (codes[i] != kNone) ++n;
-            if (codes[i] == kInner)
-                n += countBelow(level - 1, kx + (i & 1) * half, ky + ((i >> 1) & 1) * half,
-                                kz + ((i >> 2) & 1) * half);
-        }
-        return n;
-    }
-
-    void writeInner(std::ostream& out, int level, long kx, long ky, long kz) const {
-        Code codes[8];
-        children(level, kx, ky, kz, codes);
         unsigned bits = 0;
-        for (unsigned i = 0; i < 8; ++i) bits |= static_cast<unsigned>(codes[i]) << (2 * i);
-        out.put(static_cast<char>(bits & 0xffU));
-        out.put(static_cast<char>(bits >> 8));
-        const long half = 1L << (level - 1);
-        for (unsigned i = 0; i < 8; ++i)
-            if (codes[i] == kInner)
-                writeInner(out, level - 1, kx + (i & 1) * half, ky + ((i >> 1) & 1) * half,
-                           kz + ((i >> 2) & 1) * half);
+        for (unsigned i = 0; i < 8; ++i) {
+            codes[i] = code(level - 1, child(c, level, i));
+            bits |= static_cast<unsigned>(codes[i]) << (2 * i);
+        }
+        if (out) {
+            out->put(static_cast<char>(bits & 0xffU));
+            out->put(static_cast<char>(bits >> 8));
+        }
+        std::size_t nodes = 0;
+        for (unsigned i = 0; i < 8; ++i) {
+            if (codes[i] != kNone) ++nodes;
+            if (codes[i] == kInner) nodes += walk(out, level - 1, child(c, level, i));
+        }
+        return nodes;
     }
 
     const ColumnStates& columns_;
