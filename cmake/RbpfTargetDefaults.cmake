@@ -36,8 +36,9 @@ endfunction()
 function(rbpf_add_test target)
   add_executable(${target} ${ARGN})
   rbpf_target_defaults(${target})
-  target_link_libraries(${target} PRIVATE rbpf::core rbpf_sim rbpf_bench rbpf_live rbpf_devsim
-                                          rbpf_live_session GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE rbpf::core rbpf_mrpt rbpf_sim rbpf_bench rbpf_live
+                                          rbpf_devsim rbpf_live_session mrpt::maps mrpt::obs
+                                          GTest::gtest_main)
   target_include_directories(${target} PRIVATE "${CMAKE_SOURCE_DIR}/tests/support")
   target_compile_definitions(${target} PRIVATE
     RBPF_DATASETS_DIR="${RBPF_DATASETS_DIR}"

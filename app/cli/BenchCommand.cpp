@@ -28,12 +28,16 @@ constexpr const char* kBenchUsage =
     "  DIR/report.md (mean and 95 % t-interval over seeds) and DIR/plots/*.png\n"
     "  --rescore: run nothing; score the run folders already in DIR and rewrite the outputs\n";
 
-// The executable to spawn for the runs: this very program.
-std::string selfExe() {
+// The executable to spawn for the runs: the `rbpf` beside this tool (<prefix>/bin/rbpf for
+// <prefix>/libexec/rbpf-lab), which hands each command to the tool that runs it.
+std::string rbpfExe() {
     std::error_code ec;
-    const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (ec) throw RuntimeError("cannot resolve /proc/self/exe: " + ec.message());
-    return p.string();
+    const auto front = self.parent_path().parent_path() / "bin" / "rbpf";
+    if (!std::filesystem::is_regular_file(front, ec))
+        throw RuntimeError(front.string() + ": not found (rbpf bench runs `rbpf map` through it)");
+    return front.string();
 }
 
 std::string quoteArg(const std::string& a) {
@@ -107,7 +111,7 @@ int runBench(const std::vector<std::string>& argv) {
     if (!out) throw ConfigError(std::string("missing --out DIR\n") + kBenchUsage);
     bench::BenchOptions options;
     options.out_dir = std::filesystem::absolute(*out).string();
-    options.exe = selfExe();
+    options.exe = rbpfExe();
     if (const auto j = args.integer("jobs")) {
         if (*j < 1) throw ConfigError("option --jobs: must be at least 1");
         options.jobs = static_cast<std::size_t>(*j);

@@ -6,8 +6,8 @@
 #include <rbpf/eval/TimeIndex.h>
 #include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/io/LogFormat.h>
-#include <rbpf/io/RawlogWriter.h>
 #include <rbpf/io/Source.h>
+#include <rbpf/mrpt/RawlogWriter.h>
 
 #include <filesystem>
 #include <optional>

@@ -1,7 +1,8 @@
 // `rbpf`: the command line's front door. It prints the usage and hands every command to the
-// tool that runs it, so that `rbpf --help` loads nothing and `rbpf map` does not load the live
-// stack: rbpf-tools (map, eval, convert, info, filters, sim, bench) and rbpf-live (live), both in
-// <prefix>/libexec beside <prefix>/bin (the build tree has the same layout).
+// tool that runs it, so that `rbpf --help` loads nothing and `rbpf map` loads neither the live
+// stack nor MRPT's observation and map libraries: rbpf-tools (map, eval, info, filters), rbpf-lab
+// (convert, sim, bench) and rbpf-live (live), all in <prefix>/libexec beside <prefix>/bin (the
+// build tree has the same layout).
 #include <rbpf/plugin/Version.h>
 
 #include <cerrno>
@@ -69,8 +70,10 @@ int main(int argc, char** argv) {
         return 0;
     }
     const char* tool = nullptr;
-    for (const char* c : {"map", "eval", "convert", "info", "filters", "sim", "bench"})
+    for (const char* c : {"map", "eval", "info", "filters"})
         if (command == c) tool = "rbpf-tools";
+    for (const char* c : {"convert", "sim", "bench"})
+        if (command == c) tool = "rbpf-lab";
     if (command == "live") tool = "rbpf-live";
     if (!tool) {
         std::fprintf(stderr, "rbpf: unknown command '%s'\n\n%s", command.c_str(), kUsage);

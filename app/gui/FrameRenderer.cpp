@@ -2,7 +2,7 @@
 
 #include <rbpf/export/MapImage.h>
 
-#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <rbpf/map/GridCells.h>
 
 #include <algorithm>
 #include <array>
@@ -13,14 +13,14 @@
 namespace rbpf::gui {
 
 namespace {
-using Cell = mrpt::maps::COccupancyGridMap2D::cellType;
+using Cell = map::GridCells::Cell;
 constexpr int kCellMin = std::numeric_limits<Cell>::min();
 constexpr int kCellMax = std::numeric_limits<Cell>::max();
 
 /// rasterizeMap's classification of every raw cell value (the same float probability from
-/// getCell(), the same default thresholds), reduced to ranges: p_occ falls as the raw
-/// log-odds rise, so the unknown values form one interval [lo, hi], occupied lies below it
-/// and free above. One compare per cell instead of a probability conversion.
+/// map::cellFreeProbability, the same default thresholds), reduced to ranges: p_occ falls as the
+/// raw log-odds rise, so the unknown values form one interval [lo, hi], occupied lies below it and
+/// free above. One compare per cell instead of a probability conversion.
 struct Classifier {
     int lo = 0, hi = -1;  ///< raw values classified unknown
     std::uint8_t below = exporter::kGreyOccupied, above = exporter::kGreyFree;
@@ -33,8 +33,7 @@ struct Classifier {
         hi = kCellMin - 1;
         for (int v = kCellMin; v <= kCellMax; ++v) {
             const double p_occ =
-                1.0 -
-                static_cast<double>(mrpt::maps::COccupancyGridMap2D::l2p(static_cast<Cell>(v)));
+                1.0 - static_cast<double>(map::cellFreeProbability(static_cast<Cell>(v)));
             std::uint8_t grey = exporter::kGreyUnknown;
             if (p_occ > params.occupied_thresh)
                 grey = exporter::kGreyOccupied;
@@ -101,7 +100,7 @@ const std::array<std::uint8_t, 65536>& rawGrey() {
         const Classifier& k = classifier();
         for (int r = -32768; r <= 32767; ++r)
             t[static_cast<std::size_t>(r + 32768)] = k.byTable(
-                static_cast<Cell>(map::TiledGrid::mrptCell(static_cast<std::int16_t>(r))));
+                static_cast<Cell>(map::TiledGrid::cellValue(static_cast<std::int16_t>(r))));
         return t;
     }();
     return lut;
@@ -143,7 +142,7 @@ void FrameRenderer::render(Frame& frame) {
     if (!map) return;
     const auto& grid = *map;
     const Classifier& k = classifier();
-    const int w = static_cast<int>(grid.getSizeX()), h = static_cast<int>(grid.getSizeY());
+    const int w = static_cast<int>(grid.size_x), h = static_cast<int>(grid.size_y);
     if (w <= 0 || h <= 0) {
         frame.map_image = QImage();
         return;
@@ -154,7 +153,7 @@ void FrameRenderer::render(Frame& frame) {
     // them are scanned just outside the box found so far.
     int c_min = w, c_max = -1, cy_min = -1, cy_max = -1;
     for (int cy = 0; cy < h && cy_min < 0; ++cy) {
-        const Cell* row = grid.getRow(cy);
+        const Cell* row = grid.row(static_cast<std::uint32_t>(cy));
         const int first = k.firstKnown(row, 0, w);
         if (first < 0) continue;
         cy_min = cy;
@@ -167,7 +166,7 @@ void FrameRenderer::render(Frame& frame) {
         cy_max = h - 1;
     } else {
         for (int cy = h - 1; cy > cy_min && cy_max < 0; --cy) {
-            const Cell* row = grid.getRow(cy);
+            const Cell* row = grid.row(static_cast<std::uint32_t>(cy));
             const int first = k.firstKnown(row, 0, w);
             if (first < 0) continue;
             cy_max = cy;
@@ -176,7 +175,7 @@ void FrameRenderer::render(Frame& frame) {
         }
         if (cy_max < 0) cy_max = cy_min;
         for (int cy = cy_min + 1; cy < cy_max; ++cy) {
-            const Cell* row = grid.getRow(cy);
+            const Cell* row = grid.row(static_cast<std::uint32_t>(cy));
             const int first = k.firstKnown(row, 0, c_min);
             if (first >= 0) c_min = first;
             const int last = k.lastKnown(row, c_max + 1, w);
@@ -189,11 +188,12 @@ void FrameRenderer::render(Frame& frame) {
     // North up: image row 0 holds the top cell row, cy1.
     QImage image(col1 - col0 + 1, cy1 - cy0 + 1, QImage::Format_Grayscale8);
     const int iw = image.width(), ih = image.height();
-    for (int r = 0; r < ih; ++r) k.toGrey(grid.getRow(cy1 - r) + col0, image.scanLine(r), iw);
+    for (int r = 0; r < ih; ++r)
+        k.toGrey(grid.row(static_cast<std::uint32_t>(cy1 - r)) + col0, image.scanLine(r), iw);
     frame.map_image = std::move(image);
-    frame.map_resolution = grid.getResolution();
-    frame.map_x_min = grid.getXMin() + col0 * frame.map_resolution;
-    frame.map_y_max = grid.getYMax() - (h - 1 - cy1) * frame.map_resolution;
+    frame.map_resolution = grid.resolution;
+    frame.map_x_min = grid.x_min + col0 * frame.map_resolution;
+    frame.map_y_max = grid.y_max - (h - 1 - cy1) * frame.map_resolution;
 }
 
 void FrameRenderer::cover(const map::TiledGrid::Layout& layout, double resolution) {

@@ -688,7 +688,7 @@ void MainWindow::startCompare() {
         Qt::QueuedConnection);
 }
 
-std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> MainWindow::shownMap() const {
+std::shared_ptr<const map::GridCells> MainWindow::shownMap() const {
     if (!last_frame_ || !last_frame_->snapshot) return nullptr;
     return filter::mapOf(*last_frame_->snapshot);
 }

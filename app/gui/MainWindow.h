@@ -91,7 +91,7 @@ class MainWindow : public QMainWindow {
     bool exportTrajectory(const QString& path);
     bool exportScreenshot(const QString& path);
     /// The shown frame's map as MRPT's grid (converted from its tiles), or null.
-    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> shownMap() const;
+    std::shared_ptr<const map::GridCells> shownMap() const;
     void loadReference(const QString& path);
     void loadRelations(const QString& path);
 

@@ -1,6 +1,8 @@
 #include "MrptRbpfEngine.h"
 
 #include <rbpf/core/Errors.h>
+#include <rbpf/mrpt/Grids.h>
+#include <rbpf/mrpt/Observations.h>
 
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/obs/CActionCollection.h>
@@ -35,8 +37,7 @@ bool hasValidBeam(const io::Scan& scan) {
 /// built from the normalised Scan (beams symmetric about the sensor's x axis, so an
 /// asymmetric fan is expressed by turning the sensor pose).
 mrpt::obs::CObservation2DRangeScan::Ptr toObservation(const io::Step& step) {
-    if (step.observation)
-        return std::make_shared<mrpt::obs::CObservation2DRangeScan>(*step.observation);
+    if (step.observation) return io::observationOf(step);
     const io::Scan& s = step.scan;
     auto obs = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
     const std::size_t n = s.size();
@@ -195,7 +196,7 @@ std::shared_ptr<const filter::Snapshot> MrptRbpfEngine::snapshot() const {
     const std::size_t best = bestIndex();
     s->best_index = best;
     const auto grid = gridOf(best);
-    if (grid) s->map = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(*grid);
+    if (grid) s->map = std::make_shared<const map::GridCells>(map::toGridCells(*grid));
 
     std::vector<Pose2> path;
     for (const auto& p : ps[best].d->robotPath) path.push_back(toPose2(p));

@@ -11,6 +11,10 @@
 #include <memory>
 #include <vector>
 
+namespace mrpt::maps {
+class COccupancyGridMap2D;
+}
+
 namespace rbpf::mrpt_rbpf {
 
 /// Each Step becomes a CActionCollection holding a CActionRobotMovement2D built from the

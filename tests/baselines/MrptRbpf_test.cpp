@@ -9,6 +9,8 @@
 #include <rbpf/core/Errors.h>
 #include <rbpf/io/Source.h>
 
+#include <rbpf/map/GridCells.h>
+
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
 #include <gtest/gtest.h>
@@ -211,8 +213,8 @@ TEST_P(MrptRbpfOnAces, OnePosePerStepAndAProperParticleSet) {
     for (std::size_t i = 0; i < steps.size(); ++i)
         EXPECT_DOUBLE_EQ(snap->best_path[i].t, steps[i].timestamp);
     ASSERT_TRUE(snap->map);
-    EXPECT_NEAR(snap->map->getResolution(), 0.05, 1e-6);
-    EXPECT_GT(snap->map->getSizeX(), 100u);
+    EXPECT_NEAR(snap->map->resolution, 0.05, 1e-6);
+    EXPECT_GT(snap->map->size_x, 100u);
     ASSERT_EQ(snap->particles.size(), n);
     double sum = 0;
     for (const auto& p : snap->particles) sum += p.weight;
@@ -264,7 +266,7 @@ TEST(MrptRbpfEngine, RunsAsConfiguredByTheShippedIni) {
     const auto snap = engine->snapshot();
     EXPECT_EQ(snap->best_path.size(), steps.size());
     ASSERT_TRUE(snap->map);
-    EXPECT_NEAR(snap->map->getResolution(), 0.07, 1e-6);
+    EXPECT_NEAR(snap->map->resolution, 0.07, 1e-6);
     EXPECT_GT(resampled, 0u) << "the auxiliary PF draws a new set on every update";
     const auto* mrpt_engine = dynamic_cast<const mr::MrptRbpfEngine*>(engine.get());
     ASSERT_NE(mrpt_engine, nullptr);

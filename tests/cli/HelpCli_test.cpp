@@ -46,6 +46,13 @@ TEST(HelpCli, EachCommandLoadsOnlyWhatItNeeds) {
     EXPECT_NE(tools.find("librbpf-core"), std::string::npos) << tools;
     EXPECT_EQ(tools.find("libmrpt-hwdrivers"), std::string::npos) << tools;
     EXPECT_EQ(tools.find("librbpf-live"), std::string::npos) << tools;
+    // map, eval, info and filters: MRPT's observation and map classes (and the OpenCV codecs,
+    // GDAL... they bring) only through rbpf-mrpt, opened for a rawlog.
+    for (const char* heavy : {"libmrpt-obs", "libmrpt-maps", "libopencv_imgcodecs", "librbpf-mrpt"})
+        EXPECT_EQ(tools.find(heavy), std::string::npos) << heavy << " in " << tools;
+    const std::string lab = libraries(libexec + "rbpf-lab");
+    EXPECT_NE(lab.find("librbpf-mrpt"), std::string::npos) << lab;
+    EXPECT_EQ(lab.find("libmrpt-hwdrivers"), std::string::npos) << lab;
     const std::string live = libraries(libexec + "rbpf-live");
     EXPECT_NE(live.find("libmrpt-hwdrivers"), std::string::npos) << live;
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -107,6 +108,35 @@ TEST(MapCli, AFileThatCannotBeWrittenCostsNoOtherOutput) {
           "trajectory.tum", "trajectory-online.txt", "odometry.txt", "report.json"})
         EXPECT_TRUE(fs::is_regular_file(out / f) && fs::file_size(out / f) > 0) << f;
     EXPECT_EQ(countDataLines(out / "trajectory.txt"), 440u);
+}
+
+// What a run loads, as the dynamic linker reports it (LD_DEBUG=files names every library it
+// opens, at the start and by dlopen): a CARMEN log is mapped without MRPT's observation and map
+// libraries and what they bring (OpenCV's codecs, GDAL...); a rawlog opens rbpf-mrpt for them.
+TEST(MapCli, ACarmenLogIsMappedWithoutMrptsObservationAndMapLibraries) {
+    const TempDir dir;
+    const auto loaded = [&](const std::string& log, const char* out) {
+        const auto r = runCommand("LD_DEBUG=files " + rbpfExe() + " map " + shellQuote(log) +
+                                  " --particles 2 --quiet --out " + shellQuote(dir.file(out)));
+        EXPECT_EQ(r.exit_code, 0) << r.output.substr(r.output.size() -
+                                                     std::min<std::size_t>(r.output.size(), 3000));
+        EXPECT_TRUE(fs::is_regular_file(dir.file(out) + "/map.simplemap")) << out;
+        return r.output;
+    };
+    const std::string carmen = loaded(kRadish + "aces.clf.gz", "carmen");
+    EXPECT_NE(carmen.find("rbpf-plugin-annealed-ga.so"), std::string::npos) << "no LD_DEBUG";
+    for (const char* heavy :
+         {"libmrpt-obs", "libmrpt-maps", "libopencv_imgcodecs", "libgdal", "librbpf-mrpt"})
+        EXPECT_EQ(carmen.find(heavy), std::string::npos) << heavy << " loaded for a CARMEN log";
+
+    const std::string rawlog_path = dir.file("aces.rawlog");
+    const auto converted =
+        runCommand(rbpfExe() + " convert " + shellQuote(kRadish + "aces.clf.gz") + " " +
+                   shellQuote(rawlog_path));
+    ASSERT_EQ(converted.exit_code, 0) << converted.output;
+    const std::string rawlog = loaded(rawlog_path, "rawlog");
+    for (const char* needed : {"librbpf-mrpt", "libmrpt-obs"})
+        EXPECT_NE(rawlog.find(needed), std::string::npos) << needed << " not loaded for a rawlog";
 }
 
 TEST(MapCli, SameSeedSameTrajectoryBitForBit) {

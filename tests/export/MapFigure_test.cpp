@@ -1,6 +1,7 @@
 // map-figure.png measures what it says: its scale bar and its metric grid, measured in the
 // image against two walls a known distance apart, stand for the metres the layout names.
 #include <rbpf/export/MapFigure.h>
+#include <rbpf/mrpt/Grids.h>
 
 #include <gtest/gtest.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
@@ -29,7 +30,8 @@ TEST(MapFigure, ScaleBarAndGridMeasureWhatTheySay) {
     grid.setCell(grid.x2idx(wall_a), grid.y2idx(wall_y), 0.0f);
     grid.setCell(grid.x2idx(wall_b), grid.y2idx(wall_y), 0.0f);
     MapFigureInput input;
-    input.grid = &grid;
+    const rbpf::map::GridCells cells = rbpf::map::toGridCells(grid);
+    input.grid = &cells;
     input.title = "test";
     for (int k = 0; k <= 20; ++k) input.trajectory.push_back({-10.0 + k, -6.0, 0.0});
     input.reference = {{-10.0, -7.0, 0.0}, {10.0, -7.0, 0.0}};

@@ -37,8 +37,8 @@ void expectKnownCells(const cv::Mat& img) {
 
 TEST(MapImage, RasterIsTrinaryAndNorthUp) {
     const auto grid = smallGrid();
-    ASSERT_EQ(grid.getSizeX(), 10u);
-    ASSERT_EQ(grid.getSizeY(), 8u);
+    ASSERT_EQ(grid.size_x, 10u);
+    ASSERT_EQ(grid.size_y, 8u);
     const GreyImage img = rasterizeMap(grid);
     ASSERT_EQ(img.width, 10);
     ASSERT_EQ(img.height, 8);
@@ -107,7 +107,7 @@ TEST(MapImage, EveryCellValueGetsTheGreyOfItsProbability) {
     MapImageParams params;
     params.occupied_thresh = 0.6;
     params.free_thresh = 0.3;
-    const GreyImage image = rasterizeMap(grid, params);
+    const GreyImage image = rasterizeMap(rbpf::map::toGridCells(grid), params);
     int occupied = 0, free = 0, unknown = 0;
     for (int v = lowest; v <= highest; ++v) {
         const int cx = (v - lowest) % 256, cy = (v - lowest) / 256;

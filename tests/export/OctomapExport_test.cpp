@@ -34,9 +34,9 @@ VoxelCount countVoxels(const octomap::OcTree& tree) {
 }
 // The file OctoMap itself writes for the extruded grid: a voxel set per cell into an OcTree,
 // written by writeBinary (which makes the tree maximum-likelihood and prunes it first).
-std::string octomapsOwnFile(const mrpt::maps::COccupancyGridMap2D& grid, int layers) {
+std::string octomapsOwnFile(const rbpf::map::GridCells& grid, int layers) {
     const rbpf::exporter::GreyImage image = rbpf::exporter::rasterizeMap(grid);
-    const double res = static_cast<double>(grid.getResolution());
+    const double res = static_cast<double>(grid.resolution);
     octomap::OcTree tree(res);
     for (int row = 0; row < image.height; ++row) {
         const int cy = image.height - 1 - row;
@@ -110,9 +110,9 @@ TEST(OctomapExport, WritesTheFileOctomapWritesForTheSameVoxels) {
         rbpf::exporter::OctomapParams params;
         params.column_height = c.column_height;
         const std::string p = dir.file("map.bt");
-        rbpf::exporter::writeOctomap(grid, p, params);
+        rbpf::exporter::writeOctomap(rbpf::map::toGridCells(grid), p, params);
         const int layers = std::max(1, static_cast<int>(std::lround(c.column_height / c.res)));
-        const std::string expected = octomapsOwnFile(grid, layers);
+        const std::string expected = octomapsOwnFile(rbpf::map::toGridCells(grid), layers);
         ASSERT_GT(expected.size(), 200u);
         EXPECT_TRUE(fileText(p) == expected)
             << "file of " << fileText(p).size() << " bytes, OctoMap's " << expected.size();
@@ -122,8 +122,8 @@ TEST(OctomapExport, WritesTheFileOctomapWritesForTheSameVoxels) {
     rbpf::exporter::writeOctomap(smallGrid(), p);
     EXPECT_EQ(fileText(p), octomapsOwnFile(smallGrid(), 10));
     const mrpt::maps::COccupancyGridMap2D unknown(-1.0f, 1.0f, -1.0f, 1.0f, 0.1f);
-    rbpf::exporter::writeOctomap(unknown, p);
-    EXPECT_EQ(fileText(p), octomapsOwnFile(unknown, 10));
+    rbpf::exporter::writeOctomap(rbpf::map::toGridCells(unknown), p);
+    EXPECT_EQ(fileText(p), octomapsOwnFile(rbpf::map::toGridCells(unknown), 10));
 }
 
 TEST(OctomapExport, ExtrudesOccupiedCellsIntoColumns) {
@@ -171,5 +171,6 @@ TEST(OctomapExport, BadParametersAndPaths) {
     // A map beyond OctoMap's keys (32768 voxels either side of the origin: 3276.8 m at 0.1 m)
     // is refused, not cut.
     const mrpt::maps::COccupancyGridMap2D far(3270.0f, 3290.0f, 0.0f, 1.0f, 0.1f);
-    EXPECT_THROW(rbpf::exporter::writeOctomap(far, dir.file("far.bt")), rbpf::IoError);
+    EXPECT_THROW(rbpf::exporter::writeOctomap(rbpf::map::toGridCells(far), dir.file("far.bt")),
+                 rbpf::IoError);
 }

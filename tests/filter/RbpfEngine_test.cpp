@@ -3,8 +3,10 @@
 #include <rbpf/filter/BasicFilter.h>
 #include <rbpf/filter/RbpfEngine.h>
 #include <rbpf/filter/RbpfParams.h>
+#include <rbpf/mrpt/Grids.h>
 
 #include <gtest/gtest.h>
+
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
 #include <algorithm>
@@ -175,9 +177,10 @@ TEST(BasicEngine, MapsASyntheticCorridorAndBeatsOdometry) {
     EXPECT_LT(rmse, 0.3);
 
     // The map: the corridor centre free, its side wall occupied (MRPT cells hold p(free)).
-    EXPECT_GT(snap->map->getPos(6.0f, 0.0f), 0.7f);
+    const auto grid = rbpf::map::toMrptGrid(*snap->map);
+    EXPECT_GT(grid->getPos(6.0f, 0.0f), 0.7f);
     float wall = 1.0f;
-    for (float y = 1.2f; y < 1.8f; y += 0.05f) wall = std::min(wall, snap->map->getPos(7.0f, y));
+    for (float y = 1.2f; y < 1.8f; y += 0.05f) wall = std::min(wall, grid->getPos(7.0f, y));
     EXPECT_LT(wall, 0.4f) << "the side wall at y = 1.5 m (+-0.3 m of drift)";
 
     // Shared tiles are counted once: far less than 30 independent copies.

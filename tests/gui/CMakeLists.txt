@@ -6,7 +6,7 @@ add_executable(gui_tests MainWindow_test.cpp MainWindowFiles_test.cpp MainWindow
                          MainWindowLayout_test.cpp)
 rbpf_target_defaults(gui_tests)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(gui_tests PRIVATE rbpf_studio_gui Qt5::Test GTest::gtest_main)
+target_link_libraries(gui_tests PRIVATE rbpf_studio_gui mrpt::maps mrpt::obs Qt5::Test GTest::gtest_main)
 target_include_directories(gui_tests PRIVATE "${CMAKE_SOURCE_DIR}/tests/support")
 target_compile_definitions(gui_tests PRIVATE
   RBPF_DATASETS_DIR="${RBPF_DATASETS_DIR}"

@@ -12,7 +12,7 @@
 #include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/export/MapImage.h>
 
-#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <rbpf/map/GridCells.h>
 
 #include <QAction>
 #include <QComboBox>
@@ -299,8 +299,8 @@ TEST(MainWindowFilesTest, ExportDialogsWriteDecodableFiles) {
     ASSERT_TRUE(exportVia("Export map PNG...", dir.filePath("map")));
     const QImage png(dir.filePath("map.png"));
     ASSERT_FALSE(png.isNull()) << "map.png missing or not a PNG";
-    EXPECT_EQ(png.width(), static_cast<int>(grid.getSizeX()));
-    EXPECT_EQ(png.height(), static_cast<int>(grid.getSizeY()));
+    EXPECT_EQ(png.width(), static_cast<int>(grid.size_x));
+    EXPECT_EQ(png.height(), static_cast<int>(grid.size_y));
 
     ASSERT_TRUE(exportVia("Export map PGM + YAML...", dir.filePath("grid.pgm")));
     const QImage pgm(dir.filePath("grid.pgm"));
@@ -314,11 +314,11 @@ TEST(MainWindowFilesTest, ExportDialogsWriteDecodableFiles) {
         << yaml.toStdString();
     const auto resolution = yamlNumbers(yaml, "resolution");
     ASSERT_EQ(resolution.size(), 1u) << yaml.toStdString();
-    EXPECT_NEAR(resolution[0], grid.getResolution(), 1e-6);
+    EXPECT_NEAR(resolution[0], grid.resolution, 1e-6);
     const auto origin = yamlNumbers(yaml, "origin");
     ASSERT_EQ(origin.size(), 2u) << yaml.toStdString();
-    EXPECT_NEAR(origin[0], grid.getXMin(), 1e-5);
-    EXPECT_NEAR(origin[1], grid.getYMin(), 1e-5);
+    EXPECT_NEAR(origin[0], grid.x_min, 1e-5);
+    EXPECT_NEAR(origin[1], grid.y_min, 1e-5);
     // The origin is the lower-left corner: a pixel of the image maps back onto the same cell.
     const int px = pgm.width() / 2, py = pgm.height() / 3;
     const double x = origin[0] + (px + 0.5) * resolution[0];
@@ -480,10 +480,10 @@ TEST(MainWindowFilesTest, MapImageShowsTheExportedGrid) {
     const exporter::GreyImage full = exporter::rasterizeMap(grid);
     const QImage& shown = frame->map_image;
     ASSERT_EQ(shown.format(), QImage::Format_Grayscale8);
-    const double res = grid.getResolution();
+    const double res = grid.resolution;
     EXPECT_NEAR(frame->map_resolution, res, 1e-6);  // MRPT keeps it as a float
-    const int col0 = static_cast<int>(std::lround((frame->map_x_min - grid.getXMin()) / res));
-    const int row0 = static_cast<int>(std::lround((grid.getYMax() - frame->map_y_max) / res));
+    const int col0 = static_cast<int>(std::lround((frame->map_x_min - grid.x_min) / res));
+    const int row0 = static_cast<int>(std::lround((grid.y_max - frame->map_y_max) / res));
     ASSERT_GE(col0, 0);
     ASSERT_GE(row0, 0);
     ASSERT_LE(col0 + shown.width(), full.width);

@@ -9,7 +9,7 @@
 #include "ScorePanel.h"
 #include "TimingSlack.h"
 
-#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <rbpf/map/GridCells.h>
 
 #include <QAction>
 #include <QComboBox>
@@ -227,8 +227,8 @@ TEST_F(MainWindowTest, Export) {
     const auto shown = window_->shownMap();
     ASSERT_TRUE(shown);
     const auto& grid = *shown;
-    EXPECT_EQ(image.width(), static_cast<int>(grid.getSizeX()));
-    EXPECT_EQ(image.height(), static_cast<int>(grid.getSizeY()));
+    EXPECT_EQ(image.width(), static_cast<int>(grid.size_x));
+    EXPECT_EQ(image.height(), static_cast<int>(grid.size_y));
 
     ASSERT_TRUE(window_->exportMapPgmYaml(dir.filePath("map.pgm")));
     EXPECT_FALSE(QImage(dir.filePath("map.pgm")).isNull());
@@ -413,10 +413,12 @@ TEST_F(MainWindowTest, ScanDrawnOnTheMapWalls) {
         for (int dy = -1; dy <= 1 && !hit; ++dy)
             for (int dx = -1; dx <= 1 && !hit; ++dx) {
                 const int x = cx + dx, y = cy + dy;
-                if (x < 0 || y < 0 || x >= static_cast<int>(grid.getSizeX()) ||
-                    y >= static_cast<int>(grid.getSizeY()))
+                if (x < 0 || y < 0 || x >= static_cast<int>(grid.size_x) ||
+                    y >= static_cast<int>(grid.size_y))
                     continue;
-                hit = grid.getCell(x, y) < 0.35f;  // probability of free < 0.35: occupied
+                hit = map::cellFreeProbability(grid.at(static_cast<std::uint32_t>(x),
+                                                       static_cast<std::uint32_t>(y))) <
+                      0.35f;  // probability of free < 0.35: occupied
             }
         on_wall += hit;
     }

@@ -1,9 +1,9 @@
 #include "TestFiles.h"
 
 #include <rbpf/core/Errors.h>
-#include <rbpf/io/RawlogWriter.h>
 #include <rbpf/io/ScanNormalization.h>
 #include <rbpf/io/Source.h>
+#include <rbpf/mrpt/RawlogWriter.h>
 
 #include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/obs/CObservationOdometry.h>

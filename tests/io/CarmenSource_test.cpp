@@ -3,6 +3,7 @@
 #include <rbpf/core/Errors.h>
 #include <rbpf/io/CarmenLayout.h>
 #include <rbpf/io/Source.h>
+#include <rbpf/mrpt/Observations.h>
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
@@ -60,16 +61,19 @@ void checkTiny(const std::vector<Step>& steps) {
     EXPECT_NEAR(b.odometry.x, 2.0, 1e-12);
     EXPECT_NEAR(b.odometry.theta, 1.0, 1e-12);
     EXPECT_EQ(std::vector<unsigned char>(b.scan.valid), (std::vector<unsigned char>{0, 1, 1, 1}));
-    // The MRPT observation points its beams the same way as the Scan.
+    // The MRPT observation (the step's bytes, read back by MRPT) points its beams the same way
+    // as the Scan.
     ASSERT_TRUE(a.observation);
-    ASSERT_EQ(a.observation->getScanSize(), 4u);
+    const auto obs = observationOf(a);
+    ASSERT_EQ(obs->getScanSize(), 4u);
     for (std::size_t k = 0; k < 4; ++k) {
-        const double obs_angle = a.observation->sensorPose.yaw() + a.observation->getScanAngle(k);
+        const double obs_angle = obs->sensorPose.yaw() + obs->getScanAngle(k);
         EXPECT_NEAR(wrapAngle(obs_angle - (a.scan.sensor_pose.theta + a.scan.angle(k))), 0.0, 1e-6)
             << "beam " << k;
-        EXPECT_EQ(a.observation->getScanRangeValidity(k), a.scan.valid[k] != 0);
+        EXPECT_EQ(obs->getScanRangeValidity(k), a.scan.valid[k] != 0);
     }
-    EXPECT_EQ(a.observation->sensorLabel, "FLASER");
+    EXPECT_EQ(obs->sensorLabel, "FLASER");
+    EXPECT_EQ(a.sensor_label, "FLASER");
 }
 
 TEST(CarmenLayout, EvenCountsStartAtMinus90WithSpacing180OverN) {

@@ -2,9 +2,10 @@
 
 #include <rbpf/core/Errors.h>
 #include <rbpf/io/LogFormat.h>
-#include <rbpf/io/RawlogWriter.h>
 #include <rbpf/io/ScanNormalization.h>
 #include <rbpf/io/Source.h>
+#include <rbpf/mrpt/Observations.h>
+#include <rbpf/mrpt/RawlogWriter.h>
 
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/io/CFileGZOutputStream.h>
@@ -84,8 +85,9 @@ void checkObservationsLog(const std::string& path) {
     EXPECT_FLOAT_EQ(s.scan.max_range, 8.0f);
     EXPECT_DOUBLE_EQ(s.scan.sensor_pose.x, 0.1);
     ASSERT_TRUE(s.observation);
-    EXPECT_TRUE(s.observation->rightToLeft);
-    EXPECT_FALSE(s.observation->getScanRangeValidity(2));
+    const auto obs = observationOf(s);
+    EXPECT_TRUE(obs->rightToLeft);
+    EXPECT_FALSE(obs->getScanRangeValidity(2));
     EXPECT_NEAR(steps[1].odometry.x, 4.0, 1e-9);
     EXPECT_EQ(steps[1].index, 1u);
 }

@@ -1,4 +1,5 @@
 #include <rbpf/io/ScanNormalization.h>
+#include <rbpf/mrpt/Observations.h>
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
 

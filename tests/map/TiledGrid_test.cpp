@@ -1,4 +1,5 @@
 #include <rbpf/map/TiledGrid.h>
+#include <rbpf/mrpt/Grids.h>
 
 #include <gtest/gtest.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
@@ -13,6 +14,7 @@
 using rbpf::Pose2;
 using rbpf::map::OccupancyUpdate;
 using rbpf::map::TiledGrid;
+using rbpf::map::toMrptGrid;
 
 namespace {
 
@@ -213,7 +215,7 @@ TEST(TiledGrid, ConvertsToMrptWithSameResolutionAndCells) {
     TiledGrid g(kRes);
     g.addLogOdds(10, -3, 2.0, 5.0);
     g.addLogOdds(-40, 50, -2.0, 5.0);
-    const auto m = g.toMrpt();
+    const auto m = toMrptGrid(g.toCells());
     ASSERT_TRUE(m);
     EXPECT_NEAR(m->getResolution(), kRes, 1e-6);
     int x0, y0, x1, y1;
@@ -237,7 +239,7 @@ TEST(TiledGrid, ConvertsEveryCellOfAScannedGridToMrpt) {
     const std::vector<unsigned char> valid(ranges.size(), 1);
     g.insertScan({1.0, 1.0, 0.3}, Pose2{}, ranges, valid, -M_PI / 2, M_PI / 180, 30.0, 30.0, {});
     g.addLogOdds(-150, 170, 1.5, 3.5);
-    const auto m = g.toMrpt();
+    const auto m = toMrptGrid(g.toCells());
     ASSERT_TRUE(m);
     using Cell = mrpt::maps::COccupancyGridMap2D::cellType;
     int known = 0, unknown = 0;

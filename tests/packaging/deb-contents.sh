@@ -16,7 +16,8 @@ depends=$(echo "$info" | grep "Depends:" || true)
 for lib in libmrpt-maps libqt5widgets5 libopencv-core libfyaml zlib1g; do
   echo "$depends" | grep -q "$lib" || fail "no dependency on $lib: $depends"
 done
-for f in ./usr/bin/rbpf ./usr/bin/rbpf-studio ./usr/libexec/rbpf-tools ./usr/libexec/rbpf-live \
+for f in ./usr/bin/rbpf ./usr/bin/rbpf-studio ./usr/libexec/rbpf-tools ./usr/libexec/rbpf-lab \
+         ./usr/libexec/rbpf-live ./usr/lib/librbpf-mrpt.so.0.1.0 \
          ./usr/lib/rbpf-studio/plugins/rbpf-plugin-annealed-ga.so \
          ./usr/lib/rbpf-studio/plugins/rbpf-plugin-gaussian-resampling.so \
          ./usr/lib/rbpf-studio/plugins/rbpf-plugin-mrpt-rbpf.so \

@@ -3,6 +3,8 @@
 #include "Datasets.h"
 #include "TempDir.h"
 
+#include <rbpf/map/GridCells.h>
+#include <rbpf/mrpt/Observations.h>
 #include <rbpf/plugin/FilterRegistry.h>
 #include <rbpf/run/Session.h>
 
@@ -38,15 +40,15 @@ TEST(MrptMapFiles, MrptReadsTheGridAndTheSimpleMapBack) {
     const auto grid = std::dynamic_pointer_cast<mrpt::maps::COccupancyGridMap2D>(object);
     ASSERT_TRUE(grid) << "map.gridmap does not hold a COccupancyGridMap2D";
     const auto& map = *final_state->map;
-    ASSERT_EQ(grid->getSizeX(), map.getSizeX());
-    ASSERT_EQ(grid->getSizeY(), map.getSizeY());
-    EXPECT_FLOAT_EQ(grid->getResolution(), map.getResolution());
-    EXPECT_FLOAT_EQ(grid->getXMin(), map.getXMin());
+    ASSERT_EQ(grid->getSizeX(), map.size_x);
+    ASSERT_EQ(grid->getSizeY(), map.size_y);
+    EXPECT_FLOAT_EQ(grid->getResolution(), map.resolution);
+    EXPECT_FLOAT_EQ(grid->getXMin(), map.x_min);
     std::size_t differ = 0, occupied = 0;
-    for (unsigned y = 0; y < map.getSizeY(); ++y)
-        for (unsigned x = 0; x < map.getSizeX(); ++x) {
-            differ += grid->getCell(x, y) != map.getCell(x, y);
-            occupied += map.getCell(x, y) < 0.3f;
+    for (unsigned y = 0; y < map.size_y; ++y)
+        for (unsigned x = 0; x < map.size_x; ++x) {
+            differ += grid->getRow(static_cast<int>(y))[x] != map.at(x, y);
+            occupied += grid->getCell(x, y) < 0.3f;
         }
     EXPECT_EQ(differ, 0u);
     EXPECT_GT(occupied, 100u);
@@ -64,6 +66,9 @@ TEST(MrptMapFiles, MrptReadsTheGridAndTheSimpleMapBack) {
         EXPECT_NEAR(mean.yaw(), path[i].pose.theta, 1e-9) << i;
         const auto scan = frame->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
         ASSERT_TRUE(scan) << i;
-        EXPECT_EQ(scan->getScanSize(), session->record().observations[i]->getScanSize());
+        // The very observation the step carried: MRPT writes it again byte for byte.
+        ASSERT_TRUE(session->record().observations[i]) << i;
+        EXPECT_EQ(io::objectBytes(*scan), *session->record().observations[i]) << i;
+        EXPECT_GT(scan->getScanSize(), 100u) << i;
     }
 }

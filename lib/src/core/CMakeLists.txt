@@ -1,6 +1,7 @@
 target_sources(rbpf_core PRIVATE
   AllocationLimit.cpp
   BinaryStream.cpp
+  SiblingLibrary.cpp
   ThreadPool.cpp
   ConfigValue.cpp
   NumberText.cpp

@@ -3,6 +3,7 @@ target_sources(rbpf_core PRIVATE
   ParamJson.cpp
   TrajectoryWriter.cpp
   MapImage.cpp
+  ImageFile.cpp
   MapFigure.cpp
   OctomapExport.cpp
 )

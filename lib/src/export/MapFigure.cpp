@@ -1,11 +1,10 @@
 #include <rbpf/core/Errors.h>
+#include <rbpf/export/ImageFile.h>
 #include <rbpf/export/MapFigure.h>
 #include <rbpf/export/MapImage.h>
-
-#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <rbpf/map/GridCells.h>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -54,12 +53,12 @@ MapFigureLayout renderMapFigure(const MapFigureInput& input, std::vector<std::ui
     if (!input.grid) throw ConfigError("map figure: no map");
     const auto& grid = *input.grid;
     const GreyImage grey = rasterizeMap(grid);
-    const double res = grid.getResolution();
+    const double res = grid.resolution;
     const auto column = [&](double x) {
-        return static_cast<int>(std::floor((x - grid.getXMin()) / res));
+        return static_cast<int>(std::floor((x - grid.x_min) / res));
     };
     const auto row = [&](double y) {
-        return grey.height - 1 - static_cast<int>(std::floor((y - grid.getYMin()) / res));
+        return grey.height - 1 - static_cast<int>(std::floor((y - grid.y_min) / res));
     };
 
     // What was seen: the known cells and the paths, with a margin.
@@ -110,8 +109,8 @@ MapFigureLayout renderMapFigure(const MapFigureInput& input, std::vector<std::ui
     cv::cvtColor(scaled, map_area, cv::COLOR_GRAY2BGR);
 
     // World metres to figure pixels: the crop's top-left corner is (x_left, y_top).
-    const double x_left = grid.getXMin() + c0 * res;
-    const double y_top = grid.getYMin() + (grey.height - r0) * res;
+    const double x_left = grid.x_min + c0 * res;
+    const double y_top = grid.y_min + (grey.height - r0) * res;
     const auto to_px = [&](double x, double y) {
         return cv::Point2d(kMarginLeft + (x - x_left) * layout.pixels_per_metre,
                            kMarginTop + (y_top - y) * layout.pixels_per_metre);
@@ -203,14 +202,8 @@ MapFigureLayout renderMapFigure(const MapFigureInput& input, std::vector<std::ui
 MapFigureLayout writeMapFigure(const MapFigureInput& input, const std::string& path) {
     std::vector<std::uint8_t> bgr;
     const MapFigureLayout layout = renderMapFigure(input, bgr);
-    const cv::Mat img(layout.height, layout.width, CV_8UC3, bgr.data());
-    bool ok = false;
-    try {
-        ok = cv::imwrite(path, img);
-    } catch (const cv::Exception& e) {
-        throw IoError::at(path, 0, std::string("cannot write image: ") + e.what());
-    }
-    if (!ok) throw IoError::at(path, 0, "cannot write image");
+    writePng(path, layout.width, layout.height, 3, bgr.data(),
+             static_cast<std::size_t>(layout.width) * 3);
     return layout;
 }
 

@@ -1,7 +1,6 @@
 #include <rbpf/core/Errors.h>
 #include <rbpf/export/OctomapExport.h>
-
-#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <rbpf/map/GridCells.h>
 
 #include <algorithm>
 #include <cmath>
@@ -43,10 +42,9 @@ long keyOf(double coordinate, double resolution) {
 /// About 0.6 bytes per cell.
 class ColumnStates {
    public:
-    ColumnStates(const mrpt::maps::COccupancyGridMap2D& grid, const CellGreys& greys, long key_x0,
-                 long key_y0) {
-        const int width = static_cast<int>(grid.getSizeX());
-        const int height = static_cast<int>(grid.getSizeY());
+    ColumnStates(const map::GridCells& grid, const CellGreys& greys, long key_x0, long key_y0) {
+        const int width = static_cast<int>(grid.size_x);
+        const int height = static_cast<int>(grid.size_y);
         levels_.resize(kTreeDepth + 1);
         levels_[0] = {key_x0, key_y0, width, height, {}};
         cells_.assign((static_cast<std::size_t>(width) * static_cast<std::size_t>(height) + 3) / 4,
@@ -190,13 +188,13 @@ class TreeWriter {
 
 }  // namespace
 
-void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path,
+void writeOctomap(const map::GridCells& grid, const std::string& path,
                   const OctomapParams& params) {
     if (!(params.column_height > 0.0) || !std::isfinite(params.column_height))
         throw ConfigError("output.octomap_height: must be a positive number of metres");
     // The images' classification, so map.png and map.bt agree cell for cell.
     const CellGreys greys(params.thresholds);
-    const double res = static_cast<double>(grid.getResolution());
+    const double res = static_cast<double>(grid.resolution);
     const double layers_wanted = std::max(1.0, std::round(params.column_height / res));
     if (layers_wanted > kKeyCount / 2)
         throw ConfigError("output.octomap_height: " + std::to_string(params.column_height) +
@@ -207,8 +205,8 @@ void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string
     // its own voxel; one voxel per cell, keys counted from the first cell's.
     const long kx0 = keyOf(static_cast<double>(grid.idx2x(0)), res);
     const long ky0 = keyOf(static_cast<double>(grid.idx2y(0)), res);
-    if (kx0 < 0 || ky0 < 0 || kx0 + static_cast<long>(grid.getSizeX()) > kKeyCount ||
-        ky0 + static_cast<long>(grid.getSizeY()) > kKeyCount)
+    if (kx0 < 0 || ky0 < 0 || kx0 + static_cast<long>(grid.size_x) > kKeyCount ||
+        ky0 + static_cast<long>(grid.size_y) > kKeyCount)
         throw IoError::at(path, 0,
                           "the map reaches farther from the origin than an OctoMap holds at " +
                               std::to_string(res) + " m (" + std::to_string(kKeyOfZero) +

@@ -4,8 +4,7 @@
 #include <rbpf/filter/ParticleSetCodec.h>
 #include <rbpf/filter/RbpfEngine.h>
 #include <rbpf/filter/Weights.h>
-
-#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <rbpf/map/GridCells.h>
 
 #include <algorithm>
 #include <chrono>
@@ -308,7 +307,7 @@ StepStats RbpfEngine::process(const io::Step& step) {
 
 std::shared_ptr<const Snapshot> RbpfEngine::snapshot() const {
     auto s = buildSnapshot();
-    s->map = s->grid->toMrpt();
+    s->map = std::make_shared<const map::GridCells>(s->grid->toCells());
     return s;
 }
 

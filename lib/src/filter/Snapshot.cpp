@@ -2,13 +2,11 @@
 
 #include <rbpf/map/TiledGrid.h>
 
-#include <mrpt/maps/COccupancyGridMap2D.h>
-
 namespace rbpf::filter {
 
-std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> mapOf(const Snapshot& snapshot) {
+std::shared_ptr<const map::GridCells> mapOf(const Snapshot& snapshot) {
     if (snapshot.map || !snapshot.grid) return snapshot.map;
-    return snapshot.grid->toMrpt();
+    return std::make_shared<const map::GridCells>(snapshot.grid->toCells());
 }
 
 }  // namespace rbpf::filter

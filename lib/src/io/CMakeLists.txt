@@ -4,12 +4,10 @@ target_sources(rbpf_core PRIVATE
   GzStream.cpp
   LogFormat.cpp
   LogSummary.cpp
-  MrptObjectGuard.cpp
+  MrptObjectBytes.cpp
   MrptTime.cpp
   InputGuard.cpp
   OdometryInterpolator.cpp
   OpenSource.cpp
-  RawlogSource.cpp
-  RawlogWriter.cpp
   ScanNormalization.cpp
 )

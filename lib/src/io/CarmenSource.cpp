@@ -3,9 +3,8 @@
 #include <rbpf/core/Errors.h>
 #include <rbpf/core/NumberText.h>
 #include <rbpf/io/CarmenLayout.h>
+#include <rbpf/io/MrptObjectBytes.h>
 #include <rbpf/io/ScanNormalization.h>
-
-#include <mrpt/obs/CObservation2DRangeScan.h>
 
 #include <algorithm>
 #include <cctype>
@@ -117,7 +116,8 @@ void CarmenSource::pushScan(const std::string& label, Scan scan, const Pose2& od
         ++odometry_records_;
     }
     step.timestamp = scan.timestamp;
-    step.observation = makeObservation(scan, label);
+    step.sensor_label = label;
+    step.observation = std::make_shared<const ObjectBytes>(scanObjectBytes(scan, label));
     step.scan = std::move(scan);
     interp_.addScan(std::move(step), line_no_);
     labels_.push_back(label);

@@ -2,8 +2,6 @@
 
 #include <rbpf/core/Errors.h>
 
-#include <mrpt/obs/CObservation2DRangeScan.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -82,7 +80,7 @@ TimedPose InputGuard::odometry(const TimedPose& record, std::size_t line) {
 void InputGuard::scan(Step& step, std::size_t line) {
     checkTime(last_scan_t_, step.timestamp, line, "scan");
     Scan& s = step.scan;
-    const std::string label = step.observation ? step.observation->sensorLabel : std::string();
+    const std::string& label = step.sensor_label;
     const auto [first, inserted] = beams_.emplace(label, s.size());
     if (!inserted && first->second != s.size())
         report(line,

@@ -13,7 +13,7 @@ rbpf_add_library(rbpf_live
     DeviceClock.cpp
     LidarDevice.cpp
     LiveSource.cpp
-  LINK mrpt::hwdrivers)
+  LINK rbpf_mrpt mrpt::hwdrivers)
 
 # rbpf_devsim: the device simulators (Kobuki on a pseudo-terminal, SCIP 2.0, SICK CoLa-A and
 # LMS2xx) and the simulated robot that drives them in a simulated world.

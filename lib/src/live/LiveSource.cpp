@@ -2,6 +2,7 @@
 #include <rbpf/io/OdometryInterpolator.h>
 #include <rbpf/io/ScanNormalization.h>
 #include <rbpf/live/LiveSource.h>
+#include <rbpf/mrpt/Observations.h>
 
 #include <mrpt/core/Clock.h>
 
@@ -92,7 +93,8 @@ void LiveSource::Impl::drain(bool take_scans) {
         step.timestamp = sc.t;
         step.scan = io::normalizeObservation(*sc.obs, opt.source);
         step.scan.timestamp = sc.t;
-        step.observation = sc.obs;
+        step.sensor_label = sc.obs->sensorLabel;
+        step.observation = std::make_shared<const io::ObjectBytes>(io::objectBytes(*sc.obs));
         interpolator.addScan(std::move(step));
     }
     std::lock_guard<std::mutex> lock(mutex);

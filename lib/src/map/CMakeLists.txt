@@ -1,3 +1,4 @@
 target_sources(rbpf_core PRIVATE
+  GridCells.cpp
   TiledGrid.cpp
 )

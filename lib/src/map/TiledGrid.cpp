@@ -2,10 +2,9 @@
 
 #include <rbpf/core/Errors.h>
 
-#include <mrpt/maps/COccupancyGridMap2D.h>
-
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -20,15 +19,15 @@ std::int16_t toRaw(double log_odds) {
     return static_cast<std::int16_t>(std::clamp(v, -32767.0, 32767.0));
 }
 
-// Our int16 log-odds of "occupied" -> MRPT's cell type, built once for every value. MRPT cells
+// Our int16 log-odds of "occupied" -> MRPT's cell value, built once for every value. MRPT cells
 // hold the probability of being free (getCell() is 1 for free space, as in its images).
-const std::vector<mrpt::maps::COccupancyGridMap2D::cellType>& rawToMrptLut() {
+const std::vector<GridCells::Cell>& rawToCellLut() {
     static const auto lut = [] {
-        std::vector<mrpt::maps::COccupancyGridMap2D::cellType> t(65536);
+        std::vector<GridCells::Cell> t(65536);
         for (int r = -32768; r <= 32767; ++r) {
             const double l = r / TiledGrid::kScale;
             const float p_free = static_cast<float>(1.0 / (1.0 + std::exp(l)));
-            t[static_cast<std::size_t>(r + 32768)] = mrpt::maps::COccupancyGridMap2D::p2l(p_free);
+            t[static_cast<std::size_t>(r + 32768)] = freeProbabilityCell(p_free);
         }
         return t;
     }();
@@ -329,26 +328,26 @@ bool TiledGrid::sharesTileWith(const TiledGrid& other, int cx, int cy) const {
     return a != nullptr && a == other.tileOf(cx, cy);
 }
 
-int TiledGrid::mrptCell(std::int16_t raw) {
-    return rawToMrptLut()[static_cast<std::size_t>(raw + 32768)];
+GridCells::Cell TiledGrid::cellValue(std::int16_t raw) {
+    return rawToCellLut()[static_cast<std::size_t>(raw + 32768)];
 }
 
-std::shared_ptr<mrpt::maps::COccupancyGridMap2D> TiledGrid::toMrpt() const {
-    auto out = std::make_shared<mrpt::maps::COccupancyGridMap2D>();
+GridCells TiledGrid::toCells() const {
     int cx0 = 0, cy0 = 0, cx1 = kTileSize, cy1 = kTileSize;
     bounds(cx0, cy0, cx1, cy1);
     const auto res = static_cast<float>(resolution_);
-    out->setSize(static_cast<float>(cx0 * resolution_), static_cast<float>(cx1 * resolution_),
-                 static_cast<float>(cy0 * resolution_), static_cast<float>(cy1 * resolution_), res,
-                 0.5f);
-    // MRPT rounds the bounds to its resolution; map its cells back to ours by their centres.
-    const auto& lut = rawToMrptLut();
-    const int w = static_cast<int>(out->getSizeX()), h = static_cast<int>(out->getSizeY());
-    const int off_x = cellX(out->getXMin() + 0.5 * resolution_);
-    const int off_y = cellY(out->getYMin() + 0.5 * resolution_);
-    // setSize filled every cell with p = 0.5, which is what unallocated tiles hold; only the
-    // allocated tiles are converted, a row of a tile at a time (most of an outdoor map's box
-    // is unexplored).
+    GridCells out = unknownGrid(
+        static_cast<float>(cx0 * resolution_), static_cast<float>(cx1 * resolution_),
+        static_cast<float>(cy0 * resolution_), static_cast<float>(cy1 * resolution_), res);
+    // The bounds are rounded to the resolution as MRPT rounds them; map the cells back to ours
+    // by their centres.
+    const auto& lut = rawToCellLut();
+    const int w = static_cast<int>(out.size_x), h = static_cast<int>(out.size_y);
+    const int off_x = cellX(out.x_min + 0.5 * resolution_);
+    const int off_y = cellY(out.y_min + 0.5 * resolution_);
+    // Every cell starts at p = 0.5, which is what unallocated tiles hold; only the allocated
+    // tiles are converted, a row of a tile at a time (most of an outdoor map's box is
+    // unexplored).
     for (int ty = 0; ty < nty_; ++ty)
         for (int tx = 0; tx < ntx_; ++tx) {
             const Tile* t = tiles_[static_cast<std::size_t>(ty) * ntx_ + tx].get();
@@ -359,7 +358,7 @@ std::shared_ptr<mrpt::maps::COccupancyGridMap2D> TiledGrid::toMrpt() const {
             const int j0 = std::max(0, tile_cy - off_y),
                       j1 = std::min(h, tile_cy + kTileSize - off_y);
             for (int j = j0; j < j1; ++j) {
-                auto* row = out->getRow(j);
+                GridCells::Cell* row = out.row(static_cast<std::uint32_t>(j));
                 const std::int16_t* src =
                     &t->cells[static_cast<std::size_t>(index(off_x + i0, off_y + j))];
                 for (int i = i0; i < i1; ++i)

@@ -11,5 +11,5 @@ rbpf_add_library(rbpf_sim
     Simulator.cpp
     World.cpp
     WorldGenerator.cpp
-  LINK mrpt::io ${OpenCV_LIBS})
+  LINK rbpf_mrpt mrpt::io ${OpenCV_LIBS})
 target_include_directories(rbpf_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

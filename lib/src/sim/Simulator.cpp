@@ -4,7 +4,8 @@
 #include <rbpf/export/MapImage.h>
 #include <rbpf/export/TrajectoryWriter.h>
 #include <rbpf/filter/Random.h>
-#include <rbpf/io/RawlogWriter.h>
+#include <rbpf/mrpt/Grids.h>
+#include <rbpf/mrpt/RawlogWriter.h>
 #include <rbpf/sim/CarmenLogWriter.h>
 #include <rbpf/sim/GroundTruthRelations.h>
 #include <rbpf/sim/WorldGenerator.h>
@@ -111,9 +112,9 @@ SimSummary runSimulation(const SimConfig& c, const std::string& out_dir) {
     const auto loops = loopRelations(truth);
     writeRelations(file("sim.relations"), rel);
     writeRelations(file("sim.loops"), loops);
-    const auto grid = toOccupancyGrid(world);
-    exporter::writeMapPng(*grid, file("map.png"));
-    exporter::writeMapPgmYaml(*grid, file("map.pgm"), file("map.yaml"));
+    const map::GridCells grid = map::toGridCells(*toOccupancyGrid(world));
+    exporter::writeMapPng(grid, file("map.png"));
+    exporter::writeMapPgmYaml(grid, file("map.pgm"), file("map.yaml"));
     std::string wp_text = "# x y (m): the waypoints driven through, in order\n";
     char line[96];
     for (const auto& w : waypoints) {

@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-namespace mrpt::maps {
-class COccupancyGridMap2D;
+namespace rbpf::map {
+struct GridCells;
 }
 
 namespace rbpf::exporter {
 
 struct MapFigureInput {
-    const mrpt::maps::COccupancyGridMap2D* grid = nullptr;
+    const map::GridCells* grid = nullptr;
     std::vector<Pose2> trajectory;  ///< the best particle's path
     std::vector<Pose2> reference;   ///< in the map's frame; empty: none
     std::string title;              ///< the first line above the map (the log's name)

@@ -4,15 +4,15 @@
 #include <string>
 #include <vector>
 
-namespace mrpt::maps {
-class COccupancyGridMap2D;
+namespace rbpf::map {
+struct GridCells;
 }
 
 namespace rbpf::exporter {
 
-/// Trinary classification of a cell by its occupancy probability p_occ = 1 - getCell()
-/// (MRPT stores the probability of being free): occupied when p_occ > occupied_thresh,
-/// free when p_occ < free_thresh, unknown otherwise. Defaults are map_server's.
+/// Trinary classification of a cell by its occupancy probability p_occ = 1 - p_free
+/// (map::cellFreeProbability: MRPT's cells hold the probability of being free): occupied when p_occ
+/// > occupied_thresh, free when p_occ < free_thresh, unknown otherwise. Defaults are map_server's.
 struct MapImageParams {
     double occupied_thresh = 0.65;
     double free_thresh = 0.196;
@@ -35,14 +35,14 @@ struct GreyImage {
     }
 };
 
-/// The grey level of every value a cell of MRPT's grid can hold, computed once: MRPT's own
-/// conversion of the value to a probability, then the thresholds. Throws ConfigError when the
-/// thresholds are not 0 <= free_thresh <= occupied_thresh <= 1.
+/// The grey level of every value a cell of the grid can hold, computed once: MRPT's
+/// conversion of the value to a probability (map::cellFreeProbability), then the thresholds. Throws
+/// ConfigError when the thresholds are not 0 <= free_thresh <= occupied_thresh <= 1.
 class CellGreys {
    public:
     explicit CellGreys(const MapImageParams& params = {});
     /// The grey levels of the cells of row cy (y increasing) of `grid`, into out[0 .. size x).
-    void row(const mrpt::maps::COccupancyGridMap2D& grid, int cy, std::uint8_t* out) const;
+    void row(const map::GridCells& grid, int cy, std::uint8_t* out) const;
 
    private:
     std::vector<std::uint8_t> grey_;  ///< by the cell's value minus the cell type's lowest
@@ -50,18 +50,17 @@ class CellGreys {
 
 /// The grid as trinary grey levels (CellGreys'). Throws ConfigError when the thresholds are not
 /// 0 <= free_thresh <= occupied_thresh <= 1.
-GreyImage rasterizeMap(const mrpt::maps::COccupancyGridMap2D& grid,
-                       const MapImageParams& params = {});
+GreyImage rasterizeMap(const map::GridCells& grid, const MapImageParams& params = {});
 
-/// Writes the grid as a PNG (OpenCV). Throws IoError naming `path` when it cannot be written.
-void writeMapPng(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path,
+/// Writes the grid as an 8-bit grey PNG. Throws IoError naming `path` when it cannot be written.
+void writeMapPng(const map::GridCells& grid, const std::string& path,
                  const MapImageParams& params = {});
 
 /// Writes a ROS map_server pair: a binary PGM and its YAML (image, resolution, origin [x, y, 0.0]
 /// of the lower-left corner, negate 0, the thresholds, mode trinary). The YAML's image entry is
 /// the PGM's file name when both are in the same folder, otherwise the PGM path as given.
 /// Throws IoError naming the file that cannot be written.
-void writeMapPgmYaml(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& pgm_path,
+void writeMapPgmYaml(const map::GridCells& grid, const std::string& pgm_path,
                      const std::string& yaml_path, const MapImageParams& params = {});
 
 }  // namespace rbpf::exporter

@@ -4,8 +4,8 @@
 
 #include <string>
 
-namespace mrpt::maps {
-class COccupancyGridMap2D;
+namespace rbpf::map {
+struct GridCells;
 }
 
 namespace rbpf::exporter {
@@ -23,7 +23,7 @@ struct OctomapParams {
 /// nodes left after pruning). Throws ConfigError for a non-positive or non-finite column_height or
 /// one of more voxels than the tree holds, IoError naming `path` when it cannot be written or the
 /// map reaches beyond OctoMap's key range (32768 voxels either side of the origin).
-void writeOctomap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path,
+void writeOctomap(const map::GridCells& grid, const std::string& path,
                   const OctomapParams& params = {});
 
 }  // namespace rbpf::exporter

@@ -9,12 +9,10 @@
 #include <memory>
 #include <vector>
 
-namespace mrpt::maps {
-class COccupancyGridMap2D;
-}
 namespace rbpf::map {
+struct GridCells;
 class TiledGrid;
-}
+}  // namespace rbpf::map
 
 namespace rbpf::filter {
 
@@ -51,9 +49,9 @@ struct ParticleView {
 struct Snapshot {
     std::size_t step = 0;  ///< number of Steps processed
     double timestamp = 0.0;
-    /// The best particle's map as MRPT's grid; null in a view snapshot (Engine::viewSnapshot)
-    /// of an engine that has `grid` (mapOf() converts it then).
-    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> map;
+    /// The best particle's map as MRPT's grid holds it; null in a view snapshot
+    /// (Engine::viewSnapshot) of an engine that has `grid` (mapOf() converts it then).
+    std::shared_ptr<const rbpf::map::GridCells> map;
     /// The best particle's own grid, sharing its tiles (the grid filters; null for MRPT's RBPF).
     /// A tile that changes later is another tile object: comparing tile pointers finds what
     /// changed since an earlier snapshot.
@@ -64,7 +62,7 @@ struct Snapshot {
     std::vector<TimedPose> odometry;  ///< odometry pose per Step
 };
 
-/// The snapshot's map as MRPT's grid: `map`, or `grid` converted when `map` is null.
-std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> mapOf(const Snapshot& snapshot);
+/// The snapshot's map as MRPT's grid holds it: `map`, or `grid` converted when `map` is null.
+std::shared_ptr<const rbpf::map::GridCells> mapOf(const Snapshot& snapshot);
 
 }  // namespace rbpf::filter

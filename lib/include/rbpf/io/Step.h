@@ -4,13 +4,16 @@
 #include <rbpf/io/Scan.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
-
-namespace mrpt::obs {
-class CObservation2DRangeScan;
-}
+#include <string>
+#include <vector>
 
 namespace rbpf::io {
+
+/// One MRPT object as MRPT's CArchive writes it (class name, version, fields): what MRPT's files
+/// (rawlogs, map.simplemap) hold.
+using ObjectBytes = std::vector<std::uint8_t>;
 
 /// One unit of work for an engine: a scan and the odometry pose interpolated to its time.
 struct Step {
@@ -18,9 +21,11 @@ struct Step {
     double timestamp = 0.0;  ///< seconds (scan time)
     Pose2 odometry;          ///< odometry pose at `timestamp`
     bool has_odometry = false;
-    Scan scan;  ///< normalised scan
-    /// The original MRPT observation (normalised the same way), for writers and viewers.
-    std::shared_ptr<const mrpt::obs::CObservation2DRangeScan> observation;
+    Scan scan;                 ///< normalised scan
+    std::string sensor_label;  ///< the scan's sensor ("" when the log names none)
+    /// The scan as an MRPT CObservation2DRangeScan, serialized (normalised the same way): what
+    /// map.simplemap and rawlogs written from the Step hold. Null when the source gives none.
+    std::shared_ptr<const ObjectBytes> observation;
 };
 
 }  // namespace rbpf::io

@@ -8,10 +8,10 @@
 // (then it takes the last odometry). Devices are owned by the caller and keep reconnecting on
 // their own; their status shows in stats(). progress() is negative (unknown).
 
-#include <rbpf/io/RawlogWriter.h>
 #include <rbpf/io/Source.h>
 #include <rbpf/live/KobukiDriver.h>
 #include <rbpf/live/LidarDevice.h>
+#include <rbpf/mrpt/RawlogWriter.h>
 
 #include <cstdint>
 #include <memory>

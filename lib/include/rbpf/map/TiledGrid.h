@@ -1,6 +1,7 @@
 #pragma once
 
 #include <rbpf/core/Pose2.h>
+#include <rbpf/map/GridCells.h>
 
 #include <array>
 #include <cmath>
@@ -8,10 +9,6 @@
 #include <cstdint>
 #include <memory>
 #include <vector>
-
-namespace mrpt::maps {
-class COccupancyGridMap2D;
-}
 
 namespace rbpf::map {
 
@@ -129,11 +126,12 @@ class TiledGrid {
     static TiledGrid fromTiles(double resolution, double max_extent, const Layout& layout,
                                std::vector<std::shared_ptr<const Tile>> tiles);
 
-    /// The value of MRPT's cell (COccupancyGridMap2D::cellType) a raw cell becomes in toMrpt().
-    static int mrptCell(std::int16_t raw);
+    /// The value of MRPT's cell a raw cell becomes in toCells().
+    static GridCells::Cell cellValue(std::int16_t raw);
 
-    /// The explored area as an MRPT grid of the same resolution (cells unknown stay p = 0.5).
-    std::shared_ptr<mrpt::maps::COccupancyGridMap2D> toMrpt() const;
+    /// The explored area as MRPT's grid holds it, at the same resolution (cells unknown stay
+    /// p = 0.5).
+    GridCells toCells() const;
 
     /// Tile lookup by cell, nullptr when unallocated (for fast read loops).
     const Tile* tileOf(int cx, int cy) const {

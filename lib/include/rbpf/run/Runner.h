@@ -8,10 +8,6 @@
 #include <optional>
 #include <vector>
 
-namespace mrpt::obs {
-class CObservation2DRangeScan;
-}
-
 namespace rbpf::run {
 
 /// What a run has produced so far, one entry per processed Step.
@@ -19,9 +15,9 @@ struct RunRecord {
     std::vector<filter::StepStats> steps;
     std::vector<TimedPose> online;    ///< the best pose as estimated at each step
     std::vector<TimedPose> odometry;  ///< the odometry pose of each step
-    /// The scan of each step as MRPT's observation (shared with the Step; null when the source
-    /// gave none): what map.simplemap pairs with the final path.
-    std::vector<std::shared_ptr<const mrpt::obs::CObservation2DRangeScan>> observations;
+    /// The scan of each step as MRPT's serialized observation (shared with the Step; null when
+    /// the source gave none): what map.simplemap pairs with the final path.
+    std::vector<std::shared_ptr<const io::ObjectBytes>> observations;
 };
 
 /// Drives Steps from a Source through an Engine, one at a time: the one way through the data.

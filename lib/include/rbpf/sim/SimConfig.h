@@ -1,6 +1,6 @@
 #pragma once
 
-#include <rbpf/io/RawlogWriter.h>
+#include <rbpf/mrpt/RawlogWriter.h>
 #include <rbpf/sim/Lidar.h>
 #include <rbpf/sim/Odometry.h>
 #include <rbpf/sim/RobotPath.h>

@@ -5,7 +5,7 @@
 #include <rbpf/core/AllocationLimit.h>
 #include <rbpf/core/Errors.h>
 #include <rbpf/io/MrptTime.h>
-#include <rbpf/io/ScanNormalization.h>
+#include <rbpf/mrpt/Observations.h>
 
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -90,7 +90,8 @@ void RawlogSource::handleObservation(mrpt::obs::CObservation& obs) {
         odometry_kind_ = OdometryKind::Actions;
         interp_.addOdometry({step.timestamp, accumulated_}, records_);
     }
-    step.observation = std::move(copy);
+    step.sensor_label = laser->sensorLabel;
+    step.observation = std::make_shared<const ObjectBytes>(objectBytes(*copy));
     labels_.push_back(laser->sensorLabel);
     interp_.addScan(std::move(step), records_);
     ++scans_seen_;

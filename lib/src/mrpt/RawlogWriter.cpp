@@ -1,9 +1,9 @@
-#include <rbpf/io/RawlogWriter.h>
+#include <rbpf/mrpt/RawlogWriter.h>
 
 #include "GzStream.h"
 
 #include <rbpf/core/Errors.h>
-#include <rbpf/io/ScanNormalization.h>
+#include <rbpf/mrpt/Observations.h>
 
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -35,9 +35,7 @@ RawlogWriter::~RawlogWriter() = default;
 
 void RawlogWriter::write(const Step& step) {
     if (!impl_) throw IoError::at(path_, 0, "write after close");
-    auto scan = step.observation
-                    ? std::make_shared<mrpt::obs::CObservation2DRangeScan>(*step.observation)
-                    : makeObservation(step.scan, "LASER");
+    auto scan = step.observation ? observationOf(step) : makeObservation(step.scan, "LASER");
     const auto stamp = mrpt::Clock::fromDouble(step.timestamp);
     scan->timestamp = stamp;
     const mrpt::poses::CPose2D odometry(step.odometry.x, step.odometry.y, step.odometry.theta);
