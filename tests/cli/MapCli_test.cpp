@@ -139,6 +139,24 @@ TEST(MapCli, ACarmenLogIsMappedWithoutMrptsObservationAndMapLibraries) {
         EXPECT_NE(rawlog.find(needed), std::string::npos) << needed << " not loaded for a rawlog";
 }
 
+// The files are written side by side on the filter's threads: the same bytes for any count.
+TEST(MapCli, EveryOutputIsTheSameWrittenOnOneThreadOrFour) {
+    const TempDir dir;
+    for (const char* threads : {"1", "4"}) {
+        const auto r = runCommand(rbpfExe() + " map " + shellQuote(kRadish + "aces.clf.gz") +
+                                  " --particles 4 --quiet --set threads=" + threads + " --out " +
+                                  shellQuote(dir.file(threads)));
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    for (const char* f : {"map.png", "map.pgm", "map.yaml", "map.bt", "map.gridmap",
+                          "map-figure.png", "map.simplemap", "trajectory.txt", "trajectory.tum",
+                          "trajectory-online.txt", "odometry.txt"}) {
+        const std::string one = readFile(dir.file("1") + "/" + f);
+        EXPECT_FALSE(one.empty()) << f;
+        EXPECT_EQ(one, readFile(dir.file("4") + "/" + f)) << f;
+    }
+}
+
 TEST(MapCli, SameSeedSameTrajectoryBitForBit) {
     const TempDir dir;
     const fs::path a = dir.dir() / "a", b = dir.dir() / "b", c = dir.dir() / "c";

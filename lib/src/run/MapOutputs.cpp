@@ -1,4 +1,5 @@
 #include <rbpf/core/Errors.h>
+#include <rbpf/core/ThreadPool.h>
 #include <rbpf/eval/Ate.h>
 #include <rbpf/eval/TrajectoryIO.h>
 #include <rbpf/export/MapFigure.h>
@@ -8,9 +9,11 @@
 #include <rbpf/export/TrajectoryWriter.h>
 #include <rbpf/run/MapOutputs.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -52,7 +55,8 @@ void writeFigure(const std::string& path, const filter::Snapshot& final_state,
 }  // namespace
 
 void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state,
-                     const RunRecord& record, const MapConfig& config, const std::string& input) {
+                     const RunRecord& record, const MapConfig& config, const std::string& input,
+                     unsigned threads) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir))
@@ -60,43 +64,50 @@ void writeMapOutputs(const std::string& dir, const filter::Snapshot& final_state
     const auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
 
     if (!final_state.map) throw RuntimeError("the engine's final snapshot has no map");
-    // Every file is tried: one that cannot be written (a map too large for OctoMap's key range, a
-    // full disk part-way) does not cost the others; the failures are reported together.
-    std::vector<std::string> failures;
-    const auto attempt = [&](const auto& write) {
-        try {
-            write();
-        } catch (const IoError& e) {
-            failures.push_back(e.what());
-        } catch (const ConfigError& e) {
-            failures.push_back(e.what());
-        }
-    };
     const auto& grid = *final_state.map;
-    attempt([&] { exporter::writeMapPng(grid, file("map.png")); });
-    attempt([&] { exporter::writeMapPgmYaml(grid, file("map.pgm"), file("map.yaml")); });
+    std::vector<std::function<void()>> writes;
+    writes.emplace_back([&] { exporter::writeMapPng(grid, file("map.png")); });
+    writes.emplace_back(
+        [&] { exporter::writeMapPgmYaml(grid, file("map.pgm"), file("map.yaml")); });
     if (config.write_octomap)
-        attempt([&] {
+        writes.emplace_back([&] {
             exporter::OctomapParams octo;
             octo.column_height = config.octomap_height;
             exporter::writeOctomap(grid, file("map.bt"), octo);
         });
-    attempt([&] { exporter::writeGridmap(grid, file("map.gridmap")); });
-    attempt([&] { writeFigure(file("map-figure.png"), final_state, config, input); });
+    writes.emplace_back([&] { exporter::writeGridmap(grid, file("map.gridmap")); });
+    writes.emplace_back([&] { writeFigure(file("map-figure.png"), final_state, config, input); });
     // The final path pairs with the scans when it has one pose per step (every filter's does).
     if (final_state.best_path.size() == record.observations.size())
-        attempt([&] {
+        writes.emplace_back([&] {
             exporter::writeSimplemap(final_state.best_path, record.observations,
                                      file("map.simplemap"));
         });
-    attempt([&] { exporter::writeTrajectory(file("trajectory.txt"), final_state.best_path); });
-    attempt([&] { exporter::writeTum(file("trajectory.tum"), final_state.best_path); });
-    attempt([&] { exporter::writeTrajectory(file("trajectory-online.txt"), record.online); });
-    attempt([&] { exporter::writeTrajectory(file("odometry.txt"), record.odometry); });
-    if (failures.empty()) return;
-    std::string message = failures.front();
-    for (std::size_t i = 1; i < failures.size(); ++i) message += "; " + failures[i];
-    throw IoError(message);
+    writes.emplace_back(
+        [&] { exporter::writeTrajectory(file("trajectory.txt"), final_state.best_path); });
+    writes.emplace_back([&] { exporter::writeTum(file("trajectory.tum"), final_state.best_path); });
+    writes.emplace_back(
+        [&] { exporter::writeTrajectory(file("trajectory-online.txt"), record.online); });
+    writes.emplace_back([&] { exporter::writeTrajectory(file("odometry.txt"), record.odometry); });
+
+    // Every file is tried: one that cannot be written (a map too large for OctoMap's key range, a
+    // full disk part-way) does not cost the others; the failures are reported together.
+    std::vector<std::string> failures(writes.size());
+    ThreadPool pool(
+        std::min<unsigned>(ThreadPool::resolve(threads), static_cast<unsigned>(writes.size())));
+    pool.forEach(writes.size(), [&](std::size_t i) {
+        try {
+            writes[i]();
+        } catch (const IoError& e) {
+            failures[i] = e.what();
+        } catch (const ConfigError& e) {
+            failures[i] = e.what();
+        }
+    });
+    std::string message;
+    for (const std::string& f : failures)
+        if (!f.empty()) message += (message.empty() ? "" : "; ") + f;
+    if (!message.empty()) throw IoError(message);
 }
 
 }  // namespace rbpf::run

@@ -340,7 +340,11 @@ void Session::finish(const std::string& dir, bool release_filter) {
     // (a live run's recording): they are written, then the failure is reported.
     std::string outputs_error;
     try {
-        writeMapOutputs(dir, *final_state, runner_->record(), config_, input_);
+        // On the filter's threads (its `threads` parameter; one per core for a filter without).
+        const auto& values = params_.values();
+        const unsigned threads =
+            values.count("threads") ? static_cast<unsigned>(params_.getInt("threads")) : 0u;
+        writeMapOutputs(dir, *final_state, runner_->record(), config_, input_, threads);
     } catch (const IoError& e) {
         outputs_error = e.what();
     }
