@@ -258,6 +258,37 @@ TEST(BenchCli, APeerRunsOnTheSameLogMeasuredAndScoredBesideTheFilters) {
 
 // freiburg-101 twice, as recorded and with its reference as the odometry, through `basic` with
 // one particle and no motion noise, which follows whatever odometry it is given.
+// A run's peak memory is its own whether `rbpf bench` starts it or a shell does: getrusage's
+// peak would carry the bench's own size (about 20 MB more) into every run it starts.
+TEST(BenchCli, ARunsPeakMemoryIsTheSameStartedByTheBenchOrAlone) {
+    const TempDir dir;
+    std::ofstream spec(dir.dir() / "one.yaml");
+    spec << "datasets_dir: " << RBPF_DATASETS_DIR
+         << "\nname: one\ndescription: one run\ndatasets:\n  - radish: aces\n"
+            "filters:\n  - annealed-ga\nparticles: [1]\nseeds: [1]\n";
+    spec.close();
+    const auto bench = runCommand(rbpf::test::rbpfExe() + " bench " +
+                                  shellQuote((dir.dir() / "one.yaml").string()) + " --out " +
+                                  shellQuote((dir.dir() / "out").string()) + " -j 1 --quiet");
+    ASSERT_EQ(bench.exit_code, 0) << bench.output;
+    const auto alone =
+        runCommand(rbpf::test::rbpfExe() + " map " +
+                   shellQuote(std::string(RBPF_DATASETS_DIR) + "/radish/aces.clf.gz") +
+                   " --filter annealed-ga --particles 1 --seed 1 --quiet --out " +
+                   shellQuote((dir.dir() / "alone").string()));
+    ASSERT_EQ(alone.exit_code, 0) << alone.output;
+    const auto peak = [](const fs::path& report) {
+        const std::string text = readFile(report);
+        const auto at = text.find("\"peak_rss_bytes\":");
+        EXPECT_NE(at, std::string::npos) << report;
+        return at == std::string::npos ? 0.0 : std::stod(text.substr(at + 17));
+    };
+    const double by_bench = peak(dir.dir() / "out/runs/aces/annealed-ga/N1/s1/report.json");
+    const double by_itself = peak(dir.dir() / "alone/report.json");
+    EXPECT_GT(by_itself, 5e6);
+    EXPECT_NEAR(by_bench, by_itself, 0.1 * by_itself);
+}
+
 TEST(BenchCli, ReferenceOdometryDatasetsRunOnTheReferencePoses) {
     const TempDir scratch;
     const fs::path& dir = scratch.dir();

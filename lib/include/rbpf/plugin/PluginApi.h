@@ -70,7 +70,9 @@
 ///    writeState, readState), and map::TiledGrid's tiles carry their occupied bits.
 /// 4: map::TiledGrid carries a content id and filter::LikelihoodField an id (the likelihood's
 ///    per-thread cache of distances), so both changed size.
-inline constexpr std::uint32_t kRbpfPluginAbiVersion = 4;
+/// 5: io::Step carries the scan's sensor label and its MRPT observation as serialized bytes, and
+///    filter::Snapshot's map is a map::GridCells, not MRPT's grid.
+inline constexpr std::uint32_t kRbpfPluginAbiVersion = 5;
 
 extern "C" {
 
