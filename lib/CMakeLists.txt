@@ -59,4 +59,4 @@ install(TARGETS rbpf_core EXPORT rbpfTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The core's public headers (what plugins build against); the other libraries' stay in the tree.
 install(DIRECTORY include/rbpf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  PATTERN "live" EXCLUDE PATTERN "sim" EXCLUDE PATTERN "bench" EXCLUDE)
+  PATTERN "live" EXCLUDE PATTERN "sim" EXCLUDE PATTERN "bench" EXCLUDE PATTERN "mrpt" EXCLUDE)
