@@ -17,10 +17,10 @@ using Cell = map::GridCells::Cell;
 constexpr int kCellMin = std::numeric_limits<Cell>::min();
 constexpr int kCellMax = std::numeric_limits<Cell>::max();
 
-/// rasterizeMap's classification of every raw cell value (the same float probability from
-/// map::cellFreeProbability, the same default thresholds), reduced to ranges: p_occ falls as the
-/// raw log-odds rise, so the unknown values form one interval [lo, hi], occupied lies below it and
-/// free above. One compare per cell instead of a probability conversion.
+/// rasterizeMap's classification of every raw cell value (exporter::CellGreys' at the default
+/// thresholds), reduced to ranges: p_occ falls as the raw log-odds rise, so the unknown values
+/// form one interval [lo, hi], occupied lies below it and free above. One compare per cell
+/// instead of a probability conversion.
 struct Classifier {
     int lo = 0, hi = -1;  ///< raw values classified unknown
     std::uint8_t below = exporter::kGreyOccupied, above = exporter::kGreyFree;
@@ -28,17 +28,11 @@ struct Classifier {
     bool intervals = true;  ///< lut[] has the three-range shape above (it always should)
 
     Classifier() {
-        const exporter::MapImageParams params;
+        const exporter::CellGreys greys;  // the default thresholds, as the map files have them
         lo = kCellMax + 1;
         hi = kCellMin - 1;
         for (int v = kCellMin; v <= kCellMax; ++v) {
-            const double p_occ =
-                1.0 - static_cast<double>(map::cellFreeProbability(static_cast<Cell>(v)));
-            std::uint8_t grey = exporter::kGreyUnknown;
-            if (p_occ > params.occupied_thresh)
-                grey = exporter::kGreyOccupied;
-            else if (p_occ < params.free_thresh)
-                grey = exporter::kGreyFree;
+            const std::uint8_t grey = greys.grey(static_cast<Cell>(v));
             lut[static_cast<std::size_t>(v - kCellMin)] = grey;
             if (grey == exporter::kGreyUnknown) {
                 lo = std::min(lo, v);

@@ -11,7 +11,6 @@
 #include <mrpt/core/Clock.h>
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/io/CFileGZOutputStream.h>
-#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -37,15 +36,6 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
-
-// What MRPT's CArchive writes for `object`.
-ObjectBytes mrptBytes(const mrpt::serialization::CSerializable& object) {
-    mrpt::io::CMemoryStream buffer;
-    auto archive = mrpt::serialization::archiveFrom(buffer);
-    archive << object;
-    const auto* data = static_cast<const std::uint8_t*>(buffer.getRawBufferData());
-    return ObjectBytes(data, data + buffer.getTotalBytesCount());
-}
 
 // "" when the two are equal, else their sizes and the first byte where they part.
 std::string difference(const ObjectBytes& ours, const ObjectBytes& mrpt) {
@@ -212,7 +202,7 @@ TEST(MrptObjectBytes, TimestampsAreMrptsClockFromDouble) {
 TEST(MrptObjectBytes, TheScanIsTheBytesMrptWritesForItsObservation) {
     for (const auto& [scan, label] : scans())
         EXPECT_EQ(difference(io::scanObjectBytes(scan, label),
-                             mrptBytes(*io::makeObservation(scan, label))),
+                             io::objectBytes(*io::makeObservation(scan, label))),
                   "")
             << scan.size() << " beams at t = " << scan.timestamp << ", label \"" << label << "\"";
 }
@@ -228,8 +218,8 @@ TEST(MrptObjectBytes, TheScanIsMrptsBytesForAnySensorPoseAndTime) {
     for (int i = 0; i < 3000; ++i) {
         const auto scan = scanOf(static_cast<std::size_t>(i % 6), seconds(rng),
                                  {metres(rng), metres(rng), angle(rng)}, first(rng), step(rng));
-        const std::string d =
-            difference(io::scanObjectBytes(scan, "L"), mrptBytes(*io::makeObservation(scan, "L")));
+        const std::string d = difference(io::scanObjectBytes(scan, "L"),
+                                         io::objectBytes(*io::makeObservation(scan, "L")));
         if (!d.empty() && ++differ <= 5)
             ADD_FAILURE() << d << " (theta " << scan.sensor_pose.theta << ", angle_min "
                           << scan.angle_min << ", t " << scan.timestamp << ")";
@@ -259,7 +249,7 @@ TEST(MrptObjectBytes, AGridsBoundsAreTheOnesMrptsSetSizeGives) {
 
 TEST(MrptObjectBytes, TheGridIsTheBytesMrptWritesForItsMap) {
     for (const auto& grid : grids())
-        EXPECT_EQ(difference(io::gridObjectBytes(grid), mrptBytes(mrptGrid(grid))), "")
+        EXPECT_EQ(difference(io::gridObjectBytes(grid), io::objectBytes(mrptGrid(grid))), "")
             << grid.size_x << " x " << grid.size_y << " at (" << grid.x_min << ", " << grid.y_min
             << ")";
 }
@@ -321,7 +311,7 @@ TEST(MrptObjectBytes, MrptReadsTheSimplemapBackAsItWouldHaveWrittenIt) {
             continue;
         }
         bytes.push_back(std::make_shared<const ObjectBytes>(
-            i % 2 ? mrptBytes(*obs) : io::scanObjectBytes(all[i].scan, all[i].label)));
+            i % 2 ? io::objectBytes(*obs) : io::scanObjectBytes(all[i].scan, all[i].label)));
         observations.push_back(obs);
     }
     TempDir dir;

@@ -43,6 +43,11 @@ CellGreys::CellGreys(const MapImageParams& params) {
     }
 }
 
+std::uint8_t CellGreys::grey(std::int8_t value) const {
+    constexpr int lowest = std::numeric_limits<map::GridCells::Cell>::min();
+    return grey_[static_cast<std::size_t>(static_cast<int>(value) - lowest)];
+}
+
 void CellGreys::row(const map::GridCells& grid, int cy, std::uint8_t* out) const {
     using Cell = map::GridCells::Cell;
     constexpr int lowest = std::numeric_limits<Cell>::min();

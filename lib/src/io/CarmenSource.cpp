@@ -120,7 +120,7 @@ void CarmenSource::pushScan(const std::string& label, Scan scan, const Pose2& od
     step.observation = std::make_shared<const ObjectBytes>(scanObjectBytes(scan, label));
     step.scan = std::move(scan);
     interp_.addScan(std::move(step), line_no_);
-    labels_.push_back(label);
+    ++scans_read_;
 }
 
 void CarmenSource::parseLine(const std::vector<std::string>& tok) {
@@ -227,28 +227,21 @@ bool CarmenSource::readRecord() {
         ++line_no_;
         split(line, tok);
         if (tok.empty() || tok[0][0] == '#') continue;
-        const std::size_t before = labels_.size();
+        const std::size_t before = scans_read_;
         parseLine(tok);
-        if (labels_.size() != before || tok[0] == "ODOM") return true;
+        if (scans_read_ != before || tok[0] == "ODOM") return true;
     }
     return false;
 }
 
 std::optional<Step> CarmenSource::next() {
-    while (!interp_.hasReady()) {
-        if (!readRecord()) {
-            interp_.finish();
-            break;
-        }
-    }
-    auto step = interp_.pop();
+    auto step = interp_.next([this] { return readRecord(); });
     if (!step) {
         if (returned_ == 0) throw IoError::at(path_, 0, "no laser scans in this CARMEN log");
         return std::nullopt;
     }
     ++returned_;
-    last_label_ = labels_.front();
-    labels_.pop_front();
+    last_label_ = step->sensor_label;
     return step;
 }
 

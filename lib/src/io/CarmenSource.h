@@ -7,7 +7,6 @@
 
 #include <rbpf/io/OdometryInterpolator.h>
 
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,7 +47,7 @@ class CarmenSource : public FileSource {
     std::size_t odometry_records_ = 0;
     bool has_odom_lines_ = false;  ///< ODOM lines with increasing times, interpolated at scans
     Laser front_, rear_;
-    std::deque<std::string> labels_;  // label per pending scan, in order
+    std::size_t scans_read_ = 0;  ///< laser lines parsed into Steps
     std::string last_label_;
 };
 

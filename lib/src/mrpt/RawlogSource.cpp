@@ -92,7 +92,6 @@ void RawlogSource::handleObservation(mrpt::obs::CObservation& obs) {
     }
     step.sensor_label = laser->sensorLabel;
     step.observation = std::make_shared<const ObjectBytes>(objectBytes(*copy));
-    labels_.push_back(laser->sensorLabel);
     interp_.addScan(std::move(step), records_);
     ++scans_seen_;
 }
@@ -179,13 +178,7 @@ bool RawlogSource::readRecord() {
 }
 
 std::optional<Step> RawlogSource::next() {
-    while (!interp_.hasReady()) {
-        if (!readRecord()) {
-            interp_.finish();
-            break;
-        }
-    }
-    auto step = interp_.pop();
+    auto step = interp_.next([this] { return readRecord(); });
     if (!step) {
         if (scans_seen_ == 0)
             throw IoError::at(path_, 0,
@@ -193,8 +186,7 @@ std::optional<Step> RawlogSource::next() {
                                   std::to_string(records_) + " records");
         return std::nullopt;
     }
-    last_label_ = labels_.front();
-    labels_.pop_front();
+    last_label_ = step->sensor_label;
     return step;
 }
 

@@ -47,7 +47,6 @@ class RawlogSource : public FileSource {
     GzInputStream in_;
     OdometryInterpolator interp_;
     std::deque<mrpt::serialization::CSerializable::Ptr> queued_;  // from a CRawlog container
-    std::deque<std::string> labels_;
     std::size_t records_ = 0;
     std::size_t scans_seen_ = 0;
     std::size_t odometry_records_ = 0;

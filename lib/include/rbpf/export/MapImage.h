@@ -41,6 +41,8 @@ struct GreyImage {
 class CellGreys {
    public:
     explicit CellGreys(const MapImageParams& params = {});
+    /// The grey level of one cell value.
+    std::uint8_t grey(std::int8_t value) const;
     /// The grey levels of the cells of row cy (y increasing) of `grid`, into out[0 .. size x).
     void row(const map::GridCells& grid, int cy, std::uint8_t* out) const;
 

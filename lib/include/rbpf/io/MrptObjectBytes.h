@@ -25,7 +25,6 @@ class MrptArchiveWriter {
     explicit MrptArchiveWriter(ObjectBytes& out) : out_(out) {}
 
     void u8(std::uint8_t v) { out_.push_back(v); }
-    void i8(std::int8_t v) { u8(static_cast<std::uint8_t>(v)); }
     void u16(std::uint16_t v);
     void u32(std::uint32_t v);
     void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
@@ -45,8 +44,6 @@ class MrptArchiveWriter {
     void beginObject(const std::string& class_name, std::uint8_t version);
     /// An object's end marker.
     void endObject() { u8(kEndOfObject); }
-    /// An object already written whole (header to end marker), copied as it is.
-    void object(const ObjectBytes& whole) { bytes(whole.data(), whole.size()); }
 
     /// The byte MRPT writes after every object's fields.
     static constexpr std::uint8_t kEndOfObject = 0x88;

@@ -35,6 +35,18 @@ class OdometryInterpolator {
     bool hasReady() const;
     /// The next ready Step, or nullopt.
     std::optional<Step> pop();
+    /// The next Step, calling `read` (false at the end of the input) for records until one is
+    /// ready; nullopt once the input ended and every Step was returned. A source's next().
+    template <class Read>
+    std::optional<Step> next(const Read& read) {
+        while (!hasReady()) {
+            if (!read()) {
+                finish();
+                break;
+            }
+        }
+        return pop();
+    }
 
     std::size_t odometryCount() const { return odometry_count_; }
 
