@@ -31,7 +31,7 @@ CellGreys::CellGreys(const MapImageParams& params) {
     constexpr int highest = std::numeric_limits<Cell>::max();
     grey_.resize(static_cast<std::size_t>(highest - lowest + 1));
     for (int v = lowest; v <= highest; ++v) {
-        // MRPT stores the probability of being free: p_occ = 1 - getCell().
+        // MRPT stores the probability of being free: p_occ = 1 - p_free.
         const double p_occ =
             1.0 - static_cast<double>(map::cellFreeProbability(static_cast<Cell>(v)));
         std::uint8_t grey = kGreyUnknown;
@@ -49,12 +49,9 @@ std::uint8_t CellGreys::grey(std::int8_t value) const {
 }
 
 void CellGreys::row(const map::GridCells& grid, int cy, std::uint8_t* out) const {
-    using Cell = map::GridCells::Cell;
-    constexpr int lowest = std::numeric_limits<Cell>::min();
-    const Cell* cells = grid.row(static_cast<std::uint32_t>(cy));
+    const map::GridCells::Cell* cells = grid.row(static_cast<std::uint32_t>(cy));
     const int width = static_cast<int>(grid.size_x);
-    for (int cx = 0; cx < width; ++cx)
-        out[cx] = grey_[static_cast<std::size_t>(static_cast<int>(cells[cx]) - lowest)];
+    for (int cx = 0; cx < width; ++cx) out[cx] = grey(cells[cx]);
 }
 
 GreyImage rasterizeMap(const map::GridCells& grid, const MapImageParams& params) {
