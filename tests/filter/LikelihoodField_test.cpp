@@ -194,3 +194,62 @@ TEST(TiledGrid, FloorToIntIsTheFloor) {
     for (const double v : values)
         ASSERT_EQ(TiledGrid::floorToInt(v), static_cast<int>(std::floor(v))) << v;
 }
+
+// The lattice form must give, pose for pose, the very number the single-pose form gives: on
+// lattices whose poses lie a fraction of a cell apart (the proposal's grid, where most of the
+// points' cells repeat), a cell or more apart, with repeated or unordered coordinates, and
+// after the memo was last filled from another grid.
+TEST(LikelihoodField, EveryPoseOfALatticeHasTheLogLikelihoodOfThatPoseAlone) {
+    rbpf::filter::Random rng(17);
+    TiledGrid g(kRes), other(kRes);
+    for (int cy = -80; cy < 80; ++cy)
+        for (int cx = -80; cx < 80; ++cx) {
+            if (rng.uniform() < 0.04) g.addLogOdds(cx, cy, 1.0, 3.5);
+            if (rng.uniform() < 0.04) other.addLogOdds(cx, cy, 1.0, 3.5);
+        }
+    LikelihoodParams p;
+    p.lambda = 0.6;
+    const LikelihoodField lf(p, kRes);
+    rbpf::filter::ScanPoints pts;
+    for (int k = 0; k < 60; ++k) {
+        const double a = rng.uniform(-1.5, 1.5), r = rng.uniform(0.3, 3.0);
+        pts.x.push_back(r * std::cos(a));
+        pts.y.push_back(r * std::sin(a));
+    }
+    const auto axis = [&](double centre, double step, int n) {
+        std::vector<double> v;
+        for (int i = 0; i < n; ++i) v.push_back(centre - step * (n / 2) + step * i);
+        return v;
+    };
+    std::vector<rbpf::filter::PoseLattice> lattices;
+    for (const double step : {0.0125, 0.025, 0.05, 0.11})
+        lattices.push_back({axis(rng.uniform(-0.5, 0.5), step, 5),
+                            axis(rng.uniform(-0.5, 0.5), step, 5), axis(0.3, 0.025, 5)});
+    lattices.push_back({{0.1, 0.1, -0.3, 0.1}, {0.2}, {0.0, 3.1, 0.0}});  // repeats, unordered
+    lattices.push_back({{0.01}, {0.02}, {0.03}});
+    lattices.push_back({{}, {0.0}, {0.0}});  // no poses
+    std::vector<double> out;
+    for (const auto& lattice : lattices) {
+        lf.logLikelihood(other, pts, Pose2{});  // the memo holds the other grid's cells
+        lf.logLikelihood(g, pts, lattice, out);
+        const std::vector<Pose2> poses = lattice.poses();
+        ASSERT_EQ(out.size(), lattice.size());
+        ASSERT_EQ(poses.size(), lattice.size());
+        for (std::size_t n = 0; n < poses.size(); ++n) {
+            ASSERT_EQ(out[n], lf.logLikelihood(g, pts, poses[n])) << "pose " << n;
+            ASSERT_EQ(out[n], sumOfTerms(lf, g, pts, poses[n])) << "pose " << n;
+        }
+    }
+    // The poses are the lattice's in its order: x slowest, heading fastest.
+    const rbpf::filter::PoseLattice small{{1, 2}, {3, 4, 5}, {6, 7}};
+    const std::vector<Pose2> poses = small.poses();
+    ASSERT_EQ(poses.size(), 12u);
+    EXPECT_EQ(poses[(1 * 3 + 2) * 2 + 1].x, 2);
+    EXPECT_EQ(poses[(1 * 3 + 2) * 2 + 1].y, 5);
+    EXPECT_EQ(poses[(1 * 3 + 2) * 2 + 1].theta, 7);
+    EXPECT_EQ(poses[1].theta, 7);
+    EXPECT_EQ(poses[2].y, 4);
+    // Empty points: every pose's sum is 0.
+    lf.logLikelihood(g, rbpf::filter::ScanPoints{}, small, out);
+    EXPECT_EQ(out, std::vector<double>(12, 0.0));
+}

@@ -185,11 +185,31 @@ double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& 
                      pose.y + s * points.x[k] + c * points.y[k]);
 }
 
+namespace {
+
+/// The calling thread's cell memo (logLikelihood's), made on its first use.
+template <class Memo>
+Memo& threadMemo() {
+    thread_local std::unique_ptr<Memo> memo;
+    if (!memo) memo = std::make_unique<Memo>();
+    return *memo;
+}
+
+}  // namespace
+
+std::vector<Pose2> PoseLattice::poses() const {
+    std::vector<Pose2> out;
+    out.reserve(size());
+    for (const double px : x)
+        for (const double py : y)
+            for (const double pt : theta) out.push_back({px, py, pt});
+    return out;
+}
+
 double LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
                                       const Pose2& pose) const {
     // The hottest loop of every filter.
-    thread_local std::unique_ptr<CellMemo> memo;
-    if (!memo) memo = std::make_unique<CellMemo>();
+    CellMemo* const memo = &threadMemo<CellMemo>();
     memo->bind(grid.contentId(), id_);
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     double sum = 0.0;
@@ -199,6 +219,46 @@ double LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoin
         sum += termOfD2(memo->d2(cx, cy, [&] { return nearestD2(grid, cx, cy); }));
     }
     return p_.lambda * sum;
+}
+
+void LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
+                                    const PoseLattice& lattice, std::vector<double>& out) const {
+    // The proposal's grid: most of the likelihood's evaluations. At one heading a point's world
+    // x depends on the pose's x alone and its y on the pose's y alone, with the very expressions
+    // of the single-pose loop; poses a fraction of a cell apart put it in the same cell, whose
+    // term is then taken once. Each pose's sum adds the same terms in the same order.
+    CellMemo& memo = threadMemo<CellMemo>();
+    memo.bind(grid.contentId(), id_);
+    const std::size_t nx = lattice.x.size(), ny = lattice.y.size(), nt = lattice.theta.size();
+    out.assign(lattice.size(), 0.0);
+    thread_local std::vector<int> cxs, cys;
+    thread_local std::vector<double> column;  // the terms of one cell column, by y
+    cxs.resize(nx);
+    cys.resize(ny);
+    column.resize(ny);
+    for (std::size_t k = 0; k < nt; ++k) {
+        const double c = std::cos(lattice.theta[k]), s = std::sin(lattice.theta[k]);
+        for (std::size_t q = 0; q < points.size(); ++q) {
+            for (std::size_t i = 0; i < nx; ++i)
+                cxs[i] = grid.cellX(lattice.x[i] + c * points.x[q] - s * points.y[q]);
+            for (std::size_t j = 0; j < ny; ++j)
+                cys[j] = grid.cellY(lattice.y[j] + s * points.x[q] + c * points.y[q]);
+            for (std::size_t i = 0; i < nx; ++i) {
+                const int cx = cxs[i];
+                if (i == 0 || cx != cxs[i - 1])
+                    for (std::size_t j = 0; j < ny; ++j) {
+                        const int cy = cys[j];
+                        column[j] = j > 0 && cy == cys[j - 1] ? column[j - 1]
+                                                              : termOfD2(memo.d2(cx, cy, [&] {
+                                                                    return nearestD2(grid, cx, cy);
+                                                                }));
+                    }
+                double* sums = &out[i * ny * nt + k];
+                for (std::size_t j = 0; j < ny; ++j) sums[j * nt] += column[j];
+            }
+        }
+    }
+    for (double& v : out) v = p_.lambda * v;
 }
 
 }  // namespace rbpf::filter

@@ -87,18 +87,21 @@ double AnnealedProposal::scheduleAlpha(double quality, std::size_t k) const {
     return p_.alpha_min + (p_.alpha_max - p_.alpha_min) * (1.0 - g);
 }
 
-std::vector<Pose2> AnnealedProposal::sampleGrid(const Pose2& c) const {
+filter::PoseLattice AnnealedProposal::gridLattice(const Pose2& c) const {
     const int nl = gridCount(p_.grid_lrange, p_.grid_lstep);
     const int na = gridCount(p_.grid_arange, p_.grid_astep);
-    std::vector<Pose2> s;
-    s.reserve(static_cast<std::size_t>(nl * nl * na));
-    for (int i = 0; i < nl; ++i)
-        for (int j = 0; j < nl; ++j)
-            for (int k = 0; k < na; ++k)
-                s.push_back({c.x - p_.grid_lrange + i * p_.grid_lstep,
-                             c.y - p_.grid_lrange + j * p_.grid_lstep,
-                             wrapAngle(c.theta - p_.grid_arange + k * p_.grid_astep)});
-    return s;
+    filter::PoseLattice g;
+    for (int i = 0; i < nl; ++i) {
+        g.x.push_back(c.x - p_.grid_lrange + i * p_.grid_lstep);
+        g.y.push_back(c.y - p_.grid_lrange + i * p_.grid_lstep);
+    }
+    for (int k = 0; k < na; ++k)
+        g.theta.push_back(wrapAngle(c.theta - p_.grid_arange + k * p_.grid_astep));
+    return g;
+}
+
+std::vector<Pose2> AnnealedProposal::sampleGrid(const Pose2& c) const {
+    return gridLattice(c).poses();
 }
 
 double AnnealedProposal::gridCellVolume() const {
@@ -108,11 +111,13 @@ double AnnealedProposal::gridCellVolume() const {
 PoseGaussian AnnealedProposal::targetGaussian(const filter::StepContext& ctx,
                                               const filter::Particle& p, const Pose2& x_hat,
                                               bool with_motion, double& log_eta) const {
-    const std::vector<Pose2> xs = sampleGrid(x_hat);
-    std::vector<double> g(xs.size());
+    const filter::PoseLattice lattice = gridLattice(x_hat);
+    const std::vector<Pose2> xs = lattice.poses();
+    std::vector<double> g;
     // E6: g_j = log L(x_j) + log p_mot(x_j) (E14's Sigma_z: log L alone).
+    ctx.logLikelihood(p, lattice, g);
     for (std::size_t j = 0; j < xs.size(); ++j)
-        g[j] = ctx.logLikelihood(p, xs[j]) + (with_motion ? ctx.logMotion(p, xs[j]) : 0.0);
+        g[j] = g[j] + (with_motion ? ctx.logMotion(p, xs[j]) : 0.0);
     const MomentFit fit = fitMoments(xs, g, floor_);
     log_eta = fit.ok ? fit.log_sum : -std::numeric_limits<double>::infinity();
     if (!fit.ok) return PoseGaussian();

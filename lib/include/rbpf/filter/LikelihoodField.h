@@ -27,6 +27,15 @@ struct ScanPoints {
     std::size_t size() const { return x.size(); }
 };
 
+/// A lattice of poses: every x of `x` with every y of `y` and every heading of `theta`. Pose n
+/// is (x[i], y[j], theta[k]) with n = (i * y.size() + j) * theta.size() + k.
+struct PoseLattice {
+    std::vector<double> x, y, theta;
+    std::size_t size() const { return x.size() * y.size() * theta.size(); }
+    /// Every pose, in that order.
+    std::vector<Pose2> poses() const;
+};
+
 /// E2 evaluated on a TiledGrid: for each point placed with the pose, the distance d between the
 /// centre of its cell and the centre of the nearest occupied cell (p > 0.5) within
 /// max_corr_dist, as MRPT measures it (so L is piecewise constant at the grid resolution), then
@@ -46,6 +55,11 @@ class LikelihoodField {
     /// lambda * log p(z | m, x), the log of L(x) in E2.
     double logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
                          const Pose2& pose) const;
+    /// logLikelihood at every pose of `lattice`, out[n] for pose n: the same numbers, computed
+    /// with each point's cell column found once per x and heading and its row once per y and
+    /// heading, and one term taken for the lattice's poses that put the point in the same cell.
+    void logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
+                       const PoseLattice& lattice, std::vector<double>& out) const;
     /// The untempered term of one world point.
     double pointTerm(const map::TiledGrid& grid, double wx, double wy) const;
     /// The untempered term of point k placed with `pose` (c, s: its cosine and sine).

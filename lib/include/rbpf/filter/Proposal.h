@@ -29,6 +29,11 @@ struct StepContext {
     double logLikelihood(const Particle& p, const Pose2& x) const {
         return observation->logLikelihood(p.map, *points, x);
     }
+    /// logLikelihood at every pose of `lattice` (LikelihoodField's lattice form), into out.
+    void logLikelihood(const Particle& p, const PoseLattice& lattice,
+                       std::vector<double>& out) const {
+        observation->logLikelihood(p.map, *points, lattice, out);
+    }
     /// log p(x | p.prev_pose, u), E1.
     double logMotion(const Particle& p, const Pose2& x) const {
         return motion->logDensity(x, p.prev_pose, u);

@@ -38,7 +38,9 @@ class AnnealedProposal : public filter::Proposal {
                                 const Pose2& x_hat, bool with_motion, double& log_eta) const;
     /// E13: alpha before the draw, from the match quality and the update index k (from 1).
     double scheduleAlpha(double quality, std::size_t k) const;
-    /// The grid of E5 around `center`: K = n_l^2 n_a poses.
+    /// The grid of E5 around `center`: K = n_l^2 n_a poses, as a lattice.
+    filter::PoseLattice gridLattice(const Pose2& center) const;
+    /// The grid's poses (gridLattice's, in its order).
     std::vector<Pose2> sampleGrid(const Pose2& center) const;
     /// Volume of one grid cell, Delta = s_l^2 s_a (E7).
     double gridCellVolume() const;
