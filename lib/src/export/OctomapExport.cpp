@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <fstream>
 #include <ostream>
+#include <string>
 #include <vector>
 
 // The .bt file is written straight from the grid, without building an octomap::OcTree: a
@@ -117,13 +118,10 @@ class TreeWriter {
     TreeWriter(const ColumnStates& columns, long z_floor, long layers)
         : columns_(columns), z_floor_(z_floor), z_top_(z_floor + layers) {}
 
-    /// The number of nodes of the tree, the root included (0 when nothing is known).
-    std::size_t count() const {
-        return code(kTreeDepth, {0, 0, 0}) == kNone ? 0 : 1 + walk(nullptr, kTreeDepth, {0, 0, 0});
-    }
-    /// Writes the tree's nodes to `out`, two bytes per inner node.
-    void write(std::ostream& out) const {
-        if (code(kTreeDepth, {0, 0, 0}) != kNone) walk(&out, kTreeDepth, {0, 0, 0});
+    /// The tree's nodes, two bytes per inner node, appended to `bytes`; returns the number of
+    /// nodes, the root included (0 when nothing is known).
+    std::size_t write(std::string& bytes) const {
+        return code(kTreeDepth, {0, 0, 0}) == kNone ? 0 : 1 + walk(bytes, kTreeDepth, {0, 0, 0});
     }
 
    private:
@@ -162,18 +160,16 @@ class TreeWriter {
     }
 
     // The inner node of side 2^level at c, in pre-order: its two bytes and its inner children's,
-    // written to *out when there is one. Returns the number of nodes below it.
-    std::size_t walk(std::ostream* out, int level, const Corner& c) const {
+    // appended to `out`. Returns the number of nodes below it.
+    std::size_t walk(std::string& out, int level, const Corner& c) const {
         Code codes[8];
         unsigned bits = 0;
         for (unsigned i = 0; i < 8; ++i) {
             codes[i] = code(level - 1, child(c, level, i));
             bits |= static_cast<unsigned>(codes[i]) << (2 * i);
         }
-        if (out) {
-            out->put(static_cast<char>(bits & 0xffU));
-            out->put(static_cast<char>(bits >> 8));
-        }
+        out.push_back(static_cast<char>(bits & 0xffU));
+        out.push_back(static_cast<char>(bits >> 8));
         std::size_t nodes = 0;
         for (unsigned i = 0; i < 8; ++i) {
             if (codes[i] != kNone) ++nodes;
@@ -214,17 +210,20 @@ void writeOctomap(const map::GridCells& grid, const std::string& path,
     const ColumnStates columns(grid, greys, kx0, ky0);
     const TreeWriter tree(columns, keyOf(0.5 * res, res), layers);
 
+    // The node count comes before the nodes: the tree is walked once into memory (the size of
+    // the file's data, a few MB for freiburg-campus) and written after the header.
+    std::string nodes;
+    const std::size_t count = tree.write(nodes);
     std::ofstream out(path, std::ios::binary);
     if (!out) throw IoError::at(path, 0, "cannot write file");
-    // OctoMap's header; its reader wants the first line as it is. The node count comes first,
-    // so the tree is walked twice rather than held.
+    // OctoMap's header; its reader wants the first line as it is.
     out << "# Octomap OcTree binary file\n"
            "# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
            "id OcTree\n"
-        << "size " << tree.count() << "\n"
+        << "size " << count << "\n"
         << "res " << res << "\n"
         << "data\n";
-    tree.write(out);
+    out.write(nodes.data(), static_cast<std::streamsize>(nodes.size()));
     if (!out.flush()) throw IoError::at(path, 0, "write failed");
 }
 
