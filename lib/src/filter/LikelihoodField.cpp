@@ -185,17 +185,11 @@ double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& 
                      pose.y + s * points.x[k] + c * points.y[k]);
 }
 
-namespace {
-
-/// The calling thread's cell memo (logLikelihood's), made on its first use.
-template <class Memo>
-Memo& threadMemo() {
-    thread_local std::unique_ptr<Memo> memo;
-    if (!memo) memo = std::make_unique<Memo>();
+LikelihoodField::CellMemo& LikelihoodField::threadMemo() {
+    thread_local std::unique_ptr<CellMemo> memo;
+    if (!memo) memo = std::make_unique<CellMemo>();
     return *memo;
 }
-
-}  // namespace
 
 std::vector<Pose2> PoseLattice::poses() const {
     std::vector<Pose2> out;
@@ -209,14 +203,14 @@ std::vector<Pose2> PoseLattice::poses() const {
 double LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
                                       const Pose2& pose) const {
     // The hottest loop of every filter.
-    CellMemo* const memo = &threadMemo<CellMemo>();
-    memo->bind(grid.contentId(), id_);
+    CellMemo& memo = threadMemo();
+    memo.bind(grid.contentId(), id_);
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     double sum = 0.0;
     for (std::size_t k = 0; k < points.size(); ++k) {
         const int cx = grid.cellX(pose.x + c * points.x[k] - s * points.y[k]);
         const int cy = grid.cellY(pose.y + s * points.x[k] + c * points.y[k]);
-        sum += termOfD2(memo->d2(cx, cy, [&] { return nearestD2(grid, cx, cy); }));
+        sum += termOfD2(memo.d2(cx, cy, [&] { return nearestD2(grid, cx, cy); }));
     }
     return p_.lambda * sum;
 }
@@ -227,7 +221,7 @@ void LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints
     // x depends on the pose's x alone and its y on the pose's y alone, with the very expressions
     // of the single-pose loop; poses a fraction of a cell apart put it in the same cell, whose
     // term is then taken once. Each pose's sum adds the same terms in the same order.
-    CellMemo& memo = threadMemo<CellMemo>();
+    CellMemo& memo = threadMemo();
     memo.bind(grid.contentId(), id_);
     const std::size_t nx = lattice.x.size(), ny = lattice.y.size(), nt = lattice.theta.size();
     out.assign(lattice.size(), 0.0);
@@ -245,13 +239,12 @@ void LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints
                 cys[j] = grid.cellY(lattice.y[j] + s * points.x[q] + c * points.y[q]);
             for (std::size_t i = 0; i < nx; ++i) {
                 const int cx = cxs[i];
-                if (i == 0 || cx != cxs[i - 1])
+                if (i == 0 || cx != cxs[i - 1])  // a new column: its terms, by y
                     for (std::size_t j = 0; j < ny; ++j) {
                         const int cy = cys[j];
+                        const auto compute = [&] { return nearestD2(grid, cx, cy); };
                         column[j] = j > 0 && cy == cys[j - 1] ? column[j - 1]
-                                                              : termOfD2(memo.d2(cx, cy, [&] {
-                                                                    return nearestD2(grid, cx, cy);
-                                                                }));
+                                                              : termOfD2(memo.d2(cx, cy, compute));
                     }
                 double* sums = &out[i * ny * nt + k];
                 for (std::size_t j = 0; j < ny; ++j) sums[j * nt] += column[j];

@@ -77,6 +77,8 @@ class LikelihoodField {
     };
 
     class CellMemo;
+    /// The calling thread's cell memo, made on its first use; both logLikelihood forms share it.
+    static CellMemo& threadMemo();
 
     /// dx^2 + dy^2 (cells) to the nearest occupied cell within the search window of cell
     /// (cx, cy); kNone when there is none.
