@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""OpenSLAM GMapping and rbpf map on the same logs, in one run, one process at a time:
+gmapping-side-by-side.py [--repeat N] GMAPPING_PEER RBPF OUT_DIR -- CASE...
+
+GMAPPING_PEER is bench/peers/gmapping's driver (built from GMapping's sources, see its
+CMakeLists.txt); RBPF is bin/rbpf. Each CASE is `name:log:particles[:rbpf args]`, for example
+`intel-8:../shared/datasets/radish/intel.clf.gz:8:--set threads=1`. Each case runs GMapping, then
+rbpf map (its defaults, seed 1, every output file), in turn, --repeat times (default 3), so a
+machine's drift falls on both. Every process is measured by /usr/bin/time, as the performance
+issue's table was: wall seconds, CPU seconds (user + system) and the peak resident set (KiB).
+The ATE of each trajectory is `rbpf eval`'s against the log's reference (NAME.ref.txt beside it).
+Prints a Markdown table of the medians with rbpf's share of GMapping's CPU, per pair of runs made
+one after the other (its median and range: the machine drifts less within a pair than across the
+run), and of its memory; writes OUT_DIR/side-by-side.json. `--table OUT_DIR` prints the table of
+an earlier run again. docs/PERFORMANCE.md quotes its tables."""
+import json
+import os
+import statistics
+import subprocess
+import sys
+
+
+def timed(cmd):
+    """Runs cmd under /usr/bin/time; returns (wall s, CPU s, peak KiB)."""
+    proc = subprocess.run(["/usr/bin/time", "-f", "TIME %e %U %S %M"] + cmd,
+                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if proc.returncode != 0:
+        sys.exit(f"{' '.join(cmd)} failed (exit {proc.returncode}):\n{proc.stderr}")
+    last = [line for line in proc.stderr.splitlines() if line.startswith("TIME ")][-1].split()
+    return float(last[1]), float(last[2]) + float(last[3]), int(last[4])
+
+
+def reference(log):
+    ref = log
+    for ext in (".gz", ".clf", ".log"):
+        if ref.endswith(ext):
+            ref = ref[: -len(ext)]
+    return ref + ".ref.txt"
+
+
+def ate(rbpf, trajectory, log):
+    ref = reference(log)
+    if not os.path.exists(ref):
+        return None
+    ev = subprocess.run([rbpf, "eval", "--estimate", trajectory, "--reference", ref, "--json"],
+                        check=True, capture_output=True, text=True)
+    return json.loads(ev.stdout)["ate"]["rmse"]
+
+
+def table(results):
+    def med(rows, key):
+        return statistics.median(r[key] for r in rows)
+
+    def fmt(v, digits):
+        return "-" if v is None else f"{v:.{digits}f}"
+
+    lines = ["| case | CPU s GMapping / rbpf | rbpf / GMapping CPU, per pair | wall s GMapping / rbpf "
+             "| peak KiB GMapping / rbpf | rbpf / GMapping peak | ATE m GMapping / rbpf |",
+             "|---|---|---|---|---|---|---|"]
+    for name, rows in results.items():
+        g, r = rows["gmapping"], rows["rbpf"]
+        pairs = [b["cpu"] / a["cpu"] for a, b in zip(g, r)]
+        spread = f" ({min(pairs):.3f}-{max(pairs):.3f})" if len(pairs) > 1 else ""
+        lines.append(f"| {name} | {med(g, 'cpu'):.2f} / {med(r, 'cpu'):.2f} "
+                     f"| {statistics.median(pairs):.3f}{spread} "
+                     f"| {med(g, 'wall'):.2f} / {med(r, 'wall'):.2f} "
+                     f"| {med(g, 'peak_kib'):.0f} / {med(r, 'peak_kib'):.0f} "
+                     f"| {med(r, 'peak_kib') / med(g, 'peak_kib'):.2f} "
+                     f"| {fmt(g[0]['ate'], 3)} / {fmt(r[0]['ate'], 3)} |")
+    return "\n".join(lines)
+
+
+def main(argv):
+    if len(argv) == 2 and argv[0] == "--table":
+        with open(os.path.join(argv[1], "side-by-side.json")) as f:
+            print(table(json.load(f)))
+        return
+    repeat = 3
+    if len(argv) > 2 and argv[0] == "--repeat":
+        repeat = int(argv[1])
+        argv = argv[2:]
+    if len(argv) < 5 or argv[3] != "--":
+        sys.exit(__doc__)
+    peer, rbpf, out_dir = argv[0], argv[1], argv[2]
+    os.makedirs(out_dir, exist_ok=True)
+    results = {}
+    for case in argv[4:]:
+        parts = case.split(":", 3)
+        if len(parts) < 3:
+            sys.exit(f"case '{case}' is not name:log:particles[:args]")
+        name, log, particles = parts[0], parts[1], parts[2]
+        args = parts[3].split() if len(parts) == 4 else []
+        rows = {"gmapping": [], "rbpf": []}
+        for k in range(repeat):
+            traj = os.path.join(out_dir, f"{name}-gmapping-{k}.txt")
+            wall, cpu, peak = timed([peer, log, particles, "1", traj])
+            rows["gmapping"].append({"wall": wall, "cpu": cpu, "peak_kib": peak,
+                                     "ate": ate(rbpf, traj, log)})
+            out = os.path.join(out_dir, f"{name}-rbpf-{k}")
+            wall, cpu, peak = timed([rbpf, "map", log, "--out", out, "--quiet", "--particles",
+                                     particles] + args)
+            rows["rbpf"].append({"wall": wall, "cpu": cpu, "peak_kib": peak,
+                                 "ate": ate(rbpf, os.path.join(out, "trajectory.txt"), log)})
+            print(f"{name} {k + 1}/{repeat}: GMapping {rows['gmapping'][-1]}, "
+                  f"rbpf {rows['rbpf'][-1]}", file=sys.stderr)
+        results[name] = rows
+        # Written after every case, so an interrupted run keeps what it measured.
+        with open(os.path.join(out_dir, "side-by-side.json"), "w") as f:
+            json.dump(results, f, indent=1)
+    print(table(results))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
