@@ -35,3 +35,4 @@ add_library(gmapping STATIC
 target_include_directories(gmapping PUBLIC "${G}/include" "${EXPORTS}")
 add_executable(gmapping-peer gmapping-peer.cpp)
 target_link_libraries(gmapping-peer gmapping ZLIB::ZLIB)
+target_compile_options(gmapping-peer PRIVATE -Wall -Wextra)

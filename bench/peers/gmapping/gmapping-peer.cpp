@@ -70,6 +70,11 @@ int main(int argc, char** argv) {
         std::cerr << "gmapping-peer: PARTICLES must be at least 1, not '" << argv[2] << "'\n";
         return 2;
     }
+    std::ofstream out(argv[4]);  // opened first, so a bad path fails before the run
+    if (!out) {
+        std::cerr << "gmapping-peer: cannot write " << argv[4] << "\n";
+        return 2;
+    }
     gzFile in = gzopen(log.c_str(), "rb");
     if (!in) {
         std::cerr << "gmapping-peer: cannot read " << log << "\n";
@@ -127,7 +132,6 @@ int main(int argc, char** argv) {
     std::vector<const GMapping::GridSlamProcessor::TNode*> path;
     for (const auto* node = best.node; node; node = node->parent)
         if (node->reading) path.push_back(node);
-    std::ofstream out(argv[4]);
     out.precision(12);
     for (auto it = path.rbegin(); it != path.rend(); ++it)
         out << (*it)->reading->getTime() << ' ' << (*it)->pose.x << ' ' << (*it)->pose.y << ' '
