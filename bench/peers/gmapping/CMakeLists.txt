@@ -32,7 +32,7 @@ add_library(gmapping STATIC
   "${G}/scanmatcher/smmap.cpp" "${G}/scanmatcher/scanmatcher.cpp" "${G}/scanmatcher/eig3.cpp"
   "${G}/gridfastslam/gridslamprocessor_tree.cpp" "${G}/gridfastslam/motionmodel.cpp"
   "${G}/gridfastslam/gridslamprocessor.cpp")
-target_include_directories(gmapping PUBLIC "${G}/include" "${EXPORTS}")
+target_include_directories(gmapping SYSTEM PUBLIC "${G}/include" "${EXPORTS}")
 add_executable(gmapping-peer gmapping-peer.cpp)
 target_link_libraries(gmapping-peer gmapping ZLIB::ZLIB)
 target_compile_options(gmapping-peer PRIVATE -Wall -Wextra)
