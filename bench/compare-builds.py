@@ -15,23 +15,15 @@ import statistics
 import subprocess
 import sys
 
+import runpairs
+
 
 def run(rbpf, log, args, out):
     subprocess.run([rbpf, "map", log, "--out", out, "--quiet", "--set", "output.octomap=false"]
                    + args, check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(out, "report.json")) as f:
         totals = json.load(f)["totals"]
-    ref = log
-    for ext in (".gz", ".clf", ".rawlog", ".log"):
-        if ref.endswith(ext):
-            ref = ref[: -len(ext)]
-    ref += ".ref.txt"
-    ate = None
-    if os.path.exists(ref):
-        ev = subprocess.run([rbpf, "eval", "--estimate", os.path.join(out, "trajectory.txt"),
-                             "--reference", ref, "--json"], check=True, capture_output=True,
-                            text=True)
-        ate = json.loads(ev.stdout)["ate"]["rmse"]
+    ate = runpairs.ate(rbpf, os.path.join(out, "trajectory.txt"), log)
     with open(os.path.join(out, "trajectory.txt")) as f:
         trajectory = f.read()
     return {"wall": totals["wall_seconds"], "cpu": totals["cpu_seconds"],
@@ -39,16 +31,10 @@ def run(rbpf, log, args, out):
 
 
 def main(argv):
-    repeat = 2
-    if len(argv) > 2 and argv[0] == "--repeat":
-        repeat = int(argv[1])
-        argv = argv[2:]
-    if len(argv) < 5 or argv[3] != "--":
-        sys.exit(__doc__)
-    builds = {"before": argv[0], "after": argv[1]}
-    out_dir = argv[2]
+    repeat, before, after, out_dir, cases = runpairs.parse_args(argv, 2, __doc__)
+    builds = {"before": before, "after": after}
     results = {}
-    for case in argv[4:]:
+    for case in cases:
         name, log, args = case.split(":", 2)
         results[name] = {b: [] for b in builds}
         for k in range(repeat):

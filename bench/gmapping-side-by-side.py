@@ -19,6 +19,8 @@ import statistics
 import subprocess
 import sys
 
+import runpairs
+
 
 def timed(cmd):
     """Runs cmd under /usr/bin/time; returns (wall s, CPU s, peak KiB)."""
@@ -28,23 +30,6 @@ def timed(cmd):
         sys.exit(f"{' '.join(cmd)} failed (exit {proc.returncode}):\n{proc.stderr}")
     last = [line for line in proc.stderr.splitlines() if line.startswith("TIME ")][-1].split()
     return float(last[1]), float(last[2]) + float(last[3]), int(last[4])
-
-
-def reference(log):
-    ref = log
-    for ext in (".gz", ".clf", ".log"):
-        if ref.endswith(ext):
-            ref = ref[: -len(ext)]
-    return ref + ".ref.txt"
-
-
-def ate(rbpf, trajectory, log):
-    ref = reference(log)
-    if not os.path.exists(ref):
-        return None
-    ev = subprocess.run([rbpf, "eval", "--estimate", trajectory, "--reference", ref, "--json"],
-                        check=True, capture_output=True, text=True)
-    return json.loads(ev.stdout)["ate"]["rmse"]
 
 
 def table(results):
@@ -75,16 +60,10 @@ def main(argv):
         with open(os.path.join(argv[1], "side-by-side.json")) as f:
             print(table(json.load(f)))
         return
-    repeat = 3
-    if len(argv) > 2 and argv[0] == "--repeat":
-        repeat = int(argv[1])
-        argv = argv[2:]
-    if len(argv) < 5 or argv[3] != "--":
-        sys.exit(__doc__)
-    peer, rbpf, out_dir = argv[0], argv[1], argv[2]
+    repeat, peer, rbpf, out_dir, cases = runpairs.parse_args(argv, 3, __doc__)
     os.makedirs(out_dir, exist_ok=True)
     results = {}
-    for case in argv[4:]:
+    for case in cases:
         parts = case.split(":", 3)
         if len(parts) < 3:
             sys.exit(f"case '{case}' is not name:log:particles[:args]")
@@ -95,12 +74,12 @@ def main(argv):
             traj = os.path.join(out_dir, f"{name}-gmapping-{k}.txt")
             wall, cpu, peak = timed([peer, log, particles, "1", traj])
             rows["gmapping"].append({"wall": wall, "cpu": cpu, "peak_kib": peak,
-                                     "ate": ate(rbpf, traj, log)})
+                                     "ate": runpairs.ate(rbpf, traj, log)})
             out = os.path.join(out_dir, f"{name}-rbpf-{k}")
             wall, cpu, peak = timed([rbpf, "map", log, "--out", out, "--quiet", "--particles",
                                      particles] + args)
-            rows["rbpf"].append({"wall": wall, "cpu": cpu, "peak_kib": peak,
-                                 "ate": ate(rbpf, os.path.join(out, "trajectory.txt"), log)})
+            rbpf_ate = runpairs.ate(rbpf, os.path.join(out, "trajectory.txt"), log)
+            rows["rbpf"].append({"wall": wall, "cpu": cpu, "peak_kib": peak, "ate": rbpf_ate})
             print(f"{name} {k + 1}/{repeat}: GMapping {rows['gmapping'][-1]}, "
                   f"rbpf {rows['rbpf'][-1]}", file=sys.stderr)
         results[name] = rows
