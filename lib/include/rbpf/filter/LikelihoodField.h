@@ -41,7 +41,8 @@ struct PoseLattice {
 /// max_corr_dist, as MRPT measures it (so L is piecewise constant at the grid resolution), then
 /// lambda * sum log(z_hit exp(-d^2 / (2 sigma^2)) + z_random / z_max).
 /// The grid must have the field's resolution.
-/// Immutable after construction; thread-safe; no allocation per evaluation. logLikelihood keeps,
+/// Immutable after construction; thread-safe; no allocation per evaluation (the lattice form
+/// sizes the caller's `out`, and once per thread its own scratch rows). logLikelihood keeps,
 /// per thread, the distances it found for the cells of the last grid content it read
 /// (TiledGrid::contentId): the poses a proposal tries on one map put their points in the same
 /// cells again and again. The terms are the same with or without it.
