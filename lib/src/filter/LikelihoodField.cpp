@@ -20,6 +20,12 @@ bool isOccupied(const map::TiledGrid& grid, int x, int y) {
     return t && t->cells[map::TiledGrid::index(x, y)] > 0;
 }
 
+// Where point (px, py) of a scan lands with a pose at (x, y) whose heading has cosine c and sine
+// s. Every form of the likelihood places its points with these two expressions, so a point falls
+// in the same cell, to the bit, whichever form evaluates the pose.
+double placedX(double x, double px, double py, double c, double s) { return x + c * px - s * py; }
+double placedY(double y, double px, double py, double c, double s) { return y + s * px + c * py; }
+
 std::uint64_t newFieldId() {
     static std::atomic<std::uint64_t> next{1};
     return next.fetch_add(1, std::memory_order_relaxed);
@@ -181,8 +187,8 @@ class LikelihoodField::CellMemo {
 
 double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& points,
                                   std::size_t k, const Pose2& pose, double c, double s) const {
-    return pointTerm(grid, pose.x + c * points.x[k] - s * points.y[k],
-                     pose.y + s * points.x[k] + c * points.y[k]);
+    return pointTerm(grid, placedX(pose.x, points.x[k], points.y[k], c, s),
+                     placedY(pose.y, points.x[k], points.y[k], c, s));
 }
 
 LikelihoodField::CellMemo& LikelihoodField::threadMemo() {
@@ -208,8 +214,8 @@ double LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoin
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     double sum = 0.0;
     for (std::size_t k = 0; k < points.size(); ++k) {
-        const int cx = grid.cellX(pose.x + c * points.x[k] - s * points.y[k]);
-        const int cy = grid.cellY(pose.y + s * points.x[k] + c * points.y[k]);
+        const int cx = grid.cellX(placedX(pose.x, points.x[k], points.y[k], c, s));
+        const int cy = grid.cellY(placedY(pose.y, points.x[k], points.y[k], c, s));
         sum += termOfD2(memo.d2(cx, cy, [&] { return nearestD2(grid, cx, cy); }));
     }
     return p_.lambda * sum;
@@ -218,9 +224,9 @@ double LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoin
 void LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
                                     const PoseLattice& lattice, std::vector<double>& out) const {
     // The proposal's grid: most of the likelihood's evaluations. At one heading a point's world
-    // x depends on the pose's x alone and its y on the pose's y alone, with the very expressions
-    // of the single-pose loop; poses a fraction of a cell apart put it in the same cell, whose
-    // term is then taken once. Each pose's sum adds the same terms in the same order.
+    // x depends on the pose's x alone and its y on the pose's y alone (placedX, placedY); poses
+    // a fraction of a cell apart put it in the same cell, whose term is then taken once. Each
+    // pose's sum adds the same terms in the same order as the single-pose loop.
     CellMemo& memo = threadMemo();
     memo.bind(grid.contentId(), id_);
     const std::size_t nx = lattice.x.size(), ny = lattice.y.size(), nt = lattice.theta.size();
@@ -234,9 +240,9 @@ void LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints
         const double c = std::cos(lattice.theta[k]), s = std::sin(lattice.theta[k]);
         for (std::size_t q = 0; q < points.size(); ++q) {
             for (std::size_t i = 0; i < nx; ++i)
-                cxs[i] = grid.cellX(lattice.x[i] + c * points.x[q] - s * points.y[q]);
+                cxs[i] = grid.cellX(placedX(lattice.x[i], points.x[q], points.y[q], c, s));
             for (std::size_t j = 0; j < ny; ++j)
-                cys[j] = grid.cellY(lattice.y[j] + s * points.x[q] + c * points.y[q]);
+                cys[j] = grid.cellY(placedY(lattice.y[j], points.x[q], points.y[q], c, s));
             for (std::size_t i = 0; i < nx; ++i) {
                 const int cx = cxs[i];
                 if (i == 0 || cx != cxs[i - 1])  // a new column: its terms, by y
