@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 using rbpf::Pose2;
@@ -84,7 +85,7 @@ TEST(LikelihoodField, ScanLogLikelihoodIsTemperedSumAndPeaksAtTruePose) {
 // beyond it (the cell-by-cell search).
 TEST(LikelihoodField, RowSearchFindsTheNearestOccupiedCellOfTheDisc) {
     rbpf::filter::Random rng(11);
-    for (const double radius : {0.05, 0.12, 0.3, 0.5, 0.76, 1.0}) {
+    for (const double radius : {0.05, 0.12, 0.3, 0.5, 0.74, 0.76, 1.0}) {
         LikelihoodParams p;
         p.max_corr_dist = radius;
         const LikelihoodField lf(p, kRes);
@@ -252,4 +253,72 @@ TEST(LikelihoodField, EveryPoseOfALatticeHasTheLogLikelihoodOfThatPoseAlone) {
     // Empty points: every pose's sum is 0.
     lf.logLikelihood(g, rbpf::filter::ScanPoints{}, small, out);
     EXPECT_EQ(out, std::vector<double>(12, 0.0));
+}
+
+// The hill climb's four translations, evaluated together, must give the very numbers the
+// single-pose form gives at those poses: for steps of a cell or more, a fraction of a cell (where
+// most points keep their cell) and 0, at a pose on the axes, and after the memo was last filled
+// from another grid.
+TEST(LikelihoodField, EachStepOfTheClimbHasTheLogLikelihoodOfThatPoseAlone) {
+    rbpf::filter::Random rng(23);
+    TiledGrid g(kRes), other(kRes);
+    for (int cy = -80; cy < 80; ++cy)
+        for (int cx = -80; cx < 80; ++cx) {
+            if (rng.uniform() < 0.04) g.addLogOdds(cx, cy, 1.0, 3.5);
+            if (rng.uniform() < 0.04) other.addLogOdds(cx, cy, 1.0, 3.5);
+        }
+    LikelihoodParams p;
+    p.lambda = 0.6;
+    const LikelihoodField lf(p, kRes);
+    rbpf::filter::ScanPoints pts;
+    for (int k = 0; k < 60; ++k) {
+        const double a = rng.uniform(-1.5, 1.5), r = rng.uniform(0.3, 3.0);
+        pts.x.push_back(r * std::cos(a));
+        pts.y.push_back(r * std::sin(a));
+    }
+    std::vector<Pose2> centres = {{0.0, 0.0, 0.0}, {-0.0, 0.0, -0.0}};
+    for (int n = 0; n < 20; ++n)
+        centres.push_back({rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-3, 3)});
+    std::array<double, 4> out{};
+    for (const Pose2& c : centres)
+        for (const double step : {0.1, 0.05, 0.025, 0.0125, 0.05 / 32, 0.0}) {
+            lf.logLikelihood(other, pts, Pose2{});  // the memo holds the other grid's cells
+            lf.logLikelihoodOfSteps(g, pts, c, step, out);
+            const Pose2 moves[4] = {{c.x + step, c.y, c.theta},
+                                    {c.x - step, c.y, c.theta},
+                                    {c.x, c.y + step, c.theta},
+                                    {c.x, c.y - step, c.theta}};
+            for (int i = 0; i < 4; ++i) {
+                ASSERT_EQ(out[i], lf.logLikelihood(g, pts, moves[i])) << "move " << i;
+                ASSERT_EQ(out[i], sumOfTerms(lf, g, pts, moves[i])) << "move " << i;
+            }
+        }
+    // No points: every sum is 0.
+    lf.logLikelihoodOfSteps(g, rbpf::filter::ScanPoints{}, centres[2], 0.05, out);
+    EXPECT_EQ(out, (std::array<double, 4>{0.0, 0.0, 0.0, 0.0}));
+}
+
+TEST(LikelihoodField, PointTermsAreTheTermsOfTheSumInTheirOrder) {
+    rbpf::filter::Random rng(29);
+    TiledGrid g(kRes);
+    for (int cy = -60; cy < 60; ++cy)
+        for (int cx = -60; cx < 60; ++cx)
+            if (rng.uniform() < 0.05) g.addLogOdds(cx, cy, 1.0, 3.5);
+    const LikelihoodField lf(LikelihoodParams{}, kRes);
+    rbpf::filter::ScanPoints pts;
+    for (int k = 0; k < 80; ++k) {
+        pts.x.push_back(rng.uniform(-2.5, 2.5));
+        pts.y.push_back(rng.uniform(-2.5, 2.5));
+    }
+    std::vector<double> terms = {1.0, 2.0};
+    for (int n = 0; n < 10; ++n) {
+        const Pose2 pose{rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-1, 1)};
+        lf.pointTerms(g, pts, pose, terms);
+        ASSERT_EQ(terms.size(), pts.size());
+        const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+        for (std::size_t k = 0; k < pts.size(); ++k)
+            ASSERT_EQ(terms[k], lf.pointTerm(g, pts, k, pose, c, s)) << "point " << k;
+    }
+    lf.pointTerms(g, rbpf::filter::ScanPoints{}, Pose2{}, terms);
+    EXPECT_TRUE(terms.empty());
 }

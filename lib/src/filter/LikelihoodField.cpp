@@ -94,55 +94,60 @@ int LikelihoodField::nearestD2CellByCell(const map::TiledGrid& grid, int cx, int
 }
 
 int LikelihoodField::nearestD2(const map::TiledGrid& grid, int cx, int cy) const {
-    using Tile = map::TiledGrid::Tile;
     constexpr int kBits = map::TiledGrid::kTileBits, kMask = map::TiledGrid::kTileSize - 1;
     const int r = radius_;
     if (r > kMaxWindowRadius) return nearestD2CellByCell(grid, cx, cy);
     // The nearest occupied cell by rows of occupied bits (Tile::occupied), the rows taken
     // outwards from the point's (|dy| = 0, 1, ...) until no nearer cell can follow. The window
     // (2r+1 cells) is narrower than a tile: each row lies in at most two tiles side by side, and
-    // the rows in the point's tile row and at most one other; tiles are looked up as rows need
-    // them. Most points of a pose near the truth fall on a wall: their own cell is tested first.
-    const Tile* own = grid.tileOf(cx, cy);
-    if (own && ((own->occupied[static_cast<std::size_t>(cy & kMask)] >> (cx & kMask)) & 1u))
-        return 0;
+    // the rows in the point's tile row and at most one other, whose tiles are looked up when a
+    // row first needs them. An unallocated tile reads as kNoRows.
+    static constexpr std::array<std::uint32_t, map::TiledGrid::kTileSize> kNoRows{};
     const int x0 = cx - r, x1 = cx + r;
+    const bool two = (x0 >> kBits) != (x1 >> kBits);
     const int shift = x0 & kMask;
     const std::uint32_t width_mask =
         2 * r + 1 >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << (2 * r + 1)) - 1;
-    const bool two = (x0 >> kBits) != (x1 >> kBits);
+    struct TileRow {
+        const std::uint32_t *left, *right;  // the rows of the window's left and right tile
+    };
+    const auto tileRow = [&](int y) {
+        const auto rowsOf = [&](int x) {
+            const map::TiledGrid::Tile* t = grid.tileOf(x, y);
+            return t ? t->occupied.data() : kNoRows.data();
+        };
+        return TileRow{rowsOf(x0), two ? rowsOf(x1) : kNoRows.data()};
+    };
+    const TileRow own = tileRow(cy);
+    TileRow other{nullptr, nullptr};
     const int own_row = cy >> kBits;
-    // [0]: the point's tile row, [1]: the other one; each its left and right tile.
-    const Tile* tiles[2][2] = {{nullptr, nullptr}, {nullptr, nullptr}};
-    bool fetched[2] = {false, false};
+    // Bit i of a row is the cell at dx = i - r.
     const auto rowBits = [&](int y) {
-        const int slot = (y >> kBits) == own_row ? 0 : 1;
-        if (!fetched[slot]) {
-            fetched[slot] = true;
-            tiles[slot][0] = grid.tileOf(x0, y);
-            tiles[slot][1] = two ? grid.tileOf(x1, y) : nullptr;
-        }
-        const Tile* const* t = tiles[slot];
+        if ((y >> kBits) != own_row && !other.left) other = tileRow(y);
+        const TileRow& t = (y >> kBits) == own_row ? own : other;
         const auto ry = static_cast<std::size_t>(y & kMask);
-        std::uint64_t bits = t[0] ? t[0]->occupied[ry] : 0u;
-        if (t[1]) bits |= static_cast<std::uint64_t>(t[1]->occupied[ry]) << 32;
+        const std::uint64_t bits = t.left[ry] | (static_cast<std::uint64_t>(t.right[ry]) << 32);
         return static_cast<std::uint32_t>(bits >> shift) & width_mask;
     };
-    // Bit i of a row is the cell at dx = i - r.
     const std::uint32_t left_mask = (std::uint32_t{2} << r) - 1;  // dx <= 0
     int best = kNone;                                             // dx^2 + dy^2
-    for (int k = 0; k <= r && k * k < best; ++k)
-        for (int side = 0; side < (k == 0 ? 1 : 2); ++side) {
-            const std::uint32_t bits = rowBits(side == 0 ? cy + k : cy - k);
-            if (const std::uint32_t left = bits & left_mask) {
-                const int dx = r - (31 - __builtin_clz(left));
-                best = std::min(best, dx * dx + k * k);
-            }
-            if (const std::uint32_t right = bits >> r) {
-                const int dx = __builtin_ctz(right);
-                best = std::min(best, dx * dx + k * k);
-            }
+    const auto take = [&](std::uint32_t bits, int k) {
+        if (const std::uint32_t left = bits & left_mask) {
+            const int dx = r - (31 - __builtin_clz(left));
+            best = std::min(best, dx * dx + k * k);
         }
+        if (const std::uint32_t right = bits >> r) {
+            const int dx = __builtin_ctz(right);
+            best = std::min(best, dx * dx + k * k);
+        }
+    };
+    // Most points of a pose near the truth fall on a wall: their own cell ends the search.
+    const std::uint32_t own_bits = rowBits(cy);
+    if ((own_bits >> r) & 1u) return 0;
+    take(own_bits, 0);
+    // The rows at dy = k and -k are as far: the nearer of their cells is the nearer in their
+    // union.
+    for (int k = 1; k <= r && k * k < best; ++k) take(rowBits(cy + k) | rowBits(cy - k), k);
     return best;
 }
 
@@ -191,6 +196,11 @@ double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& 
                      placedY(pose.y, points.x[k], points.y[k], c, s));
 }
 
+inline double LikelihoodField::memoTerm(CellMemo& memo, const map::TiledGrid& grid, int cx,
+                                        int cy) const {
+    return termOfD2(memo.d2(cx, cy, [&] { return nearestD2(grid, cx, cy); }));
+}
+
 LikelihoodField::CellMemo& LikelihoodField::threadMemo() {
     thread_local std::unique_ptr<CellMemo> memo;
     if (!memo) memo = std::make_unique<CellMemo>();
@@ -206,19 +216,59 @@ std::vector<Pose2> PoseLattice::poses() const {
     return out;
 }
 
-double LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
-                                      const Pose2& pose) const {
+template <class Sink>
+void LikelihoodField::eachTerm(const map::TiledGrid& grid, const ScanPoints& points,
+                               const Pose2& pose, const Sink& sink) const {
     // The hottest loop of every filter.
     CellMemo& memo = threadMemo();
     memo.bind(grid.contentId(), id_);
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-    double sum = 0.0;
     for (std::size_t k = 0; k < points.size(); ++k) {
         const int cx = grid.cellX(placedX(pose.x, points.x[k], points.y[k], c, s));
         const int cy = grid.cellY(placedY(pose.y, points.x[k], points.y[k], c, s));
-        sum += termOfD2(memo.d2(cx, cy, [&] { return nearestD2(grid, cx, cy); }));
+        sink(k, memoTerm(memo, grid, cx, cy));
     }
+}
+
+double LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
+                                      const Pose2& pose) const {
+    double sum = 0.0;
+    eachTerm(grid, points, pose, [&](std::size_t, double term) { sum += term; });
     return p_.lambda * sum;
+}
+
+void LikelihoodField::pointTerms(const map::TiledGrid& grid, const ScanPoints& points,
+                                 const Pose2& pose, std::vector<double>& out) const {
+    out.resize(points.size());
+    eachTerm(grid, points, pose, [&](std::size_t k, double term) { out[k] = term; });
+}
+
+void LikelihoodField::logLikelihoodOfSteps(const map::TiledGrid& grid, const ScanPoints& points,
+                                           const Pose2& pose, double step,
+                                           std::array<double, 4>& out) const {
+    // A move along x keeps every point's y, and so its cell row; a move along y keeps its cell
+    // column. A point whose cell a move leaves unchanged adds the term of its cell at `pose`,
+    // taken once. Each move's sum adds the same terms in the same order as the single-pose
+    // loop at that move's pose (x + (-step) is x - step to the bit).
+    CellMemo& memo = threadMemo();
+    memo.bind(grid.contentId(), id_);
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    const double xs[2] = {pose.x + step, pose.x - step}, ys[2] = {pose.y + step, pose.y - step};
+    double sums[4] = {0.0, 0.0, 0.0, 0.0};
+    const auto term = [&](int x, int y) { return memoTerm(memo, grid, x, y); };
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const double px = points.x[k], py = points.y[k];
+        const int cx = grid.cellX(placedX(pose.x, px, py, c, s));
+        const int cy = grid.cellY(placedY(pose.y, px, py, c, s));
+        const double own = term(cx, cy);
+        for (int i = 0; i < 2; ++i) {
+            const int mx = grid.cellX(placedX(xs[i], px, py, c, s));
+            const int my = grid.cellY(placedY(ys[i], px, py, c, s));
+            sums[i] += mx == cx ? own : term(mx, cy);
+            sums[2 + i] += my == cy ? own : term(cx, my);
+        }
+    }
+    for (int i = 0; i < 4; ++i) out[static_cast<std::size_t>(i)] = p_.lambda * sums[i];
 }
 
 void LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
@@ -230,12 +280,14 @@ void LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints
     CellMemo& memo = threadMemo();
     memo.bind(grid.contentId(), id_);
     const std::size_t nx = lattice.x.size(), ny = lattice.y.size(), nt = lattice.theta.size();
-    out.assign(lattice.size(), 0.0);
     thread_local std::vector<int> cxs, cys;
     thread_local std::vector<double> column;  // the terms of one cell column, by y
+    // The sums by heading, then x, then y, so a column's terms are added to consecutive sums.
+    thread_local std::vector<double> sums;
     cxs.resize(nx);
     cys.resize(ny);
     column.resize(ny);
+    sums.assign(lattice.size(), 0.0);
     for (std::size_t k = 0; k < nt; ++k) {
         const double c = std::cos(lattice.theta[k]), s = std::sin(lattice.theta[k]);
         for (std::size_t q = 0; q < points.size(); ++q) {
@@ -248,16 +300,19 @@ void LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints
                 if (i == 0 || cx != cxs[i - 1])  // a new column: its terms, by y
                     for (std::size_t j = 0; j < ny; ++j) {
                         const int cy = cys[j];
-                        const auto compute = [&] { return nearestD2(grid, cx, cy); };
                         column[j] = j > 0 && cy == cys[j - 1] ? column[j - 1]
-                                                              : termOfD2(memo.d2(cx, cy, compute));
+                                                              : memoTerm(memo, grid, cx, cy);
                     }
-                double* sums = &out[i * ny * nt + k];
-                for (std::size_t j = 0; j < ny; ++j) sums[j * nt] += column[j];
+                double* row = &sums[(k * nx + i) * ny];
+                for (std::size_t j = 0; j < ny; ++j) row[j] += column[j];
             }
         }
     }
-    for (double& v : out) v = p_.lambda * v;
+    out.resize(lattice.size());
+    for (std::size_t k = 0; k < nt; ++k)
+        for (std::size_t i = 0; i < nx; ++i)
+            for (std::size_t j = 0; j < ny; ++j)
+                out[(i * ny + j) * nt + k] = p_.lambda * sums[(k * nx + i) * ny + j];
 }
 
 }  // namespace rbpf::filter

@@ -1,7 +1,9 @@
 #include <rbpf/annealed_ga/ScanMatcher.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 namespace rbpf::annealed_ga {
 
@@ -10,11 +12,11 @@ double ScanMatcher::quality(const filter::LikelihoodField& field, const map::Til
     if (points.size() == 0) return 0.0;
     const auto& lp = field.params();
     const double floor_term = lp.z_random / lp.z_max;
-    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    std::vector<double> terms;
+    field.pointTerms(grid, points, pose, terms);
     double sum = 0.0;
-    for (std::size_t k = 0; k < points.size(); ++k) {
+    for (const double term : terms) {
         // E2 term = log(z_hit k + z_rand / z_max): solve for the kernel k in [0, 1].
-        const double term = field.pointTerm(grid, points, k, pose, c, s);
         const double kernel = lp.z_hit > 0.0 ? (std::exp(term) - floor_term) / lp.z_hit : 0.0;
         sum += std::clamp(kernel, 0.0, 1.0);
     }
@@ -41,11 +43,21 @@ MatchResult ScanMatcher::match(const filter::LikelihoodField& field, const map::
     while (true) {
         Pose2 best = current;
         double best_score = current_score;
-        const Pose2 moves[6] = {{ldelta, 0, 0},  {-ldelta, 0, 0}, {0, ldelta, 0},
-                                {0, -ldelta, 0}, {0, 0, adelta},  {0, 0, -adelta}};
-        for (const Pose2& m : moves) {
-            const Pose2 cand{current.x + m.x, current.y + m.y, wrapAngle(current.theta + m.theta)};
-            const double s = score(cand);
+        // The four translations' likelihoods in one pass (LikelihoodField::logLikelihoodOfSteps),
+        // then the two turns.
+        std::array<double, 4> steps;
+        field.logLikelihoodOfSteps(grid, points, current, ldelta, steps);
+        const Pose2 moves[6] = {{current.x + ldelta, current.y, current.theta},
+                                {current.x - ldelta, current.y, current.theta},
+                                {current.x, current.y + ldelta, current.theta},
+                                {current.x, current.y - ldelta, current.theta},
+                                {current.x, current.y, wrapAngle(current.theta + adelta)},
+                                {current.x, current.y, wrapAngle(current.theta - adelta)}};
+        for (int i = 0; i < 6; ++i) {
+            const Pose2& cand = moves[i];
+            const double l = i < 4 ? steps[static_cast<std::size_t>(i)]
+                                   : field.logLikelihood(grid, points, cand);
+            const double s = prior ? l + prior(cand) : l;
             ++r.evaluations;
             if (s > best_score) {
                 best_score = s;

@@ -4,6 +4,7 @@
 #include <rbpf/io/Scan.h>
 #include <rbpf/map/TiledGrid.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -41,11 +42,11 @@ struct PoseLattice {
 /// max_corr_dist, as MRPT measures it (so L is piecewise constant at the grid resolution), then
 /// lambda * sum log(z_hit exp(-d^2 / (2 sigma^2)) + z_random / z_max).
 /// The grid must have the field's resolution.
-/// Immutable after construction; thread-safe; no allocation per evaluation (the lattice form
-/// sizes the caller's `out`, and once per thread its own scratch rows). logLikelihood keeps,
-/// per thread, the distances it found for the cells of the last grid content it read
-/// (TiledGrid::contentId): the poses a proposal tries on one map put their points in the same
-/// cells again and again. The terms are the same with or without it.
+/// Immutable after construction; thread-safe; no allocation per evaluation (the lattice form and
+/// pointTerms size the caller's `out`, and the lattice form once per thread its own scratch
+/// rows). Every form keeps, per thread, the distances it found for the cells of the last grid
+/// content it read (TiledGrid::contentId): the poses a proposal tries on one map put their
+/// points in the same cells again and again. The terms are the same with or without it.
 class LikelihoodField {
    public:
     LikelihoodField(const LikelihoodParams& params, double resolution);
@@ -61,6 +62,17 @@ class LikelihoodField {
     /// heading, and one term taken for the lattice's poses that put the point in the same cell.
     void logLikelihood(const map::TiledGrid& grid, const ScanPoints& points,
                        const PoseLattice& lattice, std::vector<double>& out) const;
+    /// logLikelihood at the four poses one `step` along x and along y from `pose`, at its
+    /// heading: out[0] at (x + step, y), out[1] at (x - step, y), out[2] at (x, y + step),
+    /// out[3] at (x, y - step), the moves a hill climb tries. The same numbers as four
+    /// single-pose calls, with each point's cells at `pose` found once, and one term taken for
+    /// the moves that leave a point in its cell at `pose` (most, once the step is below a cell).
+    void logLikelihoodOfSteps(const map::TiledGrid& grid, const ScanPoints& points,
+                              const Pose2& pose, double step, std::array<double, 4>& out) const;
+    /// The untempered term of every point placed with `pose`, out[k] for point k: the terms
+    /// logLikelihood adds, found as it finds them.
+    void pointTerms(const map::TiledGrid& grid, const ScanPoints& points, const Pose2& pose,
+                    std::vector<double>& out) const;
     /// The untempered term of one world point.
     double pointTerm(const map::TiledGrid& grid, double wx, double wy) const;
     /// The untempered term of point k placed with `pose` (c, s: its cosine and sine).
@@ -78,8 +90,15 @@ class LikelihoodField {
     };
 
     class CellMemo;
-    /// The calling thread's cell memo, made on its first use; both logLikelihood forms share it.
+    /// Calls sink(k, term) for every point k placed with `pose`, in order: the single-pose
+    /// loop both logLikelihood and pointTerms run.
+    template <class Sink>
+    void eachTerm(const map::TiledGrid& grid, const ScanPoints& points, const Pose2& pose,
+                  const Sink& sink) const;
+    /// The calling thread's cell memo, made on its first use; every form shares it.
     static CellMemo& threadMemo();
+    /// The term of cell (cx, cy) from `memo`, or found (nearestD2) and kept there.
+    double memoTerm(CellMemo& memo, const map::TiledGrid& grid, int cx, int cy) const;
 
     /// dx^2 + dy^2 (cells) to the nearest occupied cell within the search window of cell
     /// (cx, cy); kNone when there is none.
