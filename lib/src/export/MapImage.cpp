@@ -51,7 +51,11 @@ std::uint8_t CellGreys::grey(std::int8_t value) const {
 void CellGreys::row(const map::GridCells& grid, int cy, std::uint8_t* out) const {
     const map::GridCells::Cell* cells = grid.row(static_cast<std::uint32_t>(cy));
     const int width = static_cast<int>(grid.size_x);
-    for (int cx = 0; cx < width; ++cx) out[cx] = grey(cells[cx]);
+    // The table read through a local pointer: a store to `out` (bytes) could otherwise be taken
+    // to change grey_'s own pointer, which would then be read again for every cell.
+    constexpr int lowest = std::numeric_limits<map::GridCells::Cell>::min();
+    const std::uint8_t* const lut = grey_.data() - lowest;
+    for (int cx = 0; cx < width; ++cx) out[cx] = lut[static_cast<int>(cells[cx])];
 }
 
 GreyImage rasterizeMap(const map::GridCells& grid, const MapImageParams& params) {

@@ -50,25 +50,50 @@ class ColumnStates {
         levels_[0] = {key_x0, key_y0, width, height, {}};
         cells_.assign((static_cast<std::size_t>(width) * static_cast<std::size_t>(height) + 3) / 4,
                       0);
+        // Level 1 is gathered with level 0, cell by cell; a square the grid does not cover
+        // whole (on its border) also holds unknown keys.
+        Level& squares = levels_[1];
+        sizeAbove(levels_[0], squares);
+        squares.states.assign(
+            static_cast<std::size_t>(squares.width) * static_cast<std::size_t>(squares.height), 0);
+        const long dx = key_x0 - 2 * squares.x0, dy = key_y0 - 2 * squares.y0;  // 0 or 1
         std::vector<std::uint8_t> row(static_cast<std::size_t>(width));
         for (int cy = 0; cy < height; ++cy) {
             greys.row(grid, cy, row.data());
+            std::uint8_t* square_row = &squares.states[static_cast<std::size_t>((cy + dy) >> 1) *
+                                                       static_cast<std::size_t>(squares.width)];
+            const std::size_t row_start =
+                static_cast<std::size_t>(cy) * static_cast<std::size_t>(width);
             for (int cx = 0; cx < width; ++cx) {
                 const std::uint8_t grey = row[static_cast<std::size_t>(cx)];
                 const unsigned state = grey == kGreyFree ? 1u : grey == kGreyOccupied ? 2u : 0u;
-                const std::size_t i =
-                    static_cast<std::size_t>(cy) * static_cast<std::size_t>(width) +
-                    static_cast<std::size_t>(cx);
+                const std::size_t i = row_start + static_cast<std::size_t>(cx);
                 cells_[i / 4] = static_cast<std::uint8_t>(cells_[i / 4] | (state << (2 * (i % 4))));
+                square_row[static_cast<std::size_t>((cx + dx) >> 1)] |=
+                    static_cast<std::uint8_t>(1u << state);
             }
         }
-        for (int level = 1; level <= kTreeDepth; ++level) {
-            const Level& below = levels_[static_cast<std::size_t>(level - 1)];
+        const auto covered = [](long first_key, long keys, long square) {
+            return 2 * square >= first_key && 2 * square + 1 < first_key + keys;
+        };
+        const auto markBorder = [&](int bx, int by) {
+            if (!covered(key_x0, width, squares.x0 + bx) ||
+                !covered(key_y0, height, squares.y0 + by))
+                squares
+                    .states[static_cast<std::size_t>(by) * static_cast<std::size_t>(squares.width) +
+                            static_cast<std::size_t>(bx)] |= kHasUnknown;
+        };
+        for (int by = 0; by < squares.height; ++by) {
+            markBorder(0, by);
+            markBorder(squares.width - 1, by);
+        }
+        for (int bx = 0; bx < squares.width; ++bx) {
+            markBorder(bx, 0);
+            markBorder(bx, squares.height - 1);
+        }
+        for (int level = 2; level <= kTreeDepth; ++level) {
             Level& l = levels_[static_cast<std::size_t>(level)];
-            l.x0 = below.x0 >> 1;
-            l.y0 = below.y0 >> 1;
-            l.width = static_cast<int>(((below.x0 + below.width - 1) >> 1) - l.x0 + 1);
-            l.height = static_cast<int>(((below.y0 + below.height - 1) >> 1) - l.y0 + 1);
+            sizeAbove(levels_[static_cast<std::size_t>(level - 1)], l);
             l.states.resize(static_cast<std::size_t>(l.width) * static_cast<std::size_t>(l.height));
             for (int by = 0; by < l.height; ++by)
                 for (int bx = 0; bx < l.width; ++bx) {
@@ -94,6 +119,14 @@ class ColumnStates {
         int width = 0, height = 0;
         std::vector<std::uint8_t> states;  // levels 1 and up
     };
+
+    // Where the squares of the level above `below` lie: each holds 2 x 2 of below's.
+    static void sizeAbove(const Level& below, Level& l) {
+        l.x0 = below.x0 >> 1;
+        l.y0 = below.y0 >> 1;
+        l.width = static_cast<int>(((below.x0 + below.width - 1) >> 1) - l.x0 + 1);
+        l.height = static_cast<int>(((below.y0 + below.height - 1) >> 1) - l.y0 + 1);
+    }
 
     // The states of square (bx, by) of `level`, in squares of that level.
     std::uint8_t at(int level, long bx, long by) const {
@@ -138,8 +171,12 @@ class TreeWriter {
 
     // The node of side 2^level at c.
     Code code(int level, const Corner& c) const {
+        return code(level, c, columns_.of(level, c.x, c.y));
+    }
+
+    // The node of side 2^level at c, whose columns take `states`.
+    Code code(int level, const Corner& c, std::uint8_t states) const {
         const long side = 1L << level;
-        const std::uint8_t states = columns_.of(level, c.x, c.y);
         const bool floor = c.z <= z_floor_ && z_floor_ < c.z + side;
         const long upper = std::max(0L, std::min(c.z + side, z_top_) - std::max(c.z, z_floor_ + 1));
         bool unknown = side - (floor ? 1 : 0) - upper > 0;  // layers no column reaches
@@ -162,10 +199,16 @@ class TreeWriter {
     // The inner node of side 2^level at c, in pre-order: its two bytes and its inner children's,
     // appended to `out`. Returns the number of nodes below it.
     std::size_t walk(std::string& out, int level, const Corner& c) const {
+        // Children i and i + 4 stand on the same columns (bit 2 of i is z).
+        std::uint8_t states[4];
+        for (unsigned i = 0; i < 4; ++i) {
+            const Corner corner = child(c, level, i);
+            states[i] = columns_.of(level - 1, corner.x, corner.y);
+        }
         Code codes[8];
         unsigned bits = 0;
         for (unsigned i = 0; i < 8; ++i) {
-            codes[i] = code(level - 1, child(c, level, i));
+            codes[i] = code(level - 1, child(c, level, i), states[i & 3]);
             bits |= static_cast<unsigned>(codes[i]) << (2 * i);
         }
         out.push_back(static_cast<char>(bits & 0xffU));
