@@ -5,6 +5,7 @@
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <random>
 #include <set>
@@ -80,6 +81,47 @@ TEST(TiledGrid, CopySharesTilesAndWriteClonesOnlyOneTile) {
     a = TiledGrid(kRes);
     b.addLogOdds(1, 1, 1.0, 5.0);
     EXPECT_EQ(b.tileOf(0, 0), before);
+}
+
+// The rays of a scan enter the tiles around the sensor again and again; on a copy, the first
+// entry must clone each shared tile and every later ray must write that clone: the copy ends as
+// a grid that never shared anything, and the original keeps its cells.
+TEST(TiledGrid, AScanOnACopyWritesItsOwnCloneOfEverySharedTileItCrosses) {
+    // Long beams all round, across hundreds of tiles.
+    std::vector<float> ranges(720);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> range(0.5f, 25.0f);
+    for (float& r : ranges) r = range(rng);
+    const std::vector<unsigned char> valid(ranges.size(), 1);
+    const auto scan = [&](TiledGrid& g, const Pose2& robot) {
+        g.insertScan(robot, Pose2{}, ranges, valid, -M_PI, M_PI / 360, 30.0, 30.0,
+                     OccupancyUpdate{});
+    };
+    const Pose2 first{0.3, -0.2, 0.1}, second{0.9, 0.4, 1.7};
+    TiledGrid original(kRes);
+    scan(original, first);
+    std::vector<std::int16_t> before;  // the original's cells, by value
+    for (int cy = -540; cy < 540; ++cy)
+        for (int cx = -540; cx < 540; ++cx) before.push_back(original.raw(cx, cy));
+    TiledGrid copy = original;
+    scan(copy, second);
+    TiledGrid alone(kRes);  // the same two scans, nothing shared
+    scan(alone, first);
+    scan(alone, second);
+    int changed = 0;
+    std::size_t n = 0;
+    for (int cy = -540; cy < 540; ++cy)
+        for (int cx = -540; cx < 540; ++cx) {
+            ASSERT_EQ(copy.raw(cx, cy), alone.raw(cx, cy)) << "cell " << cx << ", " << cy;
+            ASSERT_EQ(copy.occupied(cx, cy), alone.occupied(cx, cy));
+            ASSERT_EQ(original.raw(cx, cy), before[n++]) << "cell " << cx << ", " << cy;
+            if (copy.raw(cx, cy) != original.raw(cx, cy)) {
+                ++changed;
+                ASSERT_FALSE(copy.sharesTileWith(original, cx, cy));
+            }
+        }
+    EXPECT_GT(changed, 10000);
+    EXPECT_GT(copy.tileCount(), 512u);
 }
 
 TEST(TiledGrid, RayCastingMarksFreeCellsAndOccupiedEndpoint) {
