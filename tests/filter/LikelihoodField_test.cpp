@@ -196,27 +196,41 @@ TEST(TiledGrid, FloorToIntIsTheFloor) {
         ASSERT_EQ(TiledGrid::floorToInt(v), static_cast<int>(std::floor(v))) << v;
 }
 
+namespace {
+
+// Two grids of scattered occupied cells and a scan of 60 points, drawn from `rng`, and a field
+// with lambda 0.6: what the tests of the lattice and the climb's steps evaluate.
+struct MapsAndScan {
+    TiledGrid g{kRes}, other{kRes};
+    rbpf::filter::ScanPoints pts;
+    LikelihoodParams params;
+    explicit MapsAndScan(rbpf::filter::Random& rng) {
+        for (int cy = -80; cy < 80; ++cy)
+            for (int cx = -80; cx < 80; ++cx) {
+                if (rng.uniform() < 0.04) g.addLogOdds(cx, cy, 1.0, 3.5);
+                if (rng.uniform() < 0.04) other.addLogOdds(cx, cy, 1.0, 3.5);
+            }
+        params.lambda = 0.6;
+        for (int k = 0; k < 60; ++k) {
+            const double a = rng.uniform(-1.5, 1.5), r = rng.uniform(0.3, 3.0);
+            pts.x.push_back(r * std::cos(a));
+            pts.y.push_back(r * std::sin(a));
+        }
+    }
+};
+
+}  // namespace
+
 // The lattice form must give, pose for pose, the very number the single-pose form gives: on
 // lattices whose poses lie a fraction of a cell apart (the proposal's grid, where most of the
 // points' cells repeat), a cell or more apart, with repeated or unordered coordinates, and
 // after the memo was last filled from another grid.
 TEST(LikelihoodField, EveryPoseOfALatticeHasTheLogLikelihoodOfThatPoseAlone) {
     rbpf::filter::Random rng(17);
-    TiledGrid g(kRes), other(kRes);
-    for (int cy = -80; cy < 80; ++cy)
-        for (int cx = -80; cx < 80; ++cx) {
-            if (rng.uniform() < 0.04) g.addLogOdds(cx, cy, 1.0, 3.5);
-            if (rng.uniform() < 0.04) other.addLogOdds(cx, cy, 1.0, 3.5);
-        }
-    LikelihoodParams p;
-    p.lambda = 0.6;
-    const LikelihoodField lf(p, kRes);
-    rbpf::filter::ScanPoints pts;
-    for (int k = 0; k < 60; ++k) {
-        const double a = rng.uniform(-1.5, 1.5), r = rng.uniform(0.3, 3.0);
-        pts.x.push_back(r * std::cos(a));
-        pts.y.push_back(r * std::sin(a));
-    }
+    const MapsAndScan m(rng);
+    const TiledGrid &g = m.g, &other = m.other;
+    const rbpf::filter::ScanPoints& pts = m.pts;
+    const LikelihoodField lf(m.params, kRes);
     const auto axis = [&](double centre, double step, int n) {
         std::vector<double> v;
         for (int i = 0; i < n; ++i) v.push_back(centre - step * (n / 2) + step * i);
@@ -261,21 +275,10 @@ TEST(LikelihoodField, EveryPoseOfALatticeHasTheLogLikelihoodOfThatPoseAlone) {
 // from another grid.
 TEST(LikelihoodField, EachStepOfTheClimbHasTheLogLikelihoodOfThatPoseAlone) {
     rbpf::filter::Random rng(23);
-    TiledGrid g(kRes), other(kRes);
-    for (int cy = -80; cy < 80; ++cy)
-        for (int cx = -80; cx < 80; ++cx) {
-            if (rng.uniform() < 0.04) g.addLogOdds(cx, cy, 1.0, 3.5);
-            if (rng.uniform() < 0.04) other.addLogOdds(cx, cy, 1.0, 3.5);
-        }
-    LikelihoodParams p;
-    p.lambda = 0.6;
-    const LikelihoodField lf(p, kRes);
-    rbpf::filter::ScanPoints pts;
-    for (int k = 0; k < 60; ++k) {
-        const double a = rng.uniform(-1.5, 1.5), r = rng.uniform(0.3, 3.0);
-        pts.x.push_back(r * std::cos(a));
-        pts.y.push_back(r * std::sin(a));
-    }
+    const MapsAndScan m(rng);
+    const TiledGrid &g = m.g, &other = m.other;
+    const rbpf::filter::ScanPoints& pts = m.pts;
+    const LikelihoodField lf(m.params, kRes);
     std::vector<Pose2> centres = {{0.0, 0.0, 0.0}, {-0.0, 0.0, -0.0}};
     for (int n = 0; n < 20; ++n)
         centres.push_back({rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-3, 3)});
