@@ -201,9 +201,10 @@ inline double LikelihoodField::memoTerm(CellMemo& memo, const map::TiledGrid& gr
     return termOfD2(memo.d2(cx, cy, [&] { return nearestD2(grid, cx, cy); }));
 }
 
-LikelihoodField::CellMemo& LikelihoodField::threadMemo() {
+LikelihoodField::CellMemo& LikelihoodField::memoFor(const map::TiledGrid& grid) const {
     thread_local std::unique_ptr<CellMemo> memo;
     if (!memo) memo = std::make_unique<CellMemo>();
+    memo->bind(grid.contentId(), id_);
     return *memo;
 }
 
@@ -220,8 +221,7 @@ template <class Sink>
 void LikelihoodField::eachTerm(const map::TiledGrid& grid, const ScanPoints& points,
                                const Pose2& pose, const Sink& sink) const {
     // The hottest loop of every filter.
-    CellMemo& memo = threadMemo();
-    memo.bind(grid.contentId(), id_);
+    CellMemo& memo = memoFor(grid);
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     for (std::size_t k = 0; k < points.size(); ++k) {
         const int cx = grid.cellX(placedX(pose.x, points.x[k], points.y[k], c, s));
@@ -250,8 +250,7 @@ void LikelihoodField::logLikelihoodOfSteps(const map::TiledGrid& grid, const Sca
     // column. A point whose cell a move leaves unchanged adds the term of its cell at `pose`,
     // taken once. Each move's sum adds the same terms in the same order as the single-pose
     // loop at that move's pose (x + (-step) is x - step to the bit).
-    CellMemo& memo = threadMemo();
-    memo.bind(grid.contentId(), id_);
+    CellMemo& memo = memoFor(grid);
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     const double xs[2] = {pose.x + step, pose.x - step}, ys[2] = {pose.y + step, pose.y - step};
     double sums[4] = {0.0, 0.0, 0.0, 0.0};
@@ -277,8 +276,7 @@ void LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints
     // x depends on the pose's x alone and its y on the pose's y alone (placedX, placedY); poses
     // a fraction of a cell apart put it in the same cell, whose term is then taken once. Each
     // pose's sum adds the same terms in the same order as the single-pose loop.
-    CellMemo& memo = threadMemo();
-    memo.bind(grid.contentId(), id_);
+    CellMemo& memo = memoFor(grid);
     const std::size_t nx = lattice.x.size(), ny = lattice.y.size(), nt = lattice.theta.size();
     thread_local std::vector<int> cxs, cys;
     thread_local std::vector<double> column;  // the terms of one cell column, by y

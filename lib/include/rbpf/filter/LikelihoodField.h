@@ -95,8 +95,9 @@ class LikelihoodField {
     template <class Sink>
     void eachTerm(const map::TiledGrid& grid, const ScanPoints& points, const Pose2& pose,
                   const Sink& sink) const;
-    /// The calling thread's cell memo, made on its first use; every form shares it.
-    static CellMemo& threadMemo();
+    /// The calling thread's cell memo, made on its first use and bound to `grid`'s content and
+    /// this field (CellMemo::bind); every form reads it.
+    CellMemo& memoFor(const map::TiledGrid& grid) const;
     /// The term of cell (cx, cy) from `memo`, or found (nearestD2) and kept there.
     double memoTerm(CellMemo& memo, const map::TiledGrid& grid, int cx, int cy) const;
 
