@@ -7,7 +7,8 @@ rbpf_add_test(annealed_ga_tests
   AnnealedGaEngine_test.cpp
   ParticleCount_test.cpp
   TwoHypotheses_test.cpp
-  DegenerateInput_test.cpp)
+  DegenerateInput_test.cpp
+  MomentFit_test.cpp)
 target_link_libraries(annealed_ga_tests PRIVATE rbpf_annealed_ga)
 
 rbpf_add_test(annealed_ga_plugin_tests PluginEndToEnd_test.cpp)

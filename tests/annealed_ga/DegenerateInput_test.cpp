@@ -5,6 +5,7 @@
 
 #include <rbpf/annealed_ga/AnnealedGaFilter.h>
 #include <rbpf/annealed_ga/PoseGaussian.h>
+#include <rbpf/filter/LikelihoodField.h>
 #include <rbpf/io/Source.h>
 
 #include <gtest/gtest.h>
@@ -16,7 +17,8 @@ namespace rbpf::annealed_ga {
 namespace {
 
 TEST(DegenerateInput, AMatchWhoseSamplesAllAgreeHasTheFloorAsItsCovariance) {
-    const std::vector<Pose2> same(12, Pose2{1.0, 2.0, 0.3});
+    // Twelve poses at (1, 2, 0.3): one x, one y, the heading twelve times.
+    const filter::PoseLattice same{{1.0}, {2.0}, std::vector<double>(12, 0.3)};
     const std::vector<double> g(12, -4.0);
     const Eigen::Matrix3d floor = Eigen::Vector3d(1e-6, 1e-6, 1e-8).asDiagonal();
     const MomentFit fit = fitMoments(same, g, floor);

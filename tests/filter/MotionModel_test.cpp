@@ -107,3 +107,32 @@ TEST(MotionModel, DensityPeaksAtOdometryPrediction) {
     EXPECT_NEAR(m.logDensity(seam_prev.oplus(seam_u), seam_prev, seam_u),
                 m.logDensity(Pose2{0, 0, 0.1}, Pose2{}, seam_u), 1e-9);
 }
+
+TEST(MotionModel, OneDensityGivesE1sValueAtEveryPose) {
+    // A density made once for (prev, u) and read at many poses, around the prediction and
+    // across the +-pi seam, against E1 written out for each pose.
+    const MotionModel m(MotionParams{});
+    const Pose2 prev{1.5, -0.5, 2.9}, u{0.4, 0.05, 0.3};
+    const MotionModel::Density density = m.density(prev, u);
+    const auto s = m.sigmas(u);
+    const Pose2 mean = prev.oplus(u);
+    int n = 0;
+    for (int i = -3; i <= 3; ++i)
+        for (int j = -3; j <= 3; ++j)
+            for (int k = -3; k <= 3; ++k) {
+                const Pose2 x{mean.x + 0.03 * i, mean.y + 0.04 * j,
+                              rbpf::wrapAngle(mean.theta + 0.05 * k)};
+                const double c = std::cos(prev.theta), sn = std::sin(prev.theta);
+                const double dx = c * (x.x - prev.x) + sn * (x.y - prev.y);
+                const double dy = -sn * (x.x - prev.x) + c * (x.y - prev.y);
+                const double ex = (dx - u.x) / s.x, ey = (dy - u.y) / s.y;
+                const double et = rbpf::wrapAngle(x.theta - prev.theta - u.theta) / s.theta;
+                const double e1 = -0.5 * (ex * ex + ey * ey + et * et) -
+                                  std::log(s.x * s.y * s.theta) - 1.5 * std::log(2.0 * M_PI);
+                ASSERT_NEAR(density(x), e1, 1e-9 * std::max(1.0, std::abs(e1)))
+                    << i << " " << j << " " << k;
+                ASSERT_EQ(density(x), m.logDensity(x, prev, u));
+                ++n;
+            }
+    EXPECT_EQ(n, 343);
+}

@@ -21,16 +21,26 @@ Pose2 MotionModel::sample(const Pose2& prev, const Pose2& u, Random& rng) const 
     return prev.oplus({u.x + ex, u.y + ey, u.theta + et});
 }
 
-double MotionModel::logDensity(const Pose2& x, const Pose2& prev, const Pose2& u) const {
+MotionModel::Density MotionModel::density(const Pose2& prev, const Pose2& u) const {
+    Density d;
+    d.prev_ = prev;
+    d.u_ = u;
+    d.s_ = sigmas(u);
+    d.cos_ = std::cos(prev.theta);
+    d.sin_ = std::sin(prev.theta);
+    d.log_norm_ = std::log(d.s_.x * d.s_.y * d.s_.theta);
+    return d;
+}
+
+double MotionModel::Density::operator()(const Pose2& x) const {
     // E1: delta = x (-) prev; the map delta -> prev (+) delta has unit Jacobian, so this is also
     // the density in world coordinates.
-    const Sigmas s = sigmas(u);
-    const Pose2 d = x.ominus(prev);
-    const double ex = (d.x - u.x) / s.x;
-    const double ey = (d.y - u.y) / s.y;
-    const double et = wrapAngle(d.theta - u.theta) / s.theta;
+    const Pose2 d = x.ominus(prev_, cos_, sin_);
+    const double ex = (d.x - u_.x) / s_.x;
+    const double ey = (d.y - u_.y) / s_.y;
+    const double et = wrapAngle(d.theta - u_.theta) / s_.theta;
     constexpr double kLog2Pi = 1.8378770664093453;
-    return -0.5 * (ex * ex + ey * ey + et * et) - std::log(s.x * s.y * s.theta) - 1.5 * kLog2Pi;
+    return -0.5 * (ex * ex + ey * ey + et * et) - log_norm_ - 1.5 * kLog2Pi;
 }
 
 }  // namespace rbpf::filter

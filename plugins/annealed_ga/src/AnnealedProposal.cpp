@@ -116,9 +116,10 @@ PoseGaussian AnnealedProposal::targetGaussian(const filter::StepContext& ctx,
     std::vector<double> g;
     // E6: g_j = log L(x_j) + log p_mot(x_j) (E14's Sigma_z: log L alone).
     ctx.logLikelihood(p, lattice, g);
+    const filter::MotionModel::Density log_motion = ctx.motionOf(p);
     for (std::size_t j = 0; j < xs.size(); ++j)
-        g[j] = g[j] + (with_motion ? ctx.logMotion(p, xs[j]) : 0.0);
-    const MomentFit fit = fitMoments(xs, g, floor_);
+        g[j] = g[j] + (with_motion ? log_motion(xs[j]) : 0.0);
+    const MomentFit fit = fitMoments(lattice, g, floor_);
     log_eta = fit.ok ? fit.log_sum : -std::numeric_limits<double>::infinity();
     if (!fit.ok) return PoseGaussian();
     return PoseGaussian(with_motion ? fit.mean : x_hat, fit.cov);
@@ -142,12 +143,13 @@ void AnnealedProposal::propose(const filter::StepContext& ctx, filter::Particle&
                                filter::Random& rng) const {
     filter::ProposalInfo& info = p.info;
     std::vector<Draw> draws(static_cast<std::size_t>(std::max(1, p_.draws)));
+    const filter::MotionModel::Density log_motion = ctx.motionOf(p);
     const auto motionStep = [&] {
         // E11, alpha = 1: motion-model draws weighted by L alone.
         for (Draw& d : draws) {
             d.pose = ctx.motion->sample(p.prev_pose, ctx.u, rng);
             d.log_w = ctx.logLikelihood(p, d.pose);
-            d.log_target = d.log_w + ctx.logMotion(p, d.pose);
+            d.log_target = d.log_w + log_motion(d.pose);
         }
         keep(draws, p, rng);
         info.alpha = 1.0;
@@ -202,7 +204,7 @@ void AnnealedProposal::propose(const filter::StepContext& ctx, filter::Particle&
         const bool from_motion = p_.form == ProposalForm::Linear && rng.uniform() < alpha;
         d.pose = from_motion ? ctx.motion->sample(p.prev_pose, ctx.u, rng) : q.sample(rng);
         const double log_l = ctx.logLikelihood(p, d.pose);
-        const double log_mot = ctx.logMotion(p, d.pose);
+        const double log_mot = log_motion(d.pose);
         const double log_q = q.logDensity(d.pose);
         // E10 for the linear mixture; E14's weight tau / N(m, Lambda^-1) for the bridge.
         d.log_w = p_.form == ProposalForm::Linear ? logMixtureWeight(log_l, log_mot, log_q, alpha)
@@ -222,7 +224,8 @@ bool AnnealedProposal::refine(const filter::StepContext& ctx, const filter::Part
     // The mode of this scan's target (E3) from the last update: L(x) p(x | x_t, u). The motion
     // term holds the pose where the scan says little (along a corridor), so accurate odometry
     // is not traded for the likelihood field's cell steps.
-    const auto prior = [&](const Pose2& x) { return ctx.motion->logDensity(x, p.pose, ctx.u); };
+    const filter::MotionModel::Density log_motion = ctx.motion->density(p.pose, ctx.u);
+    const auto prior = [&](const Pose2& x) { return log_motion(x); };
     const MatchResult m = matcher_.match(*ctx.observation, p.map, *ctx.points, pose, prior);
     if (failed(m)) return false;
     pose = m.pose;

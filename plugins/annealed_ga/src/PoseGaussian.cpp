@@ -1,4 +1,5 @@
 #include <rbpf/annealed_ga/PoseGaussian.h>
+#include <rbpf/filter/LikelihoodField.h>
 
 #include <Eigen/Cholesky>
 
@@ -45,31 +46,44 @@ Pose2 PoseGaussian::sample(filter::Random& rng) const {
     return {mean_.x + e(0), mean_.y + e(1), wrapAngle(mean_.theta + e(2))};
 }
 
-MomentFit fitMoments(const std::vector<Pose2>& poses, const std::vector<double>& g,
+MomentFit fitMoments(const filter::PoseLattice& lattice, const std::vector<double>& g,
                      const Eigen::Matrix3d& floor) {
     MomentFit fit;
     double g_max = -std::numeric_limits<double>::infinity();
     for (double v : g)
         if (std::isfinite(v)) g_max = std::max(g_max, v);
     if (!std::isfinite(g_max)) return fit;
+    // The lattice's poses in poses()'s order: x, then y, then theta fastest. Each heading's sine
+    // and cosine is found once.
+    const std::size_t ny = lattice.y.size(), nt = lattice.theta.size();
+    const auto pose = [&](std::size_t j) {
+        return Pose2{lattice.x[j / (ny * nt)], lattice.y[(j / nt) % ny], lattice.theta[j % nt]};
+    };
+    std::vector<double> sin_t(nt), cos_t(nt);
+    for (std::size_t k = 0; k < nt; ++k) {
+        sin_t[k] = std::sin(lattice.theta[k]);
+        cos_t[k] = std::cos(lattice.theta[k]);
+    }
     // ALGORITHM.md E6-E7: omega_j = exp(g_j - g_max); circular mean of theta.
     double sw = 0.0, sx = 0.0, sy = 0.0, ss = 0.0, sc = 0.0;
-    std::vector<double> w(poses.size(), 0.0);
-    for (std::size_t j = 0; j < poses.size(); ++j) {
+    std::vector<double> w(lattice.size(), 0.0);
+    for (std::size_t j = 0; j < w.size(); ++j) {
         if (!std::isfinite(g[j])) continue;
+        const Pose2 x = pose(j);
         w[j] = std::exp(g[j] - g_max);
         sw += w[j];
-        sx += w[j] * poses[j].x;
-        sy += w[j] * poses[j].y;
-        ss += w[j] * std::sin(poses[j].theta);
-        sc += w[j] * std::cos(poses[j].theta);
+        sx += w[j] * x.x;
+        sy += w[j] * x.y;
+        ss += w[j] * sin_t[j % nt];
+        sc += w[j] * cos_t[j % nt];
     }
     fit.mean = {sx / sw, sy / sw, std::atan2(ss, sc)};
     Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
-    for (std::size_t j = 0; j < poses.size(); ++j) {
+    for (std::size_t j = 0; j < w.size(); ++j) {
         if (w[j] == 0.0) continue;
-        const Eigen::Vector3d d(poses[j].x - fit.mean.x, poses[j].y - fit.mean.y,
-                                wrapAngle(poses[j].theta - fit.mean.theta));
+        const Pose2 x = pose(j);
+        const Eigen::Vector3d d(x.x - fit.mean.x, x.y - fit.mean.y,
+                                wrapAngle(x.theta - fit.mean.theta));
         c += w[j] * d * d.transpose();
     }
     fit.cov = c / sw + floor;

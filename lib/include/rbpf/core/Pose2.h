@@ -26,8 +26,9 @@ struct Pose2 {
         return {x + c * b.x - s * b.y, y + s * b.x + c * b.y, wrapAngle(theta + b.theta)};
     }
     /// this (-) a: this pose expressed in a's frame.
-    Pose2 ominus(const Pose2& a) const {
-        const double c = std::cos(a.theta), s = std::sin(a.theta);
+    Pose2 ominus(const Pose2& a) const { return ominus(a, std::cos(a.theta), std::sin(a.theta)); }
+    /// this (-) a, given a's cosine c and sine s: many poses against one a.
+    Pose2 ominus(const Pose2& a, double c, double s) const {
         const double dx = x - a.x, dy = y - a.y;
         return {c * dx + s * dy, -s * dx + c * dy, wrapAngle(theta - a.theta)};
     }

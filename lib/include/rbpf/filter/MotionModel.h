@@ -31,7 +31,24 @@ class MotionModel {
     /// x_{t-1} (+) (u + eps), eps ~ N(0, diag(sigmas^2)).
     Pose2 sample(const Pose2& prev, const Pose2& u, Random& rng) const;
     /// log p(x | prev, u), normalised over (x, y, theta) in world coordinates.
-    double logDensity(const Pose2& x, const Pose2& prev, const Pose2& u) const;
+    double logDensity(const Pose2& x, const Pose2& prev, const Pose2& u) const {
+        return density(prev, u)(x);
+    }
+
+    /// log p(x | prev, u) as a function of x, for many x at one prev and u (a proposal's
+    /// lattice and draws): the sigmas, the normaliser and prev's cosine and sine are found
+    /// once. Its values are logDensity's.
+    class Density {
+       public:
+        double operator()(const Pose2& x) const;
+
+       private:
+        friend class MotionModel;
+        Pose2 prev_, u_;
+        Sigmas s_{};
+        double cos_ = 1.0, sin_ = 0.0, log_norm_ = 0.0;
+    };
+    Density density(const Pose2& prev, const Pose2& u) const;
     const MotionParams& params() const { return p_; }
 
    private:

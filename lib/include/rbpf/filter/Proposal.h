@@ -35,8 +35,10 @@ struct StepContext {
         observation->logLikelihood(p.map, *points, lattice, out);
     }
     /// log p(x | p.prev_pose, u), E1.
-    double logMotion(const Particle& p, const Pose2& x) const {
-        return motion->logDensity(x, p.prev_pose, u);
+    double logMotion(const Particle& p, const Pose2& x) const { return motionOf(p)(x); }
+    /// logMotion(p, .) as a function, for many poses of one particle.
+    MotionModel::Density motionOf(const Particle& p) const {
+        return motion->density(p.prev_pose, u);
     }
     /// log tau(x) = log L(x) + log p_mot(x) for particle p's ancestry (E3, E26).
     double logTarget(const Particle& p, const Pose2& x) const {

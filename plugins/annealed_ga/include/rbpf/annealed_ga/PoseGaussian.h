@@ -7,6 +7,10 @@
 
 #include <vector>
 
+namespace rbpf::filter {
+struct PoseLattice;
+}
+
 namespace rbpf::annealed_ga {
 
 /// log(e^a + e^b) without overflow; -inf operands are handled (LSE of ALGORITHM.md §0).
@@ -37,16 +41,17 @@ class PoseGaussian {
     bool valid_ = false;
 };
 
-/// Weighted moments of a pose sample set (E7): weights exp(g_j - max g), the circular mean of
-/// theta, the wrapped covariance plus `floor`. `log_sum` returns max g + log sum exp(g - max g)
-/// (log eta). Needs at least one finite g.
+/// Weighted moments of the poses of a lattice (E7), g_j the score of its pose j in the order of
+/// PoseLattice::poses(): weights exp(g_j - max g), the circular mean of theta, the wrapped
+/// covariance plus `floor`. `log_sum` returns max g + log sum exp(g - max g) (log eta). Needs at
+/// least one finite g.
 struct MomentFit {
     Pose2 mean;
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
     double log_sum = 0.0;
     bool ok = false;
 };
-MomentFit fitMoments(const std::vector<Pose2>& poses, const std::vector<double>& g,
+MomentFit fitMoments(const filter::PoseLattice& lattice, const std::vector<double>& g,
                      const Eigen::Matrix3d& floor);
 
 }  // namespace rbpf::annealed_ga
