@@ -179,46 +179,83 @@ void TiledGrid::addLogOdds(int cx, int cy, double delta, double clamp) {
                     lim)));
 }
 
-void TiledGrid::castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss,
+namespace {
+
+/// Adds `delta` to cell i of `tile`, clamped to +-clamp. The occupied bit (Tile::set's) changes
+/// only when the cell crosses 0, which few updates do: most rays' cells stay on one side.
+inline void addClamped(TiledGrid::Tile& tile, int i, int delta, int clamp) {
+    std::int16_t& cell = tile.cells[static_cast<std::size_t>(i)];
+    const int before = cell;
+    const int after = std::clamp(before + delta, -clamp, clamp);
+    cell = static_cast<std::int16_t>(after);
+    if ((before > 0) != (after > 0))
+        tile.occupied[static_cast<std::size_t>(i >> TiledGrid::kTileBits)] ^=
+            1u << (i & (TiledGrid::kTileSize - 1));
+}
+
+}  // namespace
+
+template <bool XMajor>
+void TiledGrid::walkRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss,
                         std::int16_t hit, std::int16_t clamp) {
-    // Bresenham line from the sensor cell to the end cell: max(|dx|, |dy|) steps of one cell
-    // in x, y or both. The tile pointer is cached while the ray stays in one tile.
+    // Bresenham's line from the sensor cell to the end cell (the all-octant form: e2 = 2 err
+    // decides a step in x when e2 >= dy and in y when e2 <= dx). Along the major axis, the one of
+    // max(|dx|, |dy|), every one of its steps moves a cell; the other axis moves when the error
+    // says so. Inside a tile the walk moves the cell's index (x: +-1, y: +-kTileSize); the tile
+    // is looked up again only when the step leaves it.
+    constexpr int kMask = kTileSize - 1;
     const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
     const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
+    // x & kMask (y & kMask) in a tile's last cell in the walk's direction: a step from there
+    // leaves the tile.
+    const int x_edge = sx > 0 ? kMask : 0, y_edge = sy > 0 ? kMask : 0;
+    const int row = sy * kTileSize;
     int err = dx + dy;
     int x = x0, y = y0;
-    int cached_tx = std::numeric_limits<int>::min(), cached_ty = 0;
-    Tile* tile = nullptr;
-    const auto update = [&](int cx, int cy, int delta) {
-        const int tx = cx >> kTileBits, ty = cy >> kTileBits;
-        if (tx != cached_tx || ty != cached_ty) {
-            tile = &writableTile(cx, cy);
-            cached_tx = tx;
-            cached_ty = ty;
-        }
-        const int i = index(cx, cy);
-        std::int16_t& cell = tile->cells[static_cast<std::size_t>(i)];
-        const int before = cell;
-        const int after = std::clamp(before + delta, -int{clamp}, int{clamp});
-        cell = static_cast<std::int16_t>(after);
-        // The occupied bit (Tile::set's) changes only when the cell crosses 0, which few
-        // updates do: most rays' cells stay on one side.
-        if ((before > 0) != (after > 0))
-            tile->occupied[static_cast<std::size_t>(i >> kTileBits)] ^= 1u << (i & (kTileSize - 1));
-    };
-    for (int steps = std::max(dx, -dy); steps > 0; --steps) {
-        update(x, y, miss);
+    Tile* tile = &writableTile(x, y);
+    int i = index(x, y);
+    for (int steps = XMajor ? dx : -dy; steps > 0; --steps) {
+        addClamped(*tile, i, miss, clamp);
         const int e2 = 2 * err;
-        if (e2 >= dy) {
+        // Whether the step leaves the tile, from the axes' positions before it.
+        bool leaves;
+        if constexpr (XMajor) {
+            leaves = (x & kMask) == x_edge;
             err += dy;
             x += sx;
-        }
-        if (e2 <= dx) {
+            i += sx;
+            if (e2 <= dx) {
+                leaves = leaves || (y & kMask) == y_edge;
+                err += dx;
+                y += sy;
+                i += row;
+            }
+        } else {
+            leaves = (y & kMask) == y_edge;
             err += dx;
             y += sy;
+            i += row;
+            if (e2 >= dy) {
+                leaves = leaves || (x & kMask) == x_edge;
+                err += dy;
+                x += sx;
+                i += sx;
+            }
+        }
+        if (leaves) {
+            tile = &writableTile(x, y);
+            i = index(x, y);
         }
     }
-    update(x1, y1, mark_end ? hit : miss);
+    addClamped(*tile, i, mark_end ? hit : miss, clamp);
+}
+
+void TiledGrid::castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss,
+                        std::int16_t hit, std::int16_t clamp) {
+    if (std::abs(x1 - x0) >= std::abs(y1 - y0))
+        walkRay<true>(x0, y0, x1, y1, mark_end, miss, hit, clamp);
+    else
+        walkRay<false>(x0, y0, x1, y1, mark_end, miss, hit, clamp);
 }
 
 void TiledGrid::insertScan(const Pose2& robot, const Pose2& sensor_on_robot,

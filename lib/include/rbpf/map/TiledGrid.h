@@ -156,7 +156,13 @@ class TiledGrid {
     /// The writable tile holding (cx, cy), which must lie inside the index: allocates an
     /// unknown tile or clones a shared one.
     Tile& writableTile(int cx, int cy);
+    /// The ray from cell (x0, y0) to (x1, y1): miss added to every cell before the end, hit (or
+    /// miss, without mark_end) to the end cell. Every cell lies inside the index.
     void castRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss, std::int16_t hit,
+                 std::int16_t clamp);
+    /// castRay's walk along x (XMajor: |x1 - x0| >= |y1 - y0|) or along y.
+    template <bool XMajor>
+    void walkRay(int x0, int y0, int x1, int y1, bool mark_end, std::int16_t miss, std::int16_t hit,
                  std::int16_t clamp);
 
     /// Throws RuntimeError when a grid spanning cells [x0, x1] x [y0, y1] exceeds max_extent_.
