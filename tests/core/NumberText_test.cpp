@@ -5,6 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
 
 using rbpf::formatNumber;
 using rbpf::parseBoolean;
@@ -32,6 +37,41 @@ TEST(NumberText, RealAlsoTakesNanAndInfButNotOverflow) {
     EXPECT_FALSE(parseReal("1e999").has_value()) << "overflow is not 'inf'";
     EXPECT_FALSE(parseReal("nan2").has_value());
     EXPECT_FALSE(parseReal("").has_value());
+}
+
+TEST(NumberText, RealReadsEveryTextAsStrtodInTheCLocaleReadsIt) {
+    // Numbers as logs and configs write them: fixed, shortest, exponent, subnormal, signed; the
+    // value must be strtod's to the bit.
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+    std::uniform_int_distribution<int> exponent(-320, 308);
+    const char* const formats[] = {"%.17g", "%.6f", "%g", "%.3e", "%.0f", "%a"};
+    int compared = 0;
+    for (int n = 0; n < 20000; ++n) {
+        const double v = std::ldexp(mantissa(rng), exponent(rng));
+        for (const char* f : formats) {
+            char text[128];
+            std::snprintf(text, sizeof text, f, v);
+            const auto got = parseReal(text);
+            const double want = std::strtod(text, nullptr);
+            ASSERT_TRUE(got.has_value()) << text;
+            ASSERT_EQ(std::memcmp(&*got, &want, sizeof want), 0) << text;
+            ++compared;
+        }
+    }
+    EXPECT_GT(compared, 100000);
+    // What from_chars does not read whole still reads as before: a '+' sign, hexadecimal
+    // without "%a"'s prefix case, the names strtod knows.
+    for (const char* text :
+         {"+1.5", "+0", "0X1P-3", "INF", "Infinity", "-NaN", "1e-400", "-4e-320"}) {
+        const auto got = parseReal(text);
+        ASSERT_TRUE(got.has_value()) << text;
+        const double want = std::strtod(text, nullptr);
+        EXPECT_TRUE(std::memcmp(&*got, &want, sizeof want) == 0 ||
+                    (std::isnan(want) && std::isnan(*got)))
+            << text;
+    }
+    EXPECT_FALSE(parseReal("1.8e308").has_value()) << "overflow, after from_chars declined it";
 }
 
 TEST(NumberText, IntegerIsBaseTenAndMustFit) {

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +25,13 @@ bool readToEnd(const std::string& text, const char* end) {
 
 std::optional<double> parseReal(const std::string& text) {
     if (!startsClean(text)) return std::nullopt;
+    // Decimal text (a log's numbers) by from_chars: correctly rounded, as strtod is, so the same
+    // value, in any locale, and without strtod's cost. What it does not take whole (a sign '+',
+    // hexadecimal, a value out of range) goes to strtod.
+    double fast = 0.0;
+    const char* const last = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), last, fast);
+    if (ec == std::errc() && ptr == last) return fast;
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(text.c_str(), &end);
