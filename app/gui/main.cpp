@@ -12,6 +12,7 @@
 #include <QCoreApplication>
 #include <QTimer>
 
+#include <clocale>
 #include <cstdio>
 #include <cstring>
 
@@ -50,6 +51,11 @@ int main(int argc, char** argv) {
             parser.process(help);
         }
     QApplication app(argc, argv);
+    // QApplication sets the C library's locale from the environment. In a decimal-comma locale
+    // (de_DE, fr_FR, ...) printf would then write "0,05" into map.yaml, the trajectories and the
+    // other files the window writes, and strtod would stop at the '.' of a number. The files'
+    // numbers are C's; the window's own text comes from Qt, which this leaves as it is.
+    std::setlocale(LC_NUMERIC, "C");
     QApplication::setOrganizationName("rbpf-studio");
     QApplication::setApplicationName("rbpf-studio");
     QApplication::setApplicationVersion(RBPF_STUDIO_VERSION);

@@ -18,12 +18,15 @@ struct StudioRun {
     QString out, err;
 };
 
-// Runs rbpf-studio with its settings in `config_home` (so no earlier run's speed applies).
-StudioRun studio(const QStringList& args, const QString& config_home) {
+// Runs rbpf-studio with its settings in `config_home` (so no earlier run's speed applies), and
+// `extra` added to the environment.
+StudioRun studio(const QStringList& args, const QString& config_home,
+                 const QProcessEnvironment& extra = {}) {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("XDG_CONFIG_HOME", config_home);
     env.insert("RBPF_PLUGIN_PATH", "");
+    env.insert(extra);
     p.setProcessEnvironment(env);
     p.start(RBPF_STUDIO_EXE, args);
     StudioRun r;
@@ -70,6 +73,32 @@ TEST(StudioCommandLine, OpensTheLogGivenOnTheCommandLine) {
     ASSERT_FALSE(image.isNull());
     EXPECT_GT(image.width(), 400);
     EXPECT_GT(image.height(), 300);
+}
+
+// On a German or French desktop QApplication hands the C library a decimal-comma locale: the
+// filter panel's numbers (the first to be read, 0.05 m cells) and the log's must still read as
+// numbers.
+TEST(StudioCommandLine, OpensTheLogInADecimalCommaLocale) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    // The locale is built here (Debian's `locales` package holds its source), so the test needs
+    // none installed.
+    QProcess def;
+    def.start("localedef", {"-c", "-i", "de_DE", "-f", "UTF-8", dir.filePath("de_DE.UTF-8")});
+    ASSERT_TRUE(def.waitForFinished(60000));
+    ASSERT_TRUE(QFile::exists(dir.filePath("de_DE.UTF-8/LC_NUMERIC")))
+        << "localedef could not build de_DE (is the locales package installed?): "
+        << def.readAllStandardError().toStdString();
+    QProcessEnvironment comma;
+    comma.insert("LOCPATH", dir.path());
+    comma.insert("LC_ALL", "de_DE.UTF-8");
+    const QString shot = dir.filePath("studio.png");
+    const StudioRun r =
+        studio({rbpf::gui::test::dataset("aces.clf.gz"), "--run-steps", "5", "--screenshot", shot},
+               dir.path(), comma);
+    ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+    EXPECT_EQ(r.out.trimmed(), shot);
+    EXPECT_FALSE(QImage(shot).isNull());
 }
 
 TEST(StudioCommandLine, VersionIsPrinted) {
