@@ -182,13 +182,15 @@ void TiledGrid::addLogOdds(int cx, int cy, double delta, double clamp) {
 namespace {
 
 /// Adds `delta` to cell i of `tile`, clamped to +-clamp. The occupied bit (Tile::set's) changes
-/// only when the cell crosses 0, which few updates do: most rays' cells stay on one side.
+/// only when the cell crosses 0, which few updates do: most rays' cells stay on one side. A
+/// value v is above 0 when v - 1 is not negative, so the bit changes when before - 1 and
+/// after - 1 differ in sign (int16 values: no overflow).
 inline void addClamped(TiledGrid::Tile& tile, int i, int delta, int clamp) {
     std::int16_t& cell = tile.cells[static_cast<std::size_t>(i)];
     const int before = cell;
     const int after = std::clamp(before + delta, -clamp, clamp);
     cell = static_cast<std::int16_t>(after);
-    if ((before > 0) != (after > 0))
+    if (((before - 1) ^ (after - 1)) < 0)
         tile.occupied[static_cast<std::size_t>(i >> TiledGrid::kTileBits)] ^=
             1u << (i & (TiledGrid::kTileSize - 1));
 }
