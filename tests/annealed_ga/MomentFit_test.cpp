@@ -1,6 +1,7 @@
 // fitMoments over a proposal's lattice (E6-E7): the moments of the lattice's poses, taken in
 // PoseLattice::poses()'s order, with each heading's sine and cosine found once.
 #include <rbpf/annealed_ga/PoseGaussian.h>
+#include <rbpf/core/Errors.h>
 #include <rbpf/filter/LikelihoodField.h>
 
 #include <gtest/gtest.h>
@@ -62,6 +63,8 @@ TEST(MomentFit, TheLatticesMomentsAreThoseOfItsPosesInOrder) {
     EXPECT_DOUBLE_EQ(fit.log_sum, g_max + std::log(sw));
     // The heading's mean is near the seam, not the arithmetic mean of the angles.
     EXPECT_GT(std::abs(fit.mean.theta), 3.0);
+    // Scores that are not one per pose are refused.
+    EXPECT_THROW(fitMoments(lattice, std::vector<double>(59, 0.0), floor), RuntimeError);
 }
 
 }  // namespace

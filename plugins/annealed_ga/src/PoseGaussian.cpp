@@ -1,10 +1,12 @@
 #include <rbpf/annealed_ga/PoseGaussian.h>
+#include <rbpf/core/Errors.h>
 #include <rbpf/filter/LikelihoodField.h>
 
 #include <Eigen/Cholesky>
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace rbpf::annealed_ga {
 
@@ -48,6 +50,9 @@ Pose2 PoseGaussian::sample(filter::Random& rng) const {
 
 MomentFit fitMoments(const filter::PoseLattice& lattice, const std::vector<double>& g,
                      const Eigen::Matrix3d& floor) {
+    if (g.size() != lattice.size())
+        throw RuntimeError("fitMoments: " + std::to_string(g.size()) + " scores for " +
+                           std::to_string(lattice.size()) + " poses");
     MomentFit fit;
     double g_max = -std::numeric_limits<double>::infinity();
     for (double v : g)
