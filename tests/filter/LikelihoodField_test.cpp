@@ -115,13 +115,22 @@ TEST(LikelihoodField, RowSearchFindsTheNearestOccupiedCellOfTheDisc) {
 
 namespace {
 
-// lambda * the sum of the point terms in their order: what logLikelihood must return, computed
-// with pointTerm, which keeps nothing between calls.
+// The term of point k placed with `pose` (c, s: its cosine and sine), by pointTerm, which keeps
+// nothing between calls: the point turned and moved as every form places it, x + c px - s py and
+// y + s px + c py.
+double placedTerm(const LikelihoodField& lf, const TiledGrid& g,
+                  const rbpf::filter::ScanPoints& pts, std::size_t k, const Pose2& pose, double c,
+                  double s) {
+    return lf.pointTerm(g, pose.x + c * pts.x[k] - s * pts.y[k],
+                        pose.y + s * pts.x[k] + c * pts.y[k]);
+}
+
+// lambda * the sum of the point terms in their order: what logLikelihood must return.
 double sumOfTerms(const LikelihoodField& lf, const TiledGrid& g,
                   const rbpf::filter::ScanPoints& pts, const Pose2& pose) {
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     double sum = 0.0;
-    for (std::size_t k = 0; k < pts.size(); ++k) sum += lf.pointTerm(g, pts, k, pose, c, s);
+    for (std::size_t k = 0; k < pts.size(); ++k) sum += placedTerm(lf, g, pts, k, pose, c, s);
     return lf.params().lambda * sum;
 }
 
@@ -320,7 +329,7 @@ TEST(LikelihoodField, PointTermsAreTheTermsOfTheSumInTheirOrder) {
         ASSERT_EQ(terms.size(), pts.size());
         const double c = std::cos(pose.theta), s = std::sin(pose.theta);
         for (std::size_t k = 0; k < pts.size(); ++k)
-            ASSERT_EQ(terms[k], lf.pointTerm(g, pts, k, pose, c, s)) << "point " << k;
+            ASSERT_EQ(terms[k], placedTerm(lf, g, pts, k, pose, c, s)) << "point " << k;
     }
     lf.pointTerms(g, rbpf::filter::ScanPoints{}, Pose2{}, terms);
     EXPECT_TRUE(terms.empty());

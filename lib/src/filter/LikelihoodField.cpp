@@ -190,12 +190,6 @@ class LikelihoodField::CellMemo {
     std::uint32_t generation_ = 0;
 };
 
-double LikelihoodField::pointTerm(const map::TiledGrid& grid, const ScanPoints& points,
-                                  std::size_t k, const Pose2& pose, double c, double s) const {
-    return pointTerm(grid, placedX(pose.x, points.x[k], points.y[k], c, s),
-                     placedY(pose.y, points.x[k], points.y[k], c, s));
-}
-
 inline double LikelihoodField::memoTerm(CellMemo& memo, const map::TiledGrid& grid, int cx,
                                         int cy) const {
     return termOfD2(memo.d2(cx, cy, [&] { return nearestD2(grid, cx, cy); }));

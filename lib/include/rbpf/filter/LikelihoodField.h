@@ -75,9 +75,6 @@ class LikelihoodField {
                     std::vector<double>& out) const;
     /// The untempered term of one world point.
     double pointTerm(const map::TiledGrid& grid, double wx, double wy) const;
-    /// The untempered term of point k placed with `pose` (c, s: its cosine and sine).
-    double pointTerm(const map::TiledGrid& grid, const ScanPoints& points, std::size_t k,
-                     const Pose2& pose, double c, double s) const;
     /// The term of a point whose nearest obstacle is `d` metres away (d >= max: the miss value).
     double termAtDistance(double d) const;
 
