@@ -26,13 +26,11 @@ double ScanMatcher::quality(const filter::LikelihoodField& field, const map::Til
 MatchResult ScanMatcher::match(const filter::LikelihoodField& field, const map::TiledGrid& grid,
                                const filter::ScanPoints& points, const Pose2& start,
                                const std::function<double(const Pose2&)>& prior) const {
-    const auto score = [&](const Pose2& x) {
-        const double l = field.logLikelihood(grid, points, x);
-        return prior ? l + prior(x) : l;
-    };
+    // A pose's score from its log-likelihood l: l, plus the prior when there is one.
+    const auto score = [&](const Pose2& x, double l) { return prior ? l + prior(x) : l; };
     MatchResult r;
     Pose2 current = start;
-    double current_score = score(current);
+    double current_score = score(current, field.logLikelihood(grid, points, current));
     r.evaluations = 1;
     double ldelta = lstep_, adelta = astep_;
     int refinement = 0;
@@ -57,7 +55,7 @@ MatchResult ScanMatcher::match(const filter::LikelihoodField& field, const map::
             const Pose2& cand = moves[i];
             const double l = i < 4 ? steps[static_cast<std::size_t>(i)]
                                    : field.logLikelihood(grid, points, cand);
-            const double s = prior ? l + prior(cand) : l;
+            const double s = score(cand, l);
             ++r.evaluations;
             if (s > best_score) {
                 best_score = s;
