@@ -3,11 +3,14 @@
 #include <rbpf/map/GridCells.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <ostream>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 // The .bt file is written straight from the grid, without building an octomap::OcTree: a
@@ -38,6 +41,15 @@ long keyOf(double coordinate, double resolution) {
     return static_cast<long>(std::floor(coordinate * (1.0 / resolution))) + kKeyOfZero;
 }
 
+/// A cell's state by its grey (CellGreys): 0 unknown, 1 free, 2 occupied. A table, not a test
+/// per grey: which state comes next along a row is what a branch predictor guesses wrong.
+constexpr std::array<std::uint8_t, 256> kStateOfGrey = [] {
+    std::array<std::uint8_t, 256> t{};
+    t[kGreyFree] = 1;
+    t[kGreyOccupied] = 2;
+    return t;
+}();
+
 /// Which states the map's columns take in each aligned square of keys, for squares of side
 /// 2^level, level 0 (one column: the cell's state, two bits each) to kTreeDepth (every key).
 /// About 0.6 bytes per cell.
@@ -65,8 +77,7 @@ class ColumnStates {
             const std::size_t row_start =
                 static_cast<std::size_t>(cy) * static_cast<std::size_t>(width);
             for (int cx = 0; cx < width; ++cx) {
-                const std::uint8_t grey = row[static_cast<std::size_t>(cx)];
-                const unsigned state = grey == kGreyFree ? 1u : grey == kGreyOccupied ? 2u : 0u;
+                const unsigned state = kStateOfGrey[row[static_cast<std::size_t>(cx)]];
                 const std::size_t i = row_start + static_cast<std::size_t>(cx);
                 cells_[i / 4] = static_cast<std::uint8_t>(cells_[i / 4] | (state << (2 * (i % 4))));
                 square_row[static_cast<std::size_t>((cx + dx) >> 1)] |=
@@ -216,13 +227,36 @@ class TreeWriter {
         std::size_t nodes = 0;
         for (unsigned i = 0; i < 8; ++i) {
             if (codes[i] != kNone) ++nodes;
-            if (codes[i] == kInner) nodes += walk(out, level - 1, child(c, level, i));
+            if (codes[i] != kInner) continue;
+            const std::uint8_t s = states[i & 3];
+            nodes += s == kHasFree || s == kHasOccupied
+                         ? uniform(out, level - 1, child(c, level, i), s)
+                         : walk(out, level - 1, child(c, level, i));
         }
         return nodes;
     }
 
+    // walk() for an inner node whose columns are all in one state, `states`: its nodes depend
+    // on its level, its height and that state alone, not on where it stands, so they are
+    // walked once and copied after. The free floor of a large room is thousands of such nodes
+    // (docs/PERFORMANCE.md, "Writing the map files").
+    std::size_t uniform(std::string& out, int level, const Corner& c, std::uint8_t states) const {
+        const std::uint64_t key = (static_cast<std::uint64_t>(level) << 40) |
+                                  (static_cast<std::uint64_t>(c.z) << 8) | states;
+        auto found = uniform_.find(key);
+        if (found == uniform_.end()) {
+            std::string bytes;
+            const std::size_t nodes = walk(bytes, level, c);
+            found = uniform_.emplace(key, std::make_pair(std::move(bytes), nodes)).first;
+        }
+        out += found->second.first;
+        return found->second.second;
+    }
+
     const ColumnStates& columns_;
     long z_floor_, z_top_;
+    /// uniform()'s subtrees by level, height and state: their bytes and their node count.
+    mutable std::unordered_map<std::uint64_t, std::pair<std::string, std::size_t>> uniform_;
 };
 
 }  // namespace

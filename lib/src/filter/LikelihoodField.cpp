@@ -100,11 +100,13 @@ int LikelihoodField::nearestD2(const map::TiledGrid& grid, int cx, int cy) const
     // The nearest occupied cell by rows of occupied bits (Tile::occupied), the rows taken
     // outwards from the point's (|dy| = 0, 1, ...) until no nearer cell can follow. The window
     // (2r+1 cells) is narrower than a tile: each row lies in at most two tiles side by side, and
-    // the rows in the point's tile row and at most one other, whose tiles are looked up when a
-    // row first needs them. An unallocated tile reads as kNoRows.
+    // the rows in the point's tile row and at most one other, the one above or below, on the
+    // side of the tile the point is nearer. Those up to four tiles are looked up first, whether
+    // the window reaches them or not, and a row picks its tile row without a branch
+    // (docs/PERFORMANCE.md, "Branches"); bits from a tile the window does not reach lie outside
+    // width_mask. An unallocated tile reads as kNoRows.
     static constexpr std::array<std::uint32_t, map::TiledGrid::kTileSize> kNoRows{};
     const int x0 = cx - r, x1 = cx + r;
-    const bool two = (x0 >> kBits) != (x1 >> kBits);
     const int shift = x0 & kMask;
     const std::uint32_t width_mask =
         2 * r + 1 >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << (2 * r + 1)) - 1;
@@ -116,35 +118,36 @@ int LikelihoodField::nearestD2(const map::TiledGrid& grid, int cx, int cy) const
             const map::TiledGrid::Tile* t = grid.tileOf(x, y);
             return t ? t->occupied.data() : kNoRows.data();
         };
-        return TileRow{rowsOf(x0), two ? rowsOf(x1) : kNoRows.data()};
+        return TileRow{rowsOf(x0), rowsOf(x1)};
     };
-    const TileRow own = tileRow(cy);
-    TileRow other{nullptr, nullptr};
     const int own_row = cy >> kBits;
+    const TileRow own = tileRow(cy);
+    const TileRow other = tileRow((cy & kMask) < map::TiledGrid::kTileSize / 2 ? cy - r : cy + r);
     // Bit i of a row is the cell at dx = i - r.
     const auto rowBits = [&](int y) {
-        if ((y >> kBits) != own_row && !other.left) other = tileRow(y);
         const TileRow& t = (y >> kBits) == own_row ? own : other;
         const auto ry = static_cast<std::size_t>(y & kMask);
         const std::uint64_t bits = t.left[ry] | (static_cast<std::uint64_t>(t.right[ry]) << 32);
         return static_cast<std::uint32_t>(bits >> shift) & width_mask;
     };
-    const std::uint32_t left_mask = (std::uint32_t{2} << r) - 1;  // dx <= 0
-    int best = kNone;                                             // dx^2 + dy^2
+    const int to_top = 31 - r;  // moves bit r, dx = 0, to bit 31
+    int best = kNone;           // dx^2 + dy^2
+    // The nearest cell of `bits` on either side of dx = 0, without a branch on which side holds
+    // one: that follows the map, not a pattern a branch predictor learns (docs/PERFORMANCE.md,
+    // "Branches"). Shifted so that dx = 0 is bit 31, the left side's nearest cell is the
+    // count of leading zeros (the right side's cells shift out); the right side's is the count
+    // of trailing zeros from bit r. A side with no cell finds the sentinel bit 31 cells out,
+    // farther than any cell of the window (2 r^2 < 31^2 for r <= kMaxWindowRadius): a window
+    // with no occupied cell gives a d2 of 31^2 or more, whose term is the miss value.
     const auto take = [&](std::uint32_t bits, int k) {
-        if (const std::uint32_t left = bits & left_mask) {
-            const int dx = r - (31 - __builtin_clz(left));
-            best = std::min(best, dx * dx + k * k);
-        }
-        if (const std::uint32_t right = bits >> r) {
-            const int dx = __builtin_ctz(right);
-            best = std::min(best, dx * dx + k * k);
-        }
+        const int dx_left = __builtin_clz((bits << to_top) | 1u);
+        const int dx_right = __builtin_ctz((bits >> r) | 0x80000000u);
+        const int dx = std::min(dx_left, dx_right);
+        best = std::min(best, dx * dx + k * k);
     };
-    // Most points of a pose near the truth fall on a wall: their own cell ends the search.
-    const std::uint32_t own_bits = rowBits(cy);
-    if ((own_bits >> r) & 1u) return 0;
-    take(own_bits, 0);
+    // Most points of a pose near the truth fall on a wall: their own cell makes best 0, which
+    // ends the search.
+    take(rowBits(cy), 0);
     // The rows at dy = k and -k are as far: the nearer of their cells is the nearer in their
     // union.
     for (int k = 1; k <= r && k * k < best; ++k) take(rowBits(cy + k) | rowBits(cy - k), k);
@@ -173,7 +176,10 @@ class LikelihoodField::CellMemo {
     template <class Compute>
     int d2(int cx, int cy, const Compute& compute) {
         Slot& s = slots_[static_cast<std::size_t>(((cy & kMask) << kBits) | (cx & kMask))];
-        if (s.generation == generation_ && s.cx == cx && s.cy == cy) return s.d2;
+        // One test for the three fields: which lookups hit follows the map.
+        if (((s.generation ^ generation_) | static_cast<std::uint32_t>(s.cx ^ cx) |
+             static_cast<std::uint32_t>(s.cy ^ cy)) == 0)
+            return s.d2;
         s = {cx, cy, generation_, compute()};
         return s.d2;
     }
@@ -270,37 +276,62 @@ void LikelihoodField::logLikelihood(const map::TiledGrid& grid, const ScanPoints
     // x depends on the pose's x alone and its y on the pose's y alone (placedX, placedY); poses
     // a fraction of a cell apart put it in the same cell, whose term is then taken once. Each
     // pose's sum adds the same terms in the same order as the single-pose loop.
+    out.assign(lattice.size(), 0.0);
+    if (lattice.size() == 0) return;
     CellMemo& memo = memoFor(grid);
     const std::size_t nx = lattice.x.size(), ny = lattice.y.size(), nt = lattice.theta.size();
-    thread_local std::vector<int> cxs, cys;
-    thread_local std::vector<double> column;  // the terms of one cell column, by y
-    // The sums by heading, then x, then y, so a column's terms are added to consecutive sums.
+    // For one point at one heading: the cell columns its x's fall in, each once in the order
+    // met, and which of them each x falls in (rank_x); the same for the rows and y's; the term
+    // of every (column, row). Counting instead of branching on "the same cell as the last x":
+    // which x's share a cell follows the point's place, which a branch predictor cannot learn
+    // (docs/PERFORMANCE.md, "Branches").
+    thread_local std::vector<int> cols, rows, rank_x, rank_y;
+    thread_local std::vector<double> terms;  // by column, then row
+    // The sums by heading, then x, then y.
     thread_local std::vector<double> sums;
-    cxs.resize(nx);
-    cys.resize(ny);
-    column.resize(ny);
+    cols.resize(nx);
+    rows.resize(ny);
+    rank_x.resize(nx);
+    rank_y.resize(ny);
+    terms.resize(nx * ny);
     sums.assign(lattice.size(), 0.0);
+    // The distinct cells of cells(0), ..., cells(n - 1) as they come (a cell equal to the last
+    // one found adds none) into `distinct`, and each one's index there into `rank`; returns
+    // their count.
+    const auto distinctCells = [](std::size_t n, const auto& cells, std::vector<int>& distinct,
+                                  std::vector<int>& rank) {
+        distinct[0] = cells(0);
+        rank[0] = 0;
+        std::size_t count = 1;
+        for (std::size_t i = 1; i < n; ++i) {
+            const int cell = cells(i);
+            count += cell != distinct[count - 1] ? 1 : 0;
+            distinct[count - 1] = cell;  // rewrites the last one when it is the same
+            rank[i] = static_cast<int>(count - 1);
+        }
+        return count;
+    };
     for (std::size_t k = 0; k < nt; ++k) {
         const double c = std::cos(lattice.theta[k]), s = std::sin(lattice.theta[k]);
         for (std::size_t q = 0; q < points.size(); ++q) {
-            for (std::size_t i = 0; i < nx; ++i)
-                cxs[i] = grid.cellX(placedX(lattice.x[i], points.x[q], points.y[q], c, s));
-            for (std::size_t j = 0; j < ny; ++j)
-                cys[j] = grid.cellY(placedY(lattice.y[j], points.x[q], points.y[q], c, s));
+            const double px = points.x[q], py = points.y[q];
+            const std::size_t ncols = distinctCells(
+                nx, [&](std::size_t i) { return grid.cellX(placedX(lattice.x[i], px, py, c, s)); },
+                cols, rank_x);
+            const std::size_t nrows = distinctCells(
+                ny, [&](std::size_t j) { return grid.cellY(placedY(lattice.y[j], px, py, c, s)); },
+                rows, rank_y);
+            for (std::size_t a = 0; a < ncols; ++a)
+                for (std::size_t b = 0; b < nrows; ++b)
+                    terms[a * nrows + b] = memoTerm(memo, grid, cols[a], rows[b]);
             for (std::size_t i = 0; i < nx; ++i) {
-                const int cx = cxs[i];
-                if (i == 0 || cx != cxs[i - 1])  // a new column: its terms, by y
-                    for (std::size_t j = 0; j < ny; ++j) {
-                        const int cy = cys[j];
-                        column[j] = j > 0 && cy == cys[j - 1] ? column[j - 1]
-                                                              : memoTerm(memo, grid, cx, cy);
-                    }
+                const double* column = &terms[static_cast<std::size_t>(rank_x[i]) * nrows];
                 double* row = &sums[(k * nx + i) * ny];
-                for (std::size_t j = 0; j < ny; ++j) row[j] += column[j];
+                for (std::size_t j = 0; j < ny; ++j)
+                    row[j] += column[static_cast<std::size_t>(rank_y[j])];
             }
         }
     }
-    out.resize(lattice.size());
     for (std::size_t k = 0; k < nt; ++k)
         for (std::size_t i = 0; i < nx; ++i)
             for (std::size_t j = 0; j < ny; ++j)

@@ -202,51 +202,53 @@ void TiledGrid::walkRay(int x0, int y0, int x1, int y1, bool mark_end, std::int1
                         std::int16_t hit, std::int16_t clamp) {
     // Bresenham's line from the sensor cell to the end cell (the all-octant form: e2 = 2 err
     // decides a step in x when e2 >= dy and in y when e2 <= dx). Along the major axis, the one of
-    // max(|dx|, |dy|), every one of its steps moves a cell; the other axis moves when the error
-    // says so. Inside a tile the walk moves the cell's index (x: +-1, y: +-kTileSize); the tile
-    // is looked up again only when the step leaves it.
+    // max(|dx|, |dy|), every one of its steps moves a cell; the minor axis moves when the error
+    // says so: along x when e2 <= dx, along y when e2 >= dy. The walk keeps that test's margin,
+    // d = dx - e2 along x and e2 - dy along y, and takes the minor step under the mask of d's
+    // sign instead of a branch: the steps' pattern follows the line's slope, which a branch
+    // predictor mispredicts about once a cell in ten (docs/PERFORMANCE.md, "Branches").
+    // Inside a tile the walk moves the cell's index (x: +-1, y: +-kTileSize). Each axis counts
+    // the cells left before it leaves the tile; the tile is looked up again when one runs out.
     constexpr int kMask = kTileSize - 1;
+    constexpr bool kX = XMajor;
     const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
     const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-    // x & kMask (y & kMask) in a tile's last cell in the walk's direction: a step from there
-    // leaves the tile.
-    const int x_edge = sx > 0 ? kMask : 0, y_edge = sy > 0 ? kMask : 0;
     const int row = sy * kTileSize;
-    int err = dx + dy;
-    int x = x0, y = y0;
-    Tile* tile = &writableTile(x, y);
-    int i = index(x, y);
-    for (int steps = XMajor ? dx : -dy; steps > 0; --steps) {
+    // What d and the index take on every step and, under the mask, on a minor step: err moves
+    // by dy (along x) or dx (along y) on every step and by the other on a minor one, and d by
+    // twice that, with the sign turned along x.
+    const int d_major = kX ? -2 * dy : 2 * dx, d_minor = kX ? -2 * dx : 2 * dy;
+    const int i_major = kX ? sx : row, i_minor = kX ? row : sx;
+    const int major_step = kX ? sx : sy, minor_step = kX ? sy : sx;
+    const int major_end = kX ? x1 : y1;
+    const auto cellsLeft = [](int v, int s) { return s > 0 ? kMask - (v & kMask) : (v & kMask); };
+    int d = kX ? -dx - 2 * dy : 2 * dx + dy;  // err = dx + dy
+    Tile* tile = &writableTile(x0, y0);
+    int i = index(x0, y0);
+    int major_left = cellsLeft(kX ? x0 : y0, major_step);
+    int minor_left = cellsLeft(kX ? y0 : x0, minor_step);
+    // The minor axis's tile; where the walk is in it follows from minor_left, and the major
+    // axis's cell from the steps left.
+    int minor_tile = (kX ? y0 : x0) >> kTileBits;
+    for (int steps = kX ? dx : -dy; steps > 0; --steps) {
         addClamped(*tile, i, miss, clamp);
-        const int e2 = 2 * err;
-        // Whether the step leaves the tile, from the axes' positions before it.
-        bool leaves;
-        if constexpr (XMajor) {
-            leaves = (x & kMask) == x_edge;
-            err += dy;
-            x += sx;
-            i += sx;
-            if (e2 <= dx) {
-                leaves = leaves || (y & kMask) == y_edge;
-                err += dx;
-                y += sy;
-                i += row;
+        const int stays = d >> 31;  // all ones: the minor axis stays
+        d += d_major + d_minor - (d_minor & stays);
+        i += i_major + i_minor - (i_minor & stays);
+        --major_left;
+        minor_left += -1 - stays;
+        if ((major_left | minor_left) < 0) {
+            if (minor_left < 0) {
+                minor_tile += minor_step;
+                minor_left = kMask;
             }
-        } else {
-            leaves = (y & kMask) == y_edge;
-            err += dx;
-            y += sy;
-            i += row;
-            if (e2 >= dy) {
-                leaves = leaves || (x & kMask) == x_edge;
-                err += dy;
-                x += sx;
-                i += sx;
-            }
-        }
-        if (leaves) {
+            const int minor =
+                (minor_tile << kTileBits) + (minor_step > 0 ? kMask - minor_left : minor_left);
+            const int major = major_end - major_step * (steps - 1);
+            const int x = kX ? major : minor, y = kX ? minor : major;
             tile = &writableTile(x, y);
             i = index(x, y);
+            major_left = cellsLeft(major, major_step);
         }
     }
     addClamped(*tile, i, mark_end ? hit : miss, clamp);

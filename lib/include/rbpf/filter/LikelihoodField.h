@@ -99,7 +99,7 @@ class LikelihoodField {
     double memoTerm(CellMemo& memo, const map::TiledGrid& grid, int cx, int cy) const;
 
     /// dx^2 + dy^2 (cells) to the nearest occupied cell within the search window of cell
-    /// (cx, cy); kNone when there is none.
+    /// (cx, cy); when there is none, a value beyond the window (termOfD2: the miss value).
     int nearestD2(const map::TiledGrid& grid, int cx, int cy) const;
     /// nearestD2 by testing each offset's cell, for radii beyond what a window of 32-bit rows
     /// holds (kMaxWindowRadius).
