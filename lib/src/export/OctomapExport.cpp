@@ -238,8 +238,7 @@ class TreeWriter {
 
     // walk() for an inner node whose columns are all in one state, `states`: its nodes depend
     // on its level, its height and that state alone, not on where it stands, so they are
-    // walked once and copied after. The free floor of a large room is thousands of such nodes
-    // (docs/PERFORMANCE.md, "Writing the map files").
+    // walked once and copied after (docs/PERFORMANCE.md, change 29).
     std::size_t uniform(std::string& out, int level, const Corner& c, std::uint8_t states) const {
         const std::uint64_t key = (static_cast<std::uint64_t>(level) << 40) |
                                   (static_cast<std::uint64_t>(c.z) << 8) | states;
