@@ -243,7 +243,7 @@ void TiledGrid::walkRay(int x0, int y0, int x1, int y1, bool mark_end, std::int1
                 minor_left = kMask;
             }
             const int minor =
-                (minor_tile << kTileBits) + (minor_step > 0 ? kMask - minor_left : minor_left);
+                minor_tile * kTileSize + (minor_step > 0 ? kMask - minor_left : minor_left);
             const int major = major_end - major_step * (steps - 1);
             const int x = kX ? major : minor, y = kX ? minor : major;
             tile = &writableTile(x, y);
