@@ -164,7 +164,7 @@ class TreeWriter {
 
     /// The tree's nodes, two bytes per inner node, appended to `bytes`; returns the number of
     /// nodes, the root included (0 when nothing is known).
-    std::size_t write(std::string& bytes) const {
+    std::size_t write(std::string& bytes) {
         return code(kTreeDepth, {0, 0, 0}) == kNone ? 0 : 1 + walk(bytes, kTreeDepth, {0, 0, 0});
     }
 
@@ -209,7 +209,7 @@ class TreeWriter {
 
     // The inner node of side 2^level at c, in pre-order: its two bytes and its inner children's,
     // appended to `out`. Returns the number of nodes below it.
-    std::size_t walk(std::string& out, int level, const Corner& c) const {
+    std::size_t walk(std::string& out, int level, const Corner& c) {
         // Children i and i + 4 stand on the same columns (bit 2 of i is z).
         std::uint8_t states[4];
         for (unsigned i = 0; i < 4; ++i) {
@@ -239,7 +239,7 @@ class TreeWriter {
     // walk() for an inner node whose columns are all in one state, `states`: its nodes depend
     // on its level, its height and that state alone, not on where it stands, so they are
     // walked once and copied after (docs/PERFORMANCE.md, change 29).
-    std::size_t uniform(std::string& out, int level, const Corner& c, std::uint8_t states) const {
+    std::size_t uniform(std::string& out, int level, const Corner& c, std::uint8_t states) {
         const std::uint64_t key = (static_cast<std::uint64_t>(level) << 40) |
                                   (static_cast<std::uint64_t>(c.z) << 8) | states;
         auto found = uniform_.find(key);
@@ -255,7 +255,7 @@ class TreeWriter {
     const ColumnStates& columns_;
     long z_floor_, z_top_;
     /// uniform()'s subtrees by level, height and state: their bytes and their node count.
-    mutable std::unordered_map<std::uint64_t, std::pair<std::string, std::size_t>> uniform_;
+    std::unordered_map<std::uint64_t, std::pair<std::string, std::size_t>> uniform_;
 };
 
 }  // namespace
@@ -284,7 +284,7 @@ void writeOctomap(const map::GridCells& grid, const std::string& path,
                               std::to_string(res) + " m (" + std::to_string(kKeyOfZero) +
                               " voxels either side)");
     const ColumnStates columns(grid, greys, kx0, ky0);
-    const TreeWriter tree(columns, keyOf(0.5 * res, res), layers);
+    TreeWriter tree(columns, keyOf(0.5 * res, res), layers);
 
     // The node count comes before the nodes: the tree is walked once into memory (the size of
     // the file's data, a few MB for freiburg-campus) and written after the header.
