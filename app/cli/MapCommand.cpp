@@ -10,6 +10,7 @@
 #include <rbpf/run/Session.h>
 #include <rbpf/run/SessionFile.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -44,6 +45,8 @@ constexpr long long kDefaultCheckpointEvery = 500;
 constexpr int kExitInterrupted = 4;
 /// The log was cut short or corrupt part-way: what was read before it is mapped.
 constexpr int kExitInputCut = 5;
+/// Unusable input: here a log none of whose scans has a usable range.
+constexpr int kExitBadInput = 2;
 
 void printWarning(const std::string& message) {
     std::fprintf(stderr, "rbpf map: warning: %s\n", message.c_str());
@@ -182,6 +185,11 @@ int runMap(const std::vector<std::string>& argv) {
     if (signal)
         session->requestStop(signal == SIGINT ? "interrupted (SIGINT)" : "interrupted (SIGTERM)");
     const double wall = session->elapsedSeconds();
+    const auto& step_stats = session->record().steps;
+    const bool nothing_usable =
+        !step_stats.empty() && std::all_of(step_stats.begin(), step_stats.end(), [](const auto& s) {
+            return (s.flags & filter::StepStats::kEmptyScan) != 0;
+        });
     session->finishAndRelease(out);
     if (signal) {
         std::fprintf(stderr, "rbpf map: %s after %zu scans; their outputs are in %s\n",
@@ -196,6 +204,14 @@ int runMap(const std::vector<std::string>& argv) {
                      session->inputError().c_str(), session->processed(), out.c_str());
         std::printf("%s\n", (std::filesystem::path(out) / "map.png").string().c_str());
         return kExitInputCut;
+    }
+    if (nothing_usable) {
+        std::fprintf(stderr,
+                     "rbpf map: %s: none of its %zu scans has a usable range (every beam NaN, "
+                     "infinite, under source.min_range or without a return): nothing was "
+                     "mapped; the outputs are in %s\n",
+                     session->input().c_str(), session->processed(), out.c_str());
+        return kExitBadInput;
     }
 
     if (!quiet) {

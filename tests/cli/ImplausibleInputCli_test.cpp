@@ -251,4 +251,58 @@ TEST(ImplausibleInputCli, RangesBeyondAnySensorsAreFlaggedInvalidWithAWarning) {
     EXPECT_LT(peakRss(out), 1ll << 30);  // 1000 m rays; the clean log needs ~160 MB
 }
 
+/// FLASER line `line_no` with every range replaced by `value`, or only every other one.
+std::string withRanges(std::size_t line_no, const std::string& value, bool every_other = false) {
+    auto f = fields(acesHead()[line_no - 1]);
+    const int n = std::stoi(f.at(1));
+    for (int k = 0; k < n; ++k)
+        if (!every_other || k % 2 == 0) f.at(2 + static_cast<std::size_t>(k)) = value;
+    return join(f);
+}
+
+TEST(ImplausibleInputCli, AScanOfNaNRangesOnlyIsAWarningNamingTheLine) {
+    const std::size_t line = nthLine("FLASER", 20);
+    const std::string log = logWith("nan-scan.clf", line, withRanges(line, "nan"));
+    const std::string where = log + ":" + std::to_string(line) +
+                              ": scan has no usable range (180 of 180 beams NaN or infinite)";
+    const auto r = map(log, outDir("nan-scan-out"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("rbpf map: warning: " + where + ": only its odometry is used"),
+              std::string::npos)
+        << r.output;
+    const auto strict = map(log, outDir("nan-scan-strict-out"), "--strict");
+    EXPECT_EQ(strict.exit_code, 2) << strict.output;
+    EXPECT_NE(strict.output.find("rbpf map: " + where + " (strict)"), std::string::npos)
+        << strict.output;
+}
+
+TEST(ImplausibleInputCli, NaNAmongUsableRangesIsQuiet) {
+    // Some sensors write NaN for a beam without a return: the scan is used as it is.
+    const std::size_t line = nthLine("FLASER", 20);
+    const std::string log = logWith("nan-some.clf", line, withRanges(line, "nan", true));
+    const auto r = map(log, outDir("nan-some-out"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+}
+
+TEST(ImplausibleInputCli, ALogWithNoUsableRangeIsExit2AfterItsOutputs) {
+    std::string text;
+    std::size_t scans = 0;
+    const auto& lines = acesHead();
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const bool scan = lines[i].compare(0, 7, "FLASER ") == 0;
+        scans += scan ? 1 : 0;
+        text += (scan ? withRanges(i + 1, "nan") : lines[i]) + "\n";
+    }
+    const std::string log = scratch().write("nan-all.clf", text);
+    const std::string out = outDir("nan-all-out");
+    const auto r = map(log, out);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("rbpf map: " + log + ": none of its " + std::to_string(scans) +
+                            " scans has a usable range"),
+              std::string::npos)
+        << r.output;
+    EXPECT_TRUE(std::filesystem::exists(out + "/report.json")) << r.output;
+}
+
 }  // namespace

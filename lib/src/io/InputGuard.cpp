@@ -110,6 +110,20 @@ void InputGuard::scan(Step& step, std::size_t line) {
                std::to_string(beyond) + " beams beyond " + num(limit) + " m (up to " +
                    num(largest) + " m)",
                "flagged invalid");
+    // A scan whose ranges are not numbers where it has no usable one: nothing of it can be
+    // mapped, which a user should hear of (a driver writing NaN for every beam, say). NaN among
+    // usable beams is how some sensors say "no return", and stays quiet.
+    std::size_t not_finite = 0;
+    bool usable = false;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        not_finite += std::isfinite(s.ranges[k]) ? 0 : 1;
+        usable = usable || (k < s.valid.size() && s.valid[k]);
+    }
+    if (!usable && not_finite > 0)
+        report(line,
+               "scan has no usable range (" + std::to_string(not_finite) + " of " +
+                   std::to_string(s.size()) + " beams NaN or infinite)",
+               "only its odometry is used");
     if (step.has_odometry) step.odometry = odometry({step.timestamp, step.odometry}, line).pose;
 }
 

@@ -22,7 +22,8 @@ class InputGuard {
     /// later records are moved by the same correction, so the odometry stays continuous.
     TimedPose odometry(const TimedPose& record, std::size_t line);
     /// A scan's Step read at `line`: its time, beam count and ranges are checked (beams beyond
-    /// the limit flagged invalid); odometry that came with it is checked as odometry().
+    /// the limit flagged invalid; a scan with no usable beam and NaN or infinite ranges is
+    /// reported); odometry that came with it is checked as odometry().
     void scan(Step& step, std::size_t line);
 
    private:
