@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -155,6 +157,51 @@ TEST(MapCli, EveryOutputIsTheSameWrittenOnOneThreadOrFour) {
         EXPECT_FALSE(one.empty()) << f;
         EXPECT_EQ(one, readFile(dir.file("4") + "/" + f)) << f;
     }
+}
+
+// The map files of a wide map (79 m beams all round, along 100 m: 16.6 M cells) are written
+// from one grey image of it: the peak does not grow with the threads that write them. (With
+// map.png, map.pgm and map-figure.png each rasterizing the map, 4 threads put 12-15 MB on the
+// peak here. map.bt and map.gridmap written side by side instead of in turn are not caught
+// here: on freiburg-campus they add 15 MB, docs/PERFORMANCE.md.)
+TEST(MapCli, TheOutputsPeakDoesNotGrowWithTheThreadCount) {
+    const TempDir dir;
+    std::string log;
+    double t = 1.0;
+    for (int k = 0; k < 40; ++k)
+        for (const char* theta : {"0", "3.14159"}) {
+            char pose[64];
+            std::snprintf(pose, sizeof pose, "%g 0 %s", 2.5 * k, theta);
+            log += "ODOM " + std::string(pose) + " 0 0 0 " + std::to_string(t) + " nohost " +
+                   std::to_string(t) + "\nFLASER 180";
+            for (int b = 0; b < 180; ++b) log += " 79.0";
+            log += " " + std::string(pose) + " " + pose + " " + std::to_string(t + 0.01) +
+                   " nohost " + std::to_string(t + 0.01) + "\n";
+            t += 1.0;
+        }
+    const std::string path = (dir.dir() / "wide.clf").string();
+    std::ofstream(path) << log;
+    long long peak[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+        const std::string out = dir.file(i == 0 ? "one" : "four");
+        const auto r = runCommand(rbpfExe() + " map " + shellQuote(path) +
+                                  " --filter basic --particles 2 --quiet --set max_usable_range=0"
+                                  " --set threads=" +
+                                  (i == 0 ? "1" : "4") + " --out " + shellQuote(out));
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        std::smatch m;
+        const std::string report = readFile(out + "/report.json");
+        ASSERT_TRUE(std::regex_search(report, m, std::regex("\"peak_rss_bytes\": *([0-9]+)")));
+        peak[i] = std::stoll(m[1]);
+    }
+    // The image's size: one byte a cell (map.pgm's header).
+    std::istringstream pgm(readFile(dir.file("one") + "/map.pgm"));
+    std::string magic;
+    long long width = 0, height = 0;
+    pgm >> magic >> width >> height;
+    ASSERT_GT(width * height, 16'000'000) << "the map is not as wide as the test needs";
+    EXPECT_LT(peak[1] - peak[0], width * height / 4)
+        << "peak " << peak[0] << " bytes on one thread, " << peak[1] << " on four";
 }
 
 TEST(MapCli, SameSeedSameTrajectoryBitForBit) {

@@ -52,7 +52,11 @@ double niceLength(double m) {
 MapFigureLayout renderMapFigure(const MapFigureInput& input, std::vector<std::uint8_t>& bgr) {
     if (!input.grid) throw ConfigError("map figure: no map");
     const auto& grid = *input.grid;
-    const GreyImage grey = rasterizeMap(grid);
+    GreyImage own;
+    if (!input.grey) own = rasterizeMap(grid);
+    const GreyImage& grey = input.grey ? *input.grey : own;
+    if (grey.width != static_cast<int>(grid.size_x) || grey.height != static_cast<int>(grid.size_y))
+        throw ConfigError("map figure: the grey image is not the grid's");
     const double res = grid.resolution;
     const auto column = [&](double x) {
         return static_cast<int>(std::floor((x - grid.x_min) / res));

@@ -75,12 +75,25 @@ GreyImage rasterizeMap(const map::GridCells& grid, const MapImageParams& params)
 
 void writeMapPng(const map::GridCells& grid, const std::string& path,
                  const MapImageParams& params) {
-    writeImage(rasterizeMap(grid, params), path, false);
+    writeMapPng(rasterizeMap(grid, params), path);
+}
+
+void writeMapPng(const GreyImage& image, const std::string& path) {
+    writeImage(image, path, false);
 }
 
 void writeMapPgmYaml(const map::GridCells& grid, const std::string& pgm_path,
                      const std::string& yaml_path, const MapImageParams& params) {
-    writeImage(rasterizeMap(grid, params), pgm_path, true);
+    writeMapPgmYaml(rasterizeMap(grid, params), grid, pgm_path, yaml_path, params);
+}
+
+void writeMapPgmYaml(const GreyImage& image, const map::GridCells& grid,
+                     const std::string& pgm_path, const std::string& yaml_path,
+                     const MapImageParams& params) {
+    if (image.width != static_cast<int>(grid.size_x) ||
+        image.height != static_cast<int>(grid.size_y))
+        throw ConfigError("writeMapPgmYaml: the image is not the grid's");
+    writeImage(image, pgm_path, true);
 
     namespace fs = std::filesystem;
     const fs::path pgm(pgm_path), yaml(yaml_path);

@@ -15,8 +15,13 @@ struct GridCells;
 
 namespace rbpf::exporter {
 
+struct GreyImage;
+
 struct MapFigureInput {
     const map::GridCells* grid = nullptr;
+    /// The grid's rasterizeMap at the default thresholds when the caller has it (it is then not
+    /// rasterized again); null: the figure rasterizes the grid itself.
+    const GreyImage* grey = nullptr;
     std::vector<Pose2> trajectory;  ///< the best particle's path
     std::vector<Pose2> reference;   ///< in the map's frame; empty: none
     std::string title;              ///< the first line above the map (the log's name)

@@ -57,6 +57,9 @@ GreyImage rasterizeMap(const map::GridCells& grid, const MapImageParams& params 
 /// Writes the grid as an 8-bit grey PNG. Throws IoError naming `path` when it cannot be written.
 void writeMapPng(const map::GridCells& grid, const std::string& path,
                  const MapImageParams& params = {});
+/// Writes `image` (a grid's rasterizeMap) as an 8-bit grey PNG, for a caller that writes the
+/// same image into several files and rasterizes it once.
+void writeMapPng(const GreyImage& image, const std::string& path);
 
 /// Writes a ROS map_server pair: a binary PGM and its YAML (image, resolution, origin [x, y, 0.0]
 /// of the lower-left corner, negate 0, the thresholds, mode trinary). The YAML's image entry is
@@ -64,5 +67,11 @@ void writeMapPng(const map::GridCells& grid, const std::string& path,
 /// Throws IoError naming the file that cannot be written.
 void writeMapPgmYaml(const map::GridCells& grid, const std::string& pgm_path,
                      const std::string& yaml_path, const MapImageParams& params = {});
+/// The same pair from `image`, the rasterizeMap of `grid` at `params` (the YAML's origin,
+/// resolution and thresholds come from them). Throws ConfigError when the image is not the
+/// grid's size.
+void writeMapPgmYaml(const GreyImage& image, const map::GridCells& grid,
+                     const std::string& pgm_path, const std::string& yaml_path,
+                     const MapImageParams& params = {});
 
 }  // namespace rbpf::exporter
