@@ -108,7 +108,10 @@ MapFigureLayout renderMapFigure(const MapFigureInput& input, std::vector<std::ui
     layout.pixels_per_metre = pixels_per_cell / res;
     layout.width = std::max(kMinWidth, scaled.cols + kMarginLeft + kMarginRight);
     layout.height = scaled.rows + kMarginTop + kMarginBottom;
-    cv::Mat img(layout.height, layout.width, CV_8UC3, kWhite);
+    // Drawn in the caller's buffer: one figure-sized picture in memory, not a second for a copy.
+    bgr.assign(static_cast<std::size_t>(layout.height) * static_cast<std::size_t>(layout.width) * 3,
+               255);
+    cv::Mat img(layout.height, layout.width, CV_8UC3, bgr.data());
     cv::Mat map_area = img(cv::Rect(kMarginLeft, kMarginTop, scaled.cols, scaled.rows));
     cv::cvtColor(scaled, map_area, cv::COLOR_GRAY2BGR);
 
@@ -199,7 +202,6 @@ MapFigureLayout renderMapFigure(const MapFigureInput& input, std::vector<std::ui
         x += 30 + static_cast<int>(std::char_traits<char>::length(label)) * 8;
     }
 
-    bgr.assign(img.data, img.data + img.total() * img.elemSize());
     return layout;
 }
 
