@@ -110,9 +110,9 @@ void InputGuard::scan(Step& step, std::size_t line) {
                std::to_string(beyond) + " beams beyond " + num(limit) + " m (up to " +
                    num(largest) + " m)",
                "flagged invalid");
-    // A scan whose ranges are not numbers where it has no usable one: nothing of it can be
-    // mapped, which a user should hear of (a driver writing NaN for every beam, say). NaN among
-    // usable beams is how some sensors say "no return", and stays quiet.
+    // A scan with no usable beam and ranges that are not numbers (a driver writing NaN for every
+    // beam, say): nothing of it can be mapped, which a user should hear of. NaN among usable
+    // beams is how some sensors say "no return", and stays quiet.
     std::size_t not_finite = 0;
     bool usable = false;
     for (std::size_t k = 0; k < s.size(); ++k) {
