@@ -298,16 +298,21 @@ void ScipSimulator::Impl::serve(int fd) {
                 if (next_frame < now) next_frame = now + period;  // fell behind: no burst
             }
             if (held_frames && now >= next_flush) {
-                if (!sendAll(fd, held, socket)) return;
                 {
+                    // Before the frames go out: a reader may hold a scan of them, and ask when it
+                    // was made, before this thread runs again after the write.
                     std::lock_guard<std::mutex> lock(mutex);
-                    stats.frames += held_frames;
                     stats.last_frame_time = held_made.back();
                     auto& recent = stats.recent_frame_times;
                     recent.insert(recent.end(), held_made.begin(), held_made.end());
                     if (recent.size() > kRecentFrames)
                         recent.erase(recent.begin(),
                                      recent.end() - static_cast<std::ptrdiff_t>(kRecentFrames));
+                }
+                if (!sendAll(fd, held, socket)) return;
+                {
+                    std::lock_guard<std::mutex> lock(mutex);
+                    stats.frames += held_frames;
                 }
                 held_made.clear();
                 held.clear();

@@ -45,9 +45,11 @@ struct ScipSimulatorStats {
     std::uint64_t commands = 0;     ///< command lines received
     std::uint64_t frames = 0;       ///< MD/ME data frames sent
     std::uint64_t unknown = 0;      ///< commands answered 0E
-    double last_frame_time = 0.0;   ///< host time the last frame written was made (mrpt::Clock, s)
+    /// Host time the last frame written (or being written) was made (mrpt::Clock, s).
+    double last_frame_time = 0.0;
     /// When each of the last kRecentFrames frames written was made, oldest first: a scan's stamp
-    /// is compared with its own frame's even when the next one was written meanwhile.
+    /// is compared with its own frame's even when the next one was written meanwhile. Recorded
+    /// before the frames are written, so a reader that has a scan finds its frame here.
     std::vector<double> recent_frame_times;
     std::uint64_t opens = 0;  ///< serial: pty (re)creations
 };
