@@ -27,12 +27,6 @@ using mrpt::bayes::CParticleFilter;
 
 Pose2 toPose2(const mrpt::math::TPose3D& p) { return {p.x, p.y, p.yaw}; }
 
-bool hasValidBeam(const io::Scan& scan) {
-    for (std::size_t k = 0; k < scan.size() && k < scan.valid.size(); ++k)
-        if (scan.valid[k]) return true;
-    return false;
-}
-
 /// The Step's scan as MRPT wants it: the source's own observation when there is one, else one
 /// built from the normalised Scan (beams symmetric about the sensor's x axis, so an
 /// asymmetric fan is expressed by turning the sensor pose).
@@ -137,7 +131,7 @@ filter::StepStats MrptRbpfEngine::process(const io::Step& step) {
         const std::size_t length_before =
             pdf.m_particles.empty() ? 0 : pdf.m_particles[0].d->robotPath.size();
 
-        if (!hasValidBeam(step.scan)) {
+        if (!step.scan.hasValidBeam()) {
             // Nothing to weigh or insert: keep the increment for the next call.
             stats.flags |= filter::StepStats::kEmptyScan;
         } else {

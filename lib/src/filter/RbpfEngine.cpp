@@ -20,12 +20,6 @@ namespace rbpf::filter {
 
 namespace {
 
-bool hasValidBeam(const io::Scan& scan) {
-    for (std::size_t k = 0; k < scan.size() && k < scan.valid.size(); ++k)
-        if (scan.valid[k]) return true;
-    return false;
-}
-
 /// The bits of a double: a total order, NaN included, for sorting.
 std::uint64_t bitsOf(double v) {
     std::uint64_t b = 0;
@@ -155,7 +149,7 @@ void RbpfEngine::initialise(const io::Step& step, StepStats& stats) {
     // Every particle starts from the same map: they share its tiles.
     for (std::size_t i = 1; i < n_; ++i) particles_[i] = first;
     for (std::size_t i = 0; i < n_; ++i) particles_[i].ancestor = i;
-    if (!hasValidBeam(s)) stats.flags |= StepStats::kEmptyScan;
+    if (!s.hasValidBeam()) stats.flags |= StepStats::kEmptyScan;
     started_ = true;
 }
 
@@ -272,7 +266,7 @@ StepStats RbpfEngine::process(const io::Step& step) {
             last_odometry_ = step.odometry;
         }
         partial_ = last_odometry_.ominus(update_odometry_);
-        const bool empty = !hasValidBeam(step.scan);
+        const bool empty = !step.scan.hasValidBeam();
         // Without odometry the motion is unknown: update on every scan.
         const bool moved = !step.has_odometry || trigger_.due();
         if (empty || !moved) {

@@ -113,13 +113,9 @@ void InputGuard::scan(Step& step, std::size_t line) {
     // A scan with no usable beam and ranges that are not numbers (a driver writing NaN for every
     // beam, say): nothing of it can be mapped, which a user should hear of. NaN among usable
     // beams is how some sensors say "no return", and stays quiet.
-    std::size_t not_finite = 0;
-    bool usable = false;
-    for (std::size_t k = 0; k < s.size(); ++k) {
-        not_finite += std::isfinite(s.ranges[k]) ? 0 : 1;
-        usable = usable || (k < s.valid.size() && s.valid[k]);
-    }
-    if (!usable && not_finite > 0)
+    const auto not_finite = static_cast<std::size_t>(
+        std::count_if(s.ranges.begin(), s.ranges.end(), [](float r) { return !std::isfinite(r); }));
+    if (not_finite > 0 && !s.hasValidBeam())
         report(line,
                "scan has no usable range (" + std::to_string(not_finite) + " of " +
                    std::to_string(s.size()) + " beams NaN or infinite)",

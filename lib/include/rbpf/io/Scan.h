@@ -21,6 +21,12 @@ struct Scan {
     std::vector<unsigned char> valid;  ///< 1: a real return; 0: no return / invalid
 
     std::size_t size() const { return ranges.size(); }
+    /// Whether any beam is a real return (an engine has nothing to weigh or map without one).
+    bool hasValidBeam() const {
+        for (std::size_t k = 0; k < size() && k < valid.size(); ++k)
+            if (valid[k]) return true;
+        return false;
+    }
     double angle(std::size_t k) const {
         return static_cast<double>(angle_min) + static_cast<double>(k) * angle_increment;
     }
