@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """OpenSLAM GMapping and rbpf map on the same logs, in one run, one process at a time:
-gmapping-side-by-side.py [--repeat N] GMAPPING_PEER RBPF OUT_DIR -- CASE...
+gmapping-side-by-side.py [--rbpf-runs K] [--repeat N] GMAPPING_PEER RBPF OUT_DIR -- CASE...
 
 GMAPPING_PEER is bench/peers/gmapping's driver (built from GMapping's sources, see its
 CMakeLists.txt); RBPF is bin/rbpf. Each CASE is `name:log:particles[:rbpf args]`, for example
@@ -12,9 +12,19 @@ The ATE of each trajectory is `rbpf eval`'s against the log's reference (NAME.re
 Prints a Markdown table of the medians with rbpf's share of GMapping's CPU, per pair of runs made
 one after the other (its median and range: the machine drifts less within a pair than across the
 run), and of its memory; writes OUT_DIR/side-by-side.json. `--table OUT_DIR` prints the table of
-an earlier run again. docs/PERFORMANCE.md quotes its tables."""
+an earlier run again. docs/PERFORMANCE.md quotes its tables.
+
+--rbpf-runs K (default 1) makes each pair GMapping's one run and K runs of rbpf map around it,
+the first half before and the rest after: a run of rbpf is a tenth as long as GMapping's, so one
+run samples a few seconds of a machine whose speed drifts over seconds, while K runs span the
+time GMapping's run does. The pair's share is then the mean of rbpf's K runs over GMapping's
+run; the table also gives the range of each single run's share. Every run of a pair must give
+the same trajectory as the pair's first (rbpf is deterministic at a fixed seed): the script
+stops otherwise."""
+import filecmp
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -39,15 +49,23 @@ def table(results):
     def fmt(v, digits):
         return "-" if v is None else f"{v:.{digits}f}"
 
-    lines = ["| case | CPU s GMapping / rbpf | rbpf / GMapping CPU, per pair | wall s GMapping / rbpf "
-             "| peak KiB GMapping / rbpf | rbpf / GMapping peak | ATE m GMapping / rbpf |",
-             "|---|---|---|---|---|---|---|"]
+    def span(values):
+        return f" ({min(values):.3f}-{max(values):.3f})" if len(values) > 1 else ""
+
+    lines = ["| case | CPU s GMapping / rbpf | rbpf / GMapping CPU, per pair | one run of rbpf "
+             "/ its pair's GMapping | wall s GMapping / rbpf | peak KiB GMapping / rbpf "
+             "| rbpf / GMapping peak | ATE m GMapping / rbpf |",
+             "|---|---|---|---|---|---|---|---|"]
     for name, rows in results.items():
         g, r = rows["gmapping"], rows["rbpf"]
-        pairs = [b["cpu"] / a["cpu"] for a, b in zip(g, r)]
-        spread = f" ({min(pairs):.3f}-{max(pairs):.3f})" if len(pairs) > 1 else ""
+        # A row without "pair" is from a run of one rbpf run per pair, in the pairs' order.
+        by_pair = [[b for j, b in enumerate(r) if b.get("pair", j) == k] for k in range(len(g))]
+        pairs = [statistics.mean(b["cpu"] for b in runs) / a["cpu"]
+                 for a, runs in zip(g, by_pair)]
+        singles = [b["cpu"] / a["cpu"] for a, runs in zip(g, by_pair) for b in runs]
         lines.append(f"| {name} | {med(g, 'cpu'):.2f} / {med(r, 'cpu'):.2f} "
-                     f"| {statistics.median(pairs):.3f}{spread} "
+                     f"| {statistics.median(pairs):.3f}{span(pairs)} "
+                     f"| {len(singles)} runs{span(singles)} "
                      f"| {med(g, 'wall'):.2f} / {med(r, 'wall'):.2f} "
                      f"| {med(g, 'peak_kib'):.0f} / {med(r, 'peak_kib'):.0f} "
                      f"| {med(r, 'peak_kib') / med(g, 'peak_kib'):.2f} "
@@ -60,6 +78,12 @@ def main(argv):
         with open(os.path.join(argv[1], "side-by-side.json")) as f:
             print(table(json.load(f)))
         return
+    rbpf_runs = 1
+    if len(argv) > 2 and argv[0] == "--rbpf-runs":
+        rbpf_runs = int(argv[1])
+        argv = argv[2:]
+        if rbpf_runs < 1:
+            sys.exit("--rbpf-runs must be at least 1")
     repeat, peer, rbpf, out_dir, cases = runpairs.parse_args(argv, 3, __doc__)
     os.makedirs(out_dir, exist_ok=True)
     results = {}
@@ -71,17 +95,35 @@ def main(argv):
         args = parts[3].split() if len(parts) == 4 else []
         rows = {"gmapping": [], "rbpf": []}
         for k in range(repeat):
+            first = os.path.join(out_dir, f"{name}-rbpf-{k}")
+
+            def run_rbpf(j):
+                out = first if j == 0 else f"{first}-{j}"
+                wall, cpu, peak = timed([rbpf, "map", log, "--out", out, "--quiet",
+                                         "--particles", particles] + args)
+                traj = os.path.join(out, "trajectory.txt")
+                if j == 0:
+                    rbpf_ate = runpairs.ate(rbpf, traj, log)
+                else:
+                    if not filecmp.cmp(traj, os.path.join(first, "trajectory.txt"), shallow=False):
+                        sys.exit(f"{traj} differs from {first}/trajectory.txt: the same command "
+                                 "gave another trajectory")
+                    rbpf_ate = rows["rbpf"][-1]["ate"]
+                    shutil.rmtree(out)
+                rows["rbpf"].append({"wall": wall, "cpu": cpu, "peak_kib": peak, "ate": rbpf_ate,
+                                     "pair": k})
+
+            before = (rbpf_runs + 1) // 2 if rbpf_runs > 1 else 0
+            for j in range(before):
+                run_rbpf(j)
             traj = os.path.join(out_dir, f"{name}-gmapping-{k}.txt")
             wall, cpu, peak = timed([peer, log, particles, "1", traj])
             rows["gmapping"].append({"wall": wall, "cpu": cpu, "peak_kib": peak,
                                      "ate": runpairs.ate(rbpf, traj, log)})
-            out = os.path.join(out_dir, f"{name}-rbpf-{k}")
-            wall, cpu, peak = timed([rbpf, "map", log, "--out", out, "--quiet", "--particles",
-                                     particles] + args)
-            rbpf_ate = runpairs.ate(rbpf, os.path.join(out, "trajectory.txt"), log)
-            rows["rbpf"].append({"wall": wall, "cpu": cpu, "peak_kib": peak, "ate": rbpf_ate})
-            print(f"{name} {k + 1}/{repeat}: GMapping {rows['gmapping'][-1]}, "
-                  f"rbpf {rows['rbpf'][-1]}", file=sys.stderr)
+            for j in range(before, rbpf_runs):
+                run_rbpf(j)
+            print(f"{name} {k + 1}/{repeat}: GMapping {rows['gmapping'][-1]}, rbpf "
+                  f"{[b['cpu'] for b in rows['rbpf'] if b['pair'] == k]}", file=sys.stderr)
         results[name] = rows
         # Written after every case, so an interrupted run keeps what it measured.
         with open(os.path.join(out_dir, "side-by-side.json"), "w") as f:
