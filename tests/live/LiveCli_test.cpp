@@ -148,7 +148,9 @@ TEST(LiveCli, SimulatedTourMapsTheWorldAndReplaysToTheSameTrajectory) {
     }
     std::printf("trajectory: %zu poses, worst position error %.3f m after alignment (%.3f rad)\n",
                 est.size(), worst, align.theta);
-    EXPECT_LT(worst, 0.15);  // observed 0.031-0.052 m in the same 4 sessions
+    // Observed 0.030-0.105 m over 8 sessions beside 2-4 busy loops on 2 cores (load changes
+    // when each scan arrives against the odometry, and so the data the filter sees).
+    EXPECT_LT(worst, 0.15);
 
     // The map against the world, in the same alignment: the odometry frame is the world seen
     // from the start pose.
