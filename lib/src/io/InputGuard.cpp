@@ -113,13 +113,16 @@ void InputGuard::scan(Step& step, std::size_t line) {
     // A scan with no usable beam and ranges that are not numbers (a driver writing NaN for every
     // beam, say): nothing of it can be mapped, which a user should hear of. NaN among usable
     // beams is how some sensors say "no return", and stays quiet.
-    const auto not_finite = static_cast<std::size_t>(
-        std::count_if(s.ranges.begin(), s.ranges.end(), [](float r) { return !std::isfinite(r); }));
-    if (not_finite > 0 && !s.hasValidBeam())
-        report(line,
-               "scan has no usable range (" + std::to_string(not_finite) + " of " +
-                   std::to_string(s.size()) + " beams NaN or infinite)",
-               "only its odometry is used");
+    // The beams are counted only for a scan with none usable (hasValidBeam stops at the first).
+    if (!s.hasValidBeam()) {
+        const auto not_finite = static_cast<std::size_t>(std::count_if(
+            s.ranges.begin(), s.ranges.end(), [](float r) { return !std::isfinite(r); }));
+        if (not_finite > 0)
+            report(line,
+                   "scan has no usable range (" + std::to_string(not_finite) + " of " +
+                       std::to_string(s.size()) + " beams NaN or infinite)",
+                   "only its odometry is used");
+    }
     if (step.has_odometry) step.odometry = odometry({step.timestamp, step.odometry}, line).pose;
 }
 
