@@ -78,12 +78,7 @@ def main(argv):
         with open(os.path.join(argv[1], "side-by-side.json")) as f:
             print(table(json.load(f)))
         return
-    rbpf_runs = 1
-    if len(argv) > 2 and argv[0] == "--rbpf-runs":
-        rbpf_runs = int(argv[1])
-        argv = argv[2:]
-        if rbpf_runs < 1:
-            sys.exit("--rbpf-runs must be at least 1")
+    rbpf_runs, argv = runpairs.count_option(argv, "--rbpf-runs", 1)
     repeat, peer, rbpf, out_dir, cases = runpairs.parse_args(argv, 3, __doc__)
     os.makedirs(out_dir, exist_ok=True)
     results = {}

@@ -6,13 +6,20 @@ import subprocess
 import sys
 
 
+def count_option(argv, flag, default):
+    """(value, the rest of argv) for a leading `FLAG N`, N a whole number of at least 1; (default,
+    argv) without it. Exits naming the flag when N is not such a number."""
+    if len(argv) < 2 or argv[0] != flag:
+        return default, argv
+    if not argv[1].isdigit() or int(argv[1]) < 1:
+        sys.exit(f"{flag} takes a whole number of at least 1, not '{argv[1]}'")
+    return int(argv[1]), argv[2:]
+
+
 def parse_args(argv, default_repeat, usage):
     """(repeat, a, b, out_dir, cases) from `[--repeat N] A B OUT_DIR -- CASE...`; exits with
     `usage` when argv is not that."""
-    repeat = default_repeat
-    if len(argv) > 2 and argv[0] == "--repeat":
-        repeat = int(argv[1])
-        argv = argv[2:]
+    repeat, argv = count_option(argv, "--repeat", default_repeat)
     if len(argv) < 5 or argv[3] != "--":
         sys.exit(usage)
     return repeat, argv[0], argv[1], argv[2], argv[4:]
